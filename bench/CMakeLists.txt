@@ -1,0 +1,1 @@
+# benchmark drivers are added by each module (bench/<module>/)

@@ -1,0 +1,11 @@
+# Warnings live on an INTERFACE target that our own targets link; third-party
+# headers and the global flags stay untouched.
+add_library(optio_warnings INTERFACE)
+target_compile_options(optio_warnings INTERFACE
+  -Wall -Wextra -Wpedantic
+  -Wnon-virtual-dtor -Wfloat-conversion -Wmissing-declarations
+  -Wshadow=local -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
+  -Wimplicit-fallthrough)
+if(OPTIO_WERROR)
+  target_compile_options(optio_warnings INTERFACE -Werror)
+endif()

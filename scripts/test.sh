@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# README command 2: the same set-up, then every test: C++ (CTest), web (Vitest),
+# browser end-to-end (playwright-core + Debian's chromium), and the fuzzers.
+#   scripts/test.sh [--quick]   (--quick skips fuzzing and sanitizer builds)
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+quick=0
+[ "${1:-}" = "--quick" ] && quick=1
+bash "$root/scripts/setup.sh"
+
+status=0
+echo "== C++ tests (ctest)"
+(cd "$root/build" && ctest -j "$(nproc)" --output-on-failure --timeout 600) || status=1
+
+if [ -f "$root/web/package.json" ]; then
+  echo "== web unit tests (vitest)"
+  (cd "$root/web" && npm run --silent test) || status=1
+  if [ -f "$root/web/e2e/run.mjs" ]; then
+    echo "== studio end-to-end (chromium)"
+    (cd "$root/web" && node e2e/run.mjs --optio "$root/build/src/cli/optio") || status=1
+  fi
+fi
+
+if [ "$quick" -eq 0 ] && [ -x "$root/fuzz/run.sh" ]; then
+  echo "== fuzzing"
+  bash "$root/fuzz/run.sh" || status=1
+fi
+
+if [ "$status" -ne 0 ]; then
+  echo "test.sh: FAILED" >&2
+fi
+exit "$status"

@@ -1,0 +1,7 @@
+#include "cli/commands.h"
+
+namespace optio::cli {
+
+void register_pddl_commands(CLI::App& /*app*/, Context& /*context*/) {}
+
+}  // namespace optio::cli

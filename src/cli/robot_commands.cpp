@@ -1,0 +1,7 @@
+#include "cli/commands.h"
+
+namespace optio::cli {
+
+void register_robot_commands(CLI::App& /*app*/, Context& /*context*/) {}
+
+}  // namespace optio::cli

@@ -1,0 +1,20 @@
+// Small text utilities used across parsers: case folding and near-miss suggestions.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace optio {
+
+[[nodiscard]] std::string to_lower(std::string_view text);
+[[nodiscard]] std::string to_upper(std::string_view text);
+
+// Levenshtein distance, capped: returns cap+1 as soon as the distance exceeds cap.
+[[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap = 64);
+
+// The closest candidate within a distance proportional to the name's length,
+// or "" if none is close enough. Used for "did you mean ...?" notes.
+[[nodiscard]] std::string closest_match(std::string_view name, const std::vector<std::string>& candidates);
+
+}  // namespace optio

@@ -1,0 +1,1 @@
+optio_module(pddl DEPS optio_core)

@@ -1,0 +1,107 @@
+#include "pddl/ast.h"
+
+#include <array>
+#include <utility>
+
+namespace optio::pddl {
+
+namespace {
+constexpr std::array<std::pair<Requirement, const char*>, 13> REQUIREMENT_NAMES{{
+    {Requirement::strips, ":strips"},
+    {Requirement::typing, ":typing"},
+    {Requirement::negative_preconditions, ":negative-preconditions"},
+    {Requirement::disjunctive_preconditions, ":disjunctive-preconditions"},
+    {Requirement::equality, ":equality"},
+    {Requirement::existential_preconditions, ":existential-preconditions"},
+    {Requirement::universal_preconditions, ":universal-preconditions"},
+    {Requirement::quantified_preconditions, ":quantified-preconditions"},
+    {Requirement::conditional_effects, ":conditional-effects"},
+    {Requirement::adl, ":adl"},
+    {Requirement::numeric_fluents, ":numeric-fluents"},
+    {Requirement::fluents, ":fluents"},
+    {Requirement::action_costs, ":action-costs"},
+}};
+
+template <class Table>
+auto find_by_name(const Table& table, std::string_view name) -> std::optional<std::size_t> {
+    for (std::size_t i = 0; i < table.size(); ++i)
+        if (table[i].name == name) return i;
+    return std::nullopt;
+}
+}  // namespace
+
+bool Requirements::allows(Requirement r) const {
+    if (has(r)) return true;
+    switch (r) {
+        case Requirement::strips:
+        case Requirement::typing:
+        case Requirement::negative_preconditions:
+        case Requirement::disjunctive_preconditions:
+        case Requirement::equality:
+        case Requirement::conditional_effects:
+        case Requirement::quantified_preconditions: return has(Requirement::adl);
+        case Requirement::existential_preconditions:
+        case Requirement::universal_preconditions:
+            return has(Requirement::adl) || has(Requirement::quantified_preconditions);
+        case Requirement::numeric_fluents: return has(Requirement::fluents);
+        case Requirement::fluents: return has(Requirement::numeric_fluents);
+        default: return false;
+    }
+}
+
+std::optional<Requirement> requirement_from_name(std::string_view name) {
+    for (const auto& [requirement, text] : REQUIREMENT_NAMES)
+        if (name == text) return requirement;
+    return std::nullopt;
+}
+
+const char* requirement_name(Requirement r) {
+    for (const auto& [requirement, text] : REQUIREMENT_NAMES)
+        if (requirement == r) return text;
+    return ":unknown";
+}
+
+std::vector<Requirement> all_requirements() {
+    std::vector<Requirement> out;
+    for (const auto& entry : REQUIREMENT_NAMES) out.push_back(entry.first);
+    return out;
+}
+
+std::optional<TypeId> Domain::find_type(std::string_view name) const {
+    if (auto i = find_by_name(types, name)) return TypeId(*i);
+    return std::nullopt;
+}
+std::optional<PredicateId> Domain::find_predicate(std::string_view name) const {
+    if (auto i = find_by_name(predicates, name)) return PredicateId(*i);
+    return std::nullopt;
+}
+std::optional<FunctionId> Domain::find_function(std::string_view name) const {
+    if (auto i = find_by_name(functions, name)) return FunctionId(*i);
+    return std::nullopt;
+}
+std::optional<ActionId> Domain::find_action(std::string_view name) const {
+    if (auto i = find_by_name(actions, name)) return ActionId(*i);
+    return std::nullopt;
+}
+std::optional<ObjectId> Domain::find_constant(std::string_view name) const {
+    if (auto i = find_by_name(constants, name)) return ObjectId(*i);
+    return std::nullopt;
+}
+
+bool Domain::is_subtype(TypeId type, TypeId ancestor) const {
+    // Bounded walk: a cyclic hierarchy is rejected by the checker, but never loop here.
+    for (std::size_t steps = 0; steps <= types.size(); ++steps) {
+        if (type == ancestor) return true;
+        const auto& parent = types[type.index()].parent;
+        if (!parent) return false;
+        type = *parent;
+    }
+    return false;
+}
+
+std::optional<ObjectId> Problem::find_object(std::string_view name) const {
+    if (auto i = find_by_name(objects, name)) return ObjectId(*i);
+    return std::nullopt;
+}
+
+}  // namespace optio::pddl

@@ -1,0 +1,1 @@
+optio_module(planner DEPS optio_pddl Threads::Threads)

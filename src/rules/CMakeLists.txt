@@ -1,0 +1,1 @@
+optio_module(rules DEPS optio_core)

@@ -1,0 +1,2 @@
+// placeholder so the module has a translation unit until its first source lands
+namespace optio::rules {}

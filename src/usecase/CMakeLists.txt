@@ -1,0 +1,1 @@
+optio_module(usecase DEPS optio_core optio_rules PRIVATE_DEPS yaml-cpp)

@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# optio_test(NAME SOURCES... DEPS ...): one GoogleTest binary per module folder.
+function(optio_test name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+  add_executable(test_${name} ${sources})
+  target_link_libraries(test_${name} PRIVATE optio_warnings ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE
+    OPTIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    OPTIO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    OPTIO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
+endfunction()
+
+add_subdirectory(core)
+foreach(module pddl planner rules usecase compiler robot executor server cli)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
+    add_subdirectory(${module})
+  endif()
+endforeach()

@@ -1,0 +1,1 @@
+optio_test(core DEPS optio_core)
