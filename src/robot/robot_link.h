@@ -1,0 +1,66 @@
+// RobotLink: how the executor talks to a robot, whatever carries the messages
+// (in-process simulator, child process over JSON lines, MQTT, Ice). Values
+// here are plain domain types; wire encodings live in each link's folder.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace optio::robot {
+
+// A low-level command as the robot's LowActions catalogue names it: move("hall01").
+struct LowCommand {
+    std::string id;  // unique per run, so a robot can drop a resent duplicate
+    std::string name;
+    std::vector<std::string> args;
+};
+
+enum class CommandOutcome { accepted, done, failed };
+
+struct CommandResult {
+    std::string id;
+    CommandOutcome outcome = CommandOutcome::done;
+    std::string reason;  // for failed
+};
+
+// A variable as in the Variables catalogue; the value is kept as text with its
+// declared type applied by the rule runtime ("true", "42", "0.5", "idle").
+struct VariableUpdate {
+    std::string name;
+    std::string value;
+    std::int64_t timestamp_ms = 0;
+};
+
+enum class RobotState { online, offline, stuck };
+
+struct RobotStatus {
+    RobotState state = RobotState::online;
+    std::string detail;
+};
+
+// A message the link could not understand; reported and ignored, never fatal.
+struct MalformedMessage {
+    std::string raw;
+    std::string reason;
+};
+
+using RobotEvent = std::variant<CommandResult, VariableUpdate, RobotStatus, MalformedMessage>;
+
+class RobotLink {
+public:
+    virtual ~RobotLink() = default;
+    // Events are delivered on a link-owned thread; the handler must be thread-safe.
+    virtual void set_event_handler(std::function<void(const RobotEvent&)> handler) = 0;
+    virtual void connect() = 0;  // throws std::runtime_error with a clear message when unreachable
+    virtual void send(const LowCommand& command) = 0;
+    virtual void stop() = 0;  // ask the robot to stop whatever it is doing
+    virtual void disconnect() = 0;
+    [[nodiscard]] virtual std::string describe()
+        const = 0;  // "simulator", "mqtt://127.0.0.1:1883 robot clarc1"
+};
+
+}  // namespace optio::robot
