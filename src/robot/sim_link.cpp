@@ -1,0 +1,32 @@
+#include "robot/sim_link.h"
+
+#include <stdexcept>
+
+namespace optio::robot {
+
+void SimLink::set_event_handler(std::function<void(const RobotEvent&)> handler) {
+    robot_.set_sink(std::move(handler));
+}
+
+void SimLink::connect() {
+    if (connected_) return;
+    connected_ = true;
+    robot_.start();
+}
+
+void SimLink::send(const LowCommand& command) {
+    if (!connected_) throw std::runtime_error("simulator: send before connect");
+    robot_.execute(command);
+}
+
+void SimLink::stop() {
+    robot_.stop();
+}
+
+void SimLink::disconnect() {
+    if (!connected_) return;
+    connected_ = false;
+    robot_.shutdown();
+}
+
+}  // namespace optio::robot

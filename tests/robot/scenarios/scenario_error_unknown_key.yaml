@@ -1,0 +1,4 @@
+name: typo in a fault
+faults:
+  - command: move
+    fails: 2
