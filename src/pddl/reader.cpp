@@ -1,0 +1,662 @@
+#include "pddl/reader.h"
+
+#include <array>
+#include <fstream>
+#include <sstream>
+
+#include "core/text.h"
+#include "pddl/reading/parser.h"
+
+namespace optio::pddl {
+
+namespace {
+
+using reading::FormulaScope;
+using reading::Token;
+using reading::TokenKind;
+
+// Requirement flags of PDDL 2.1+/3 that name constructs Optio does not read.
+constexpr std::array<std::string_view, 10> UNSUPPORTED_REQUIREMENTS{":durative-actions",
+                                                                    ":duration-inequalities",
+                                                                    ":continuous-effects",
+                                                                    ":derived-predicates",
+                                                                    ":timed-initial-literals",
+                                                                    ":preferences",
+                                                                    ":constraints",
+                                                                    ":object-fluents",
+                                                                    ":domain-axioms",
+                                                                    ":time"};
+
+class DomainParser : public reading::Parser {
+public:
+    DomainParser(std::string_view text, std::string file) : Parser(text, std::move(file)) {
+        domain_ = &result_;
+        building_ = &result_;
+        objects_ = &result_.constants;
+        objects_are_constants_ = true;
+        Type object;
+        object.name = "object";
+        result_.types.push_back(object);
+        type_index_.emplace("object", 0);
+    }
+
+    Domain parse() {
+        result_.file = file_;
+        const Token open = expect_open("'(define (domain NAME) ...)'");
+        result_.span = span(open);
+        expect_keyword("define");
+        expect_open("'(domain NAME)'");
+        const Token kind = expect(TokenKind::name, "'domain'");
+        if (is_keyword(kind, "problem")) {
+            Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.expected-domain", kind,
+                                             "this file defines a problem, a domain was expected");
+            throw DiagnosticError(std::move(d));
+        }
+        if (!is_keyword(kind, "domain")) syntax_error(kind, "'domain'");
+        result_.name = std::string(folded(expect(TokenKind::name, "the domain name").text));
+        element_ = "domain " + result_.name;
+        expect_close("')' after the domain name");
+        bool seen_requirements = false, seen_types = false, seen_constants = false, seen_predicates = false,
+             seen_functions = false;
+        while (lexer_.peek().kind == TokenKind::open) {
+            expect_open("'('");
+            const Token section = expect(TokenKind::name, "a section such as ':predicates' or ':action'");
+            const std::string key(folded(section.text));
+            auto once = [&](bool& seen) {
+                if (seen) error("pddl.duplicate-section", section, "section '" + key + "' appears twice");
+                seen = true;
+            };
+            if (key == ":requirements") {
+                once(seen_requirements);
+                requirements();
+            } else if (key == ":types") {
+                once(seen_types);
+                types(section);
+            } else if (key == ":constants") {
+                once(seen_constants);
+                constants();
+            } else if (key == ":predicates") {
+                once(seen_predicates);
+                predicates();
+            } else if (key == ":functions") {
+                once(seen_functions);
+                functions(section);
+            } else if (key == ":action") {
+                action();
+            } else if (key == ":durative-action") {
+                unsupported(section, "durative action ':durative-action'");
+            } else if (key == ":derived") {
+                unsupported(section, "derived predicate ':derived'");
+            } else if (key == ":constraints") {
+                unsupported(section, "':constraints'");
+            } else {
+                Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.unknown-section", section,
+                                                 "unknown domain section '" + key + "'");
+                suggest(d, key,
+                        {":requirements", ":types", ":constants", ":predicates", ":functions", ":action"});
+                d.element = element_;
+                throw DiagnosticError(std::move(d));
+            }
+            expect_close("')' closing '" + key + "'");
+            element_ = "domain " + result_.name;
+        }
+        expect_close("')' closing the domain definition, or '(' starting a section");
+        check_end("domain definition");
+        result_.requirements = requirements_;
+        return std::move(result_);
+    }
+
+private:
+    void requirements() {
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token token = expect(TokenKind::name, "a requirement such as ':strips'");
+            const std::string name(folded(token.text));
+            if (auto r = requirement_from_name(name)) {
+                requirements_.add(*r);
+                result_.requirement_spans.push_back(span(token));
+                continue;
+            }
+            for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
+                if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
+            std::vector<std::string> known;
+            for (Requirement r : all_requirements()) known.emplace_back(requirement_name(r));
+            Diagnostic& d = error("pddl.unknown-requirement", token, "unknown requirement '" + name + "'");
+            suggest(d, name, known);
+        }
+    }
+
+    void types(const Token& section) {
+        element_ = "domain " + result_.name + " :types";
+        need(Requirement::typing, section, "':types'");
+        // Names declared in this section (object and implicitly declared parents may be named again).
+        std::vector<bool> declared(1, true);
+        std::vector<Token> pending;
+        std::vector<Token> type_tokens(1, section);
+        auto remember = [&](std::size_t index, const Token& token) {
+            if (type_tokens.size() <= index) type_tokens.resize(index + 1, section);
+            type_tokens[index] = token;
+        };
+        auto declare = [&](const Token& token, TypeId parent) {
+            const std::string name(folded(token.text));
+            if (name == "object") {
+                if (parent != TypeId(0))
+                    error("pddl.cyclic-type", token, "the root type 'object' cannot have a supertype");
+                return;
+            }
+            if (auto it = type_index_.find(name); it != type_index_.end()) {
+                const std::size_t index = it->second;
+                declared.resize(result_.types.size(), false);
+                if (declared[index]) {
+                    Diagnostic& d =
+                        error("pddl.duplicate-type", token, "type '" + name + "' is declared twice");
+                    d.notes.push_back("first declared at " + result_.types[index].span.to_string());
+                    return;
+                }
+                declared[index] = true;
+                remember(index, token);
+                result_.types[index].parent = parent;  // was implicitly declared as a supertype
+                result_.types[index].span = span(token);
+                return;
+            }
+            Type type;
+            type.name = name;
+            type.parent = parent;
+            type.span = span(token);
+            result_.types.push_back(std::move(type));
+            type_index_.emplace(name, static_cast<std::uint32_t>(result_.types.size() - 1));
+            declared.resize(result_.types.size(), false);
+            declared.back() = true;
+            remember(result_.types.size() - 1, token);
+        };
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token token = lexer_.next();
+            if (token.kind == TokenKind::name && token.text == "-") {
+                if (pending.empty()) syntax_error(token, "a type name before '-'");
+                if (lexer_.peek().kind == TokenKind::open)
+                    unsupported(lexer_.peek(), "'either' as a supertype");
+                const Token parent_token = expect(TokenKind::name, "a supertype name after '-'");
+                const auto parent = resolve_type(parent_token, true);
+                for (const Token& child : pending) declare(child, parent.value_or(TypeId(0)));
+                pending.clear();
+                continue;
+            }
+            if (token.kind != TokenKind::name) syntax_error(token, "a type name");
+            // Ids follow the first appearance in the text, so the writer's output reads back identically.
+            if (!is_keyword(token, "object")) resolve_type(token, true);
+            pending.push_back(token);
+        }
+        for (const Token& child : pending) declare(child, TypeId(0));
+        // Cycles: every chain of supertypes must reach object.
+        for (std::size_t i = 1; i < result_.types.size(); ++i) {
+            std::optional<TypeId> current = TypeId(i);
+            std::size_t steps = 0;
+            while (current && *current != TypeId(0) && steps <= result_.types.size()) {
+                current = result_.types[current->index()].parent;
+                ++steps;
+            }
+            if (steps > result_.types.size()) {
+                const Type& type = result_.types[i];
+                const Token& where = i < type_tokens.size() ? type_tokens[i] : section;
+                Diagnostic& d =
+                    error("pddl.cyclic-type", where,
+                          "type '" + type.name + "' is its own supertype (cyclic type hierarchy)");
+                (void)d;
+                result_.types[i].parent = TypeId(0);  // break the cycle so later lookups terminate
+            }
+        }
+    }
+
+    void constants() {
+        element_ = "domain " + result_.name + " :constants";
+        for (auto& item : typed_list(TokenKind::name, "a constant name")) {
+            if (!object_index_.emplace(item.name, static_cast<std::uint32_t>(result_.constants.size()))
+                     .second) {
+                Diagnostic& d = error("pddl.duplicate-constant", item.token,
+                                      "constant '" + item.name + "' is declared twice");
+                d.notes.push_back("first declared at " +
+                                  result_.constants[object_index_.find(item.name)->second].span.to_string());
+                continue;
+            }
+            result_.constants.push_back({std::move(item.name), std::move(item.types), span(item.token)});
+        }
+    }
+
+    void predicates() {
+        element_ = "domain " + result_.name + " :predicates";
+        while (lexer_.peek().kind != TokenKind::close) {
+            expect_open("'(' starting a predicate declaration");
+            const Token name_token = expect(TokenKind::name, "a predicate name");
+            Predicate predicate;
+            predicate.name = std::string(folded(name_token.text));
+            predicate.span = span(name_token);
+            predicate.parameters = variable_list("a parameter variable");
+            expect_close("')' closing the predicate declaration");
+            const auto id = static_cast<std::uint32_t>(result_.predicates.size());
+            if (!predicate_index_.emplace(predicate.name, id).second) {
+                Diagnostic& d = error("pddl.duplicate-predicate", name_token,
+                                      "predicate '" + predicate.name + "' is declared twice");
+                d.notes.push_back(
+                    "first declared at " +
+                    result_.predicates[predicate_index_.find(predicate.name)->second].span.to_string());
+                continue;
+            }
+            result_.predicates.push_back(std::move(predicate));
+        }
+    }
+
+    void functions(const Token& section) {
+        element_ = "domain " + result_.name + " :functions";
+        bool only_cost = true;
+        while (lexer_.peek().kind != TokenKind::close) {
+            if (lexer_.peek().kind == TokenKind::name && lexer_.peek().text == "-") {
+                lexer_.next();
+                const Token type = expect(TokenKind::name, "'number' after '-'");
+                if (!is_keyword(type, "number"))
+                    unsupported(type, "object fluent (function of type '" + std::string(type.text) + "')");
+                continue;
+            }
+            expect_open("'(' starting a function declaration");
+            const Token name_token = expect(TokenKind::name, "a function name");
+            Function function;
+            function.name = std::string(folded(name_token.text));
+            function.span = span(name_token);
+            function.parameters = variable_list("a parameter variable");
+            expect_close("')' closing the function declaration");
+            if (function.name != "total-cost") only_cost = false;
+            const auto id = static_cast<std::uint32_t>(result_.functions.size());
+            if (!function_index_.emplace(function.name, id).second) {
+                Diagnostic& d = error("pddl.duplicate-function", name_token,
+                                      "function '" + function.name + "' is declared twice");
+                d.notes.push_back(
+                    "first declared at " +
+                    result_.functions[function_index_.find(function.name)->second].span.to_string());
+                continue;
+            }
+            result_.functions.push_back(std::move(function));
+        }
+        if (!requirements_.allows(Requirement::numeric_fluents) &&
+            !(only_cost && requirements_.allows(Requirement::action_costs)) &&
+            !requirements_.allows(Requirement::action_costs))
+            need(only_cost ? Requirement::action_costs : Requirement::numeric_fluents, section,
+                 "':functions'");
+    }
+
+    void action() {
+        const Token name_token = expect(TokenKind::name, "the action name");
+        Action action;
+        action.name = std::string(folded(name_token.text));
+        action.span = span(name_token);
+        element_ = "action " + action.name;
+        for (const Action& other : result_.actions)
+            if (other.name == action.name) {
+                Diagnostic& d = error("pddl.duplicate-action", name_token,
+                                      "action '" + action.name + "' is declared twice");
+                d.notes.push_back("first declared at " + other.span.to_string());
+            }
+        FormulaScope scope;
+        scope.formulas = &result_.formulas;
+        scope.variables = &action.variables;
+        bool seen_parameters = false, seen_precondition = false, seen_effect = false;
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token key_token = expect(TokenKind::name, "':parameters', ':precondition' or ':effect'");
+            const std::string key(folded(key_token.text));
+            auto once = [&](bool& seen) {
+                if (seen)
+                    error("pddl.duplicate-section", key_token, "'" + key + "' appears twice in the action");
+                seen = true;
+            };
+            if (key == ":parameters") {
+                once(seen_parameters);
+                if (!action.variables.empty() || action.precondition.valid() || action.effect.valid())
+                    syntax_error(key_token, "':parameters' before ':precondition' and ':effect'");
+                expect_open("'(' starting the parameter list");
+                action.variables = variable_list("a parameter variable");
+                expect_close("')' closing the parameter list");
+                action.parameter_count = action.variables.size();
+                for (std::size_t i = 0; i < action.variables.size(); ++i)
+                    scope.visible.emplace_back(action.variables[i].name, VariableId(i));
+            } else if (key == ":precondition") {
+                once(seen_precondition);
+                action.precondition = condition(scope);
+            } else if (key == ":effect") {
+                once(seen_effect);
+                action.effect = effect(scope);
+            } else if (key == ":duration") {
+                unsupported(key_token, "':duration' (durative actions)");
+            } else {
+                Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.unknown-section", key_token,
+                                                 "unknown action part '" + key + "'");
+                suggest(d, key, {":parameters", ":precondition", ":effect"});
+                d.element = element_;
+                throw DiagnosticError(std::move(d));
+            }
+        }
+        result_.actions.push_back(std::move(action));
+    }
+
+    Domain result_;
+};
+
+class ProblemParser : public reading::Parser {
+public:
+    ProblemParser(std::string_view text, std::string file, const Domain& domain)
+        : Parser(text, std::move(file)) {
+        domain_ = &domain;
+        objects_ = &result_.objects;
+        objects_are_constants_ = false;
+        requirements_ = domain.requirements;
+        index_domain_tables();
+        result_.objects = domain.constants;
+        result_.constant_count = domain.constants.size();
+        object_index_.reserve(domain.constants.size());
+        for (std::size_t i = 0; i < domain.constants.size(); ++i)
+            object_index_.emplace(domain.constants[i].name, static_cast<std::uint32_t>(i));
+    }
+
+    Problem parse() {
+        result_.file = file_;
+        const Token open = expect_open("'(define (problem NAME) ...)'");
+        result_.span = span(open);
+        expect_keyword("define");
+        expect_open("'(problem NAME)'");
+        const Token kind = expect(TokenKind::name, "'problem'");
+        if (is_keyword(kind, "domain")) {
+            Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.expected-problem", kind,
+                                             "this file defines a domain, a problem was expected");
+            throw DiagnosticError(std::move(d));
+        }
+        if (!is_keyword(kind, "problem")) syntax_error(kind, "'problem'");
+        result_.name = std::string(folded(expect(TokenKind::name, "the problem name").text));
+        element_ = "problem " + result_.name;
+        expect_close("')' after the problem name");
+        bool seen_domain = false, seen_requirements = false, seen_objects = false, seen_init = false,
+             seen_goal = false, seen_metric = false;
+        while (lexer_.peek().kind == TokenKind::open) {
+            expect_open("'('");
+            const Token section = expect(TokenKind::name, "a section such as ':objects' or ':init'");
+            const std::string key(folded(section.text));
+            auto once = [&](bool& seen) {
+                if (seen) error("pddl.duplicate-section", section, "section '" + key + "' appears twice");
+                seen = true;
+            };
+            if (key == ":domain") {
+                once(seen_domain);
+                const Token name = expect(TokenKind::name, "the domain name");
+                result_.domain_name = std::string(folded(name.text));
+                if (result_.domain_name != domain_->name) {
+                    Diagnostic& d = error("pddl.domain-mismatch", name,
+                                          "problem is for domain '" + result_.domain_name +
+                                              "', but domain '" + domain_->name + "' was given");
+                    if (!domain_->file.empty()) d.notes.push_back("domain read from " + domain_->file);
+                }
+            } else if (key == ":requirements") {
+                once(seen_requirements);
+                requirements();
+            } else if (key == ":objects") {
+                once(seen_objects);
+                objects();
+            } else if (key == ":init") {
+                once(seen_init);
+                init();
+            } else if (key == ":goal") {
+                once(seen_goal);
+                goal();
+            } else if (key == ":metric") {
+                once(seen_metric);
+                metric(section);
+            } else if (key == ":constraints") {
+                unsupported(section, "':constraints'");
+            } else {
+                Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.unknown-section", section,
+                                                 "unknown problem section '" + key + "'");
+                suggest(d, key, {":domain", ":requirements", ":objects", ":init", ":goal", ":metric"});
+                d.element = element_;
+                throw DiagnosticError(std::move(d));
+            }
+            expect_close("')' closing '" + key + "'");
+            element_ = "problem " + result_.name;
+        }
+        const Token close = expect_close("')' closing the problem definition, or '(' starting a section");
+        if (!seen_domain) error("pddl.missing-section", close, "problem has no '(:domain NAME)' section");
+        if (!seen_goal) error("pddl.missing-section", close, "problem has no ':goal' section");
+        check_end("problem definition");
+        result_.requirements = own_requirements_;
+        return std::move(result_);
+    }
+
+private:
+    void requirements() {
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token token = expect(TokenKind::name, "a requirement such as ':strips'");
+            const std::string name(folded(token.text));
+            if (auto r = requirement_from_name(name)) {
+                requirements_.add(*r);
+                own_requirements_.add(*r);
+                continue;
+            }
+            for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
+                if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
+            std::vector<std::string> known;
+            for (Requirement r : all_requirements()) known.emplace_back(requirement_name(r));
+            Diagnostic& d = error("pddl.unknown-requirement", token, "unknown requirement '" + name + "'");
+            suggest(d, name, known);
+        }
+    }
+
+    void objects() {
+        element_ = "problem " + result_.name + " :objects";
+        for (auto& item : typed_list(TokenKind::name, "an object name")) {
+            const auto id = static_cast<std::uint32_t>(result_.objects.size());
+            auto [it, inserted] = object_index_.emplace(item.name, id);
+            if (!inserted) {
+                const Object& first = result_.objects[it->second];
+                if (it->second < result_.constant_count) {
+                    Diagnostic& d = error("pddl.duplicate-object", item.token,
+                                          "object '" + item.name + "' is already a constant of the domain");
+                    d.notes.push_back("constant declared at " + first.span.to_string());
+                } else {
+                    Diagnostic& d = error("pddl.duplicate-object", item.token,
+                                          "object '" + item.name + "' is declared twice");
+                    d.notes.push_back("first declared at " + first.span.to_string());
+                }
+                continue;
+            }
+            result_.objects.push_back({std::move(item.name), std::move(item.types), span(item.token)});
+        }
+    }
+
+    // Arguments of a ground atom or fluent: objects only.
+    void ground_args(std::vector<ObjectId>& args, std::vector<Token>& tokens, bool& ok) {
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token token = lexer_.next();
+            if (token.kind == TokenKind::variable) {
+                error("pddl.free-variable", token, "variable '" + std::string(token.text) + "' in :init");
+                ok = false;
+                continue;
+            }
+            if (token.kind != TokenKind::name) syntax_error(token, "an object name");
+            tokens.push_back(token);
+            if (auto id = resolve_object(token))
+                args.push_back(*id);
+            else
+                ok = false;
+        }
+    }
+
+    void check_ground(const Token& head, std::string_view kind, const std::string& name,
+                      const std::vector<Variable>& parameters, const std::vector<ObjectId>& args,
+                      const std::vector<Token>& tokens) {
+        if (args.size() != parameters.size()) {
+            error("pddl.wrong-arity", head,
+                  std::string(kind) + " '" + name + "' takes " + std::to_string(parameters.size()) +
+                      " argument" + (parameters.size() == 1 ? "" : "s") + ", given " +
+                      std::to_string(args.size()));
+            return;
+        }
+        for (std::size_t i = 0; i < args.size(); ++i) {
+            const Object& object = result_.objects[args[i].index()];
+            if (fits(object.types, parameters[i].types, true)) continue;
+            error("pddl.type-mismatch", tokens[i],
+                  "argument " + std::to_string(i + 1) + " of " + std::string(kind) + " '" + name +
+                      "' must be of type " + type_names(parameters[i].types) + ", but '" + object.name +
+                      "' is of type " + type_names(object.types));
+        }
+    }
+
+    void init() {
+        element_ = "problem " + result_.name + " :init";
+        std::vector<Token> tokens;
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token open = expect_open("'(' starting an initial fact");
+            const Token head = expect(TokenKind::name, "a predicate name or '='");
+            tokens.clear();
+            bool ok = true;
+            if (head.text == "=") {
+                FluentValue fluent;
+                fluent.span = span(open);
+                expect_open("'(' starting the function");
+                const Token name_token = expect(TokenKind::name, "a function name");
+                const auto function = resolve_function(name_token);
+                ground_args(fluent.args, tokens, ok);
+                expect_close("')'");
+                const Token value = expect(TokenKind::number, "a number (the initial value)");
+                fluent.value = value.number;
+                if (function) {
+                    fluent.function = *function;
+                    cost_context_ = true;
+                    need_function(*function, name_token);
+                    cost_context_ = false;
+                    const Function& f = domain_->function(*function);
+                    if (ok) check_ground(name_token, "function", f.name, f.parameters, fluent.args, tokens);
+                    result_.init_fluents.push_back(std::move(fluent));
+                }
+            } else if (is_keyword(head, "at") && lexer_.peek().kind == TokenKind::number) {
+                unsupported(head, "timed initial literal '(at " + std::string(lexer_.peek().text) + " ...)'");
+            } else if (is_keyword(head, "not")) {
+                error("pddl.negative-init", head,
+                      "negative literal in :init (the initial state is closed-world: leave the atom out)");
+                skip_to_close();
+                continue;
+            } else {
+                GroundAtom atom;
+                atom.span = span(open);
+                const auto predicate = resolve_predicate(head);
+                ground_args(atom.args, tokens, ok);
+                if (predicate) {
+                    atom.predicate = *predicate;
+                    const Predicate& p = domain_->predicate(*predicate);
+                    if (ok) check_ground(head, "predicate", p.name, p.parameters, atom.args, tokens);
+                    result_.init.push_back(std::move(atom));
+                }
+            }
+            expect_close("')' closing the initial fact");
+        }
+    }
+
+    void goal() {
+        element_ = "problem " + result_.name + " :goal";
+        FormulaScope scope;
+        scope.formulas = &result_.formulas;
+        scope.variables = &result_.goal_variables;
+        result_.goal = condition(scope);
+    }
+
+    void metric(const Token& section) {
+        element_ = "problem " + result_.name + " :metric";
+        Metric metric;
+        metric.span = span(section);
+        const Token direction = expect(TokenKind::name, "'minimize' or 'maximize'");
+        if (is_keyword(direction, "minimize"))
+            metric.minimize = true;
+        else if (is_keyword(direction, "maximize"))
+            metric.minimize = false;
+        else
+            syntax_error(direction, "'minimize' or 'maximize'");
+        FormulaScope scope;
+        scope.formulas = &result_.formulas;
+        scope.variables = &result_.goal_variables;
+        cost_context_ = true;
+        metric.expression = expression(scope, true);
+        cost_context_ = false;
+        result_.metric = metric;
+    }
+
+    Problem result_;
+    Requirements own_requirements_;  // the problem's own :requirements (requirements_ adds the domain's)
+};
+
+template <class Parser, class... Args>
+auto run(Args&&... args) -> Result<decltype(std::declval<Parser&>().parse())> {
+    using Model = decltype(std::declval<Parser&>().parse());
+    DiagnosticList diagnostics;
+    try {
+        Parser parser(std::forward<Args>(args)...);
+        try {
+            Model model = parser.parse();
+            diagnostics = std::move(parser.diagnostics());
+            if (diagnostics.has_errors()) return diagnostics;
+            return Result<Model>(std::move(model), std::move(diagnostics));
+        } catch (const DiagnosticError& error) {
+            diagnostics = std::move(parser.diagnostics());
+            diagnostics.add(error.diagnostic());
+        }
+    } catch (const DiagnosticError& error) {  // from the lexer's first token
+        diagnostics.add(error.diagnostic());
+    }
+    return diagnostics;
+}
+
+Result<std::string> read_text_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        Diagnostic d;
+        d.code = "pddl.file-not-readable";
+        d.span.file = path;
+        d.message = "cannot open file '" + path + "'";
+        return d;
+    }
+    std::string text;
+    in.seekg(0, std::ios::end);
+    const auto size = in.tellg();
+    if (size > 0) {
+        text.resize(static_cast<std::size_t>(size));
+        in.seekg(0);
+        in.read(text.data(), size);
+    } else {
+        std::ostringstream buffer;
+        buffer << in.rdbuf();
+        text = buffer.str();
+    }
+    if (in.bad()) {
+        Diagnostic d;
+        d.code = "pddl.file-not-readable";
+        d.span.file = path;
+        d.message = "error while reading file '" + path + "'";
+        return d;
+    }
+    return text;
+}
+
+}  // namespace
+
+Result<Domain> read_domain(std::string_view text, std::string file) {
+    return run<DomainParser>(text, std::move(file));
+}
+
+Result<Problem> read_problem(std::string_view text, const Domain& domain, std::string file) {
+    return run<ProblemParser>(text, std::move(file), domain);
+}
+
+Result<Domain> read_domain_file(const std::string& path) {
+    auto text = read_text_file(path);
+    if (!text) return text.diagnostics();
+    return read_domain(*text, path);
+}
+
+Result<Problem> read_problem_file(const std::string& path, const Domain& domain) {
+    auto text = read_text_file(path);
+    if (!text) return text.diagnostics();
+    return read_problem(*text, domain, path);
+}
+
+}  // namespace optio::pddl

@@ -1,0 +1,1 @@
+optio_test(pddl DEPS optio_pddl)
