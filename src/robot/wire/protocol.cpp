@@ -1,0 +1,297 @@
+#include "robot/wire/protocol.h"
+
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+namespace optio::robot::wire {
+namespace {
+
+using nlohmann::json;
+
+// Thrown while reading one message; turned into a Result at decode().
+struct WireError {
+    std::string code;
+    std::string message;
+    std::string element;
+};
+
+[[noreturn]] void fail(std::string code, std::string message, std::string element = {}) {
+    throw WireError{std::move(code), std::move(message), std::move(element)};
+}
+
+const char* json_kind(const json& value) {
+    switch (value.type()) {
+        case json::value_t::null: return "null";
+        case json::value_t::boolean: return "boolean";
+        case json::value_t::number_integer:
+        case json::value_t::number_unsigned: return "integer";
+        case json::value_t::number_float: return "number";
+        case json::value_t::string: return "string";
+        case json::value_t::array: return "array";
+        case json::value_t::object: return "object";
+        default: return "value";
+    }
+}
+
+// Reads fields of one object, naming the message type and id in errors.
+class Reader {
+public:
+    Reader(const json& object, std::string context) : object_(object), context_(std::move(context)) {}
+
+    [[nodiscard]] const json* find(const char* key) const {
+        const auto it = object_.find(key);
+        return it == object_.end() ? nullptr : &*it;
+    }
+    std::string string(const char* key, bool non_empty = true) const {
+        const json* value = find(key);
+        if (!value) fail("robot.wire.missing-field", context_ + ": missing field '" + key + "'", element_);
+        return as_string(*value, key, non_empty);
+    }
+    std::string optional_string(const char* key) const {
+        const json* value = find(key);
+        return value && !value->is_null() ? as_string(*value, key, false) : std::string();
+    }
+    std::int64_t optional_integer(const char* key) const {
+        const json* value = find(key);
+        if (!value || value->is_null()) return 0;
+        if (!value->is_number_integer())
+            fail("robot.wire.wrong-type",
+                 context_ + ": field '" + key + "' must be an integer, got " + json_kind(*value), element_);
+        return value->get<std::int64_t>();
+    }
+    std::vector<std::string> string_array(const char* key) const {
+        std::vector<std::string> out;
+        const json* value = find(key);
+        if (!value || value->is_null()) return out;
+        if (!value->is_array())
+            fail("robot.wire.wrong-type",
+                 context_ + ": field '" + key + "' must be an array of strings, got " + json_kind(*value),
+                 element_);
+        for (std::size_t i = 0; i < value->size(); ++i) {
+            const json& item = (*value)[i];
+            if (!item.is_string())
+                fail("robot.wire.wrong-type",
+                     context_ + ": " + key + "[" + std::to_string(i) + "] must be a string, got " +
+                         json_kind(item),
+                     element_);
+            out.push_back(item.get<std::string>());
+        }
+        return out;
+    }
+    void set_element(std::string element) { element_ = std::move(element); }
+    [[nodiscard]] const std::string& context() const { return context_; }
+    [[nodiscard]] const std::string& element() const { return element_; }
+
+private:
+    std::string as_string(const json& value, const char* key, bool non_empty) const {
+        if (!value.is_string())
+            fail("robot.wire.wrong-type",
+                 context_ + ": field '" + key + "' must be a string, got " + json_kind(value), element_);
+        std::string text = value.get<std::string>();
+        if (non_empty && text.empty())
+            fail("robot.wire.bad-value", context_ + ": field '" + key + "' must not be empty", element_);
+        return text;
+    }
+    const json& object_;
+    std::string context_;
+    std::string element_;
+};
+
+// Variables arrive as JSON strings, numbers or booleans; the link carries text.
+std::string value_text(const json& value, const Reader& reader) {
+    if (value.is_string()) return value.get<std::string>();
+    if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
+    if (value.is_number()) return value.dump();
+    fail("robot.wire.wrong-type",
+         reader.context() + ": field 'value' must be a string, number or boolean, got " + json_kind(value),
+         reader.element());
+}
+
+LowCommand read_command(Reader& reader) {
+    LowCommand command;
+    command.id = reader.string("id");
+    reader.set_element(command.id);
+    command.name = reader.string("name");
+    command.args = reader.string_array("args");
+    return command;
+}
+
+CommandOutcome read_outcome(const Reader& reader) {
+    const std::string text = reader.string("outcome");
+    if (text == "accepted") return CommandOutcome::accepted;
+    if (text == "done") return CommandOutcome::done;
+    if (text == "failed") return CommandOutcome::failed;
+    fail("robot.wire.bad-value",
+         reader.context() + ": outcome '" + text + "' is not one of accepted, done, failed",
+         reader.element());
+}
+
+RobotState read_state(const Reader& reader) {
+    const std::string text = reader.string("state");
+    if (text == "online") return RobotState::online;
+    if (text == "offline") return RobotState::offline;
+    if (text == "stuck") return RobotState::stuck;
+    fail("robot.wire.bad-value",
+         reader.context() + ": state '" + text + "' is not one of online, offline, stuck", reader.element());
+}
+
+Message read_message(const json& object) {
+    if (!object.is_object())
+        fail("robot.wire.not-an-object",
+             std::string("a message must be a JSON object, got ") + json_kind(object));
+    Reader envelope(object, "message");
+    const json* version = envelope.find("v");
+    if (!version) fail("robot.wire.missing-field", "message: missing protocol version field 'v'");
+    if (!version->is_number_integer())
+        fail("robot.wire.wrong-type",
+             std::string("message: field 'v' must be an integer, got ") + json_kind(*version));
+    if (version->get<std::int64_t>() != PROTOCOL_VERSION)
+        fail("robot.wire.unsupported-version", "message: protocol version " + version->dump() +
+                                                   " is not supported (this Optio speaks version " +
+                                                   std::to_string(PROTOCOL_VERSION) + ")");
+    const std::string type = envelope.string("type");
+    Reader reader(object, type);
+    if (const json* id = reader.find("id"); id && id->is_string()) reader.set_element(id->get<std::string>());
+
+    if (type == "command") return read_command(reader);
+    if (type == "stop") return StopRequest{reader.optional_string("id")};
+    if (type == "sync") return SyncRequest{};
+    if (type == "result") {
+        CommandResult result;
+        result.id = reader.string("id");
+        result.outcome = read_outcome(reader);
+        result.reason = reader.optional_string("reason");
+        if (result.outcome == CommandOutcome::failed && result.reason.empty())
+            fail("robot.wire.missing-field", "result: a failed result needs a 'reason'", result.id);
+        return result;
+    }
+    if (type == "variable") {
+        VariableUpdate update;
+        update.name = reader.string("name");
+        reader.set_element(update.name);
+        const json* value = reader.find("value");
+        if (!value) fail("robot.wire.missing-field", "variable: missing field 'value'", update.name);
+        update.value = value_text(*value, reader);
+        update.timestamp_ms = reader.optional_integer("timestamp_ms");
+        return update;
+    }
+    if (type == "status") {
+        StatusMessage status;
+        status.robot = reader.string("robot");
+        reader.set_element(status.robot);
+        status.state = read_state(reader);
+        status.detail = reader.optional_string("detail");
+        status.session = reader.optional_integer("session");
+        status.timestamp_ms = reader.optional_integer("timestamp_ms");
+        if (const json* current = reader.find("current"); current && !current->is_null()) {
+            if (!current->is_object())
+                fail("robot.wire.wrong-type",
+                     std::string("status: field 'current' must be a command object or null, got ") +
+                         json_kind(*current),
+                     status.robot);
+            Reader inner(*current, "status.current");
+            status.current = read_command(inner);
+        }
+        return status;
+    }
+    fail("robot.wire.unknown-type",
+         "unknown message type '" + type + "' (expected command, stop, sync, result, variable or status)",
+         reader.element());
+}
+
+json command_json(const LowCommand& command) {
+    return json{{"id", command.id}, {"name", command.name}, {"args", command.args}};
+}
+
+}  // namespace
+
+const char* to_string(CommandOutcome outcome) {
+    switch (outcome) {
+        case CommandOutcome::accepted: return "accepted";
+        case CommandOutcome::done: return "done";
+        case CommandOutcome::failed: return "failed";
+    }
+    return "done";
+}
+
+const char* to_string(RobotState state) {
+    switch (state) {
+        case RobotState::online: return "online";
+        case RobotState::offline: return "offline";
+        case RobotState::stuck: return "stuck";
+    }
+    return "online";
+}
+
+std::string message_type(const Message& message) {
+    static const char* const NAMES[] = {"command", "stop", "sync", "result", "variable", "status"};
+    return NAMES[message.index()];
+}
+
+std::int64_t now_ms() {
+    using namespace std::chrono;
+    return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
+}
+
+std::string encode(const Message& message) {
+    json out{{"v", PROTOCOL_VERSION}, {"type", message_type(message)}};
+    std::visit(
+        [&out](const auto& m) {
+            using T = std::decay_t<decltype(m)>;
+            if constexpr (std::is_same_v<T, LowCommand>) {
+                out.update(command_json(m));
+            } else if constexpr (std::is_same_v<T, StopRequest>) {
+                if (!m.id.empty()) out["id"] = m.id;
+            } else if constexpr (std::is_same_v<T, SyncRequest>) {
+            } else if constexpr (std::is_same_v<T, CommandResult>) {
+                out["id"] = m.id;
+                out["outcome"] = to_string(m.outcome);
+                if (!m.reason.empty()) out["reason"] = m.reason;
+            } else if constexpr (std::is_same_v<T, VariableUpdate>) {
+                out["name"] = m.name;
+                out["value"] = m.value;
+                out["timestamp_ms"] = m.timestamp_ms;
+            } else {
+                out["robot"] = m.robot;
+                out["state"] = to_string(m.state);
+                if (!m.detail.empty()) out["detail"] = m.detail;
+                out["current"] = m.current ? command_json(*m.current) : json(nullptr);
+                out["session"] = m.session;
+                out["timestamp_ms"] = m.timestamp_ms;
+            }
+        },
+        message);
+    return out.dump();
+}
+
+Result<Message> decode(std::string_view text, std::string_view where) {
+    Diagnostic diagnostic;
+    diagnostic.span.file = std::string(where);
+    diagnostic.span.line = 1;
+    diagnostic.span.column = 1;
+    try {
+        return read_message(json::parse(text.begin(), text.end()));
+    } catch (const json::parse_error& error) {
+        diagnostic.code = "robot.wire.invalid-json";
+        // nlohmann's byte position is 1-based past the offending character.
+        diagnostic.span.column = static_cast<std::uint32_t>(error.byte == 0 ? 1 : error.byte);
+        std::string what = error.what();
+        const auto colon = what.find("parse error");
+        diagnostic.message = "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon));
+    } catch (const WireError& error) {
+        diagnostic.code = error.code;
+        diagnostic.message = error.message;
+        diagnostic.element = error.element;
+    }
+    diagnostic.source_line = std::string(text.substr(0, 200));
+    return diagnostic;
+}
+
+std::string describe_error(const DiagnosticList& diagnostics) {
+    if (diagnostics.empty()) return "unknown error";
+    const Diagnostic& first = diagnostics.items().front();
+    return first.message + " [" + first.code + "]";
+}
+
+}  // namespace optio::robot::wire
