@@ -8,7 +8,7 @@
 // Diagnostic codes: rules.syntax (expected X, found Y), rules.unterminated-string,
 // rules.bad-escape, rules.unknown-parameter, rules.duplicate-parameter,
 // rules.unknown-effect, rules.bad-target, rules.missing-value,
-// rules.unexpected-value, rules.bad-comparison. The reader stops at the first error.
+// rules.bad-comparison. The reader stops at the first error.
 #pragma once
 
 #include <string>
