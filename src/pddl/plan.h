@@ -1,6 +1,8 @@
 // Plans as typed values: each step is an action id with object arguments.
 // Two text formats: IPC ("(move a b)" per line, ';' comments, "; cost = N")
-// and the numbered format of the paper's figures ("0: (MOVE A B)").
+// and the numbered format of the paper's figures ("0: (MOVE A B)"); also
+// FF's output style ("step 0: MOVE A B"). read_plan accepts all three, in any
+// case, and "0.000: (move a b) [1.000]" lines of temporal planners.
 #pragma once
 
 #include <optional>
@@ -25,7 +27,7 @@ struct Plan {
     std::optional<double> cost;  // as stated in the file, or computed by the validator
 };
 
-enum class PlanFormat { ipc, numbered };
+enum class PlanFormat { ipc, numbered, ff };
 
 [[nodiscard]] Result<Plan> read_plan(std::string_view text, const Domain& domain, const Problem& problem,
                                      std::string file = "<plan>");
