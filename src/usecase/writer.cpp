@@ -1,0 +1,230 @@
+#include "usecase/writer.h"
+
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include "rules/writer.h"
+
+namespace optio::usecase {
+
+namespace {
+
+bool plain_safe(const std::string& text) {
+    if (text.empty()) return false;
+    static const std::regex safe(R"(^[A-Za-z0-9_(][A-Za-z0-9_ ()<>=.+*/-]*$)");
+    if (!std::regex_match(text, safe)) return false;
+    if (text.back() == ' ') return false;
+    static const char* const reserved[] = {"true", "false", "yes", "no", "null", "on", "off", "y", "n"};
+    for (const char* word : reserved) {
+        std::string lower;
+        for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+        if (lower == word) return false;
+    }
+    return true;
+}
+
+std::string quoted(const std::string& text) {
+    std::string out = "\"";
+    for (char c : text) {
+        switch (c) {
+            case '"': out += "\\\""; break;
+            case '\\': out += "\\\\"; break;
+            case '\n': out += "\\n"; break;
+            case '\t': out += "\\t"; break;
+            default: out += c;
+        }
+    }
+    return out + "\"";
+}
+
+std::string scalar(const std::string& text) {
+    return plain_safe(text) ? text : quoted(text);
+}
+
+std::string number(double value) {
+    NumericTerm term;
+    term.number = value;
+    return term.text();
+}
+
+class Writer {
+public:
+    std::string run(const UseCase& u) {
+        line(0, "name", u.name);
+        line(0, "robot", u.robot);
+        text(0, "description", u.description);
+        if (!u.types.empty()) {
+            key(0, "types");
+            for (const auto& t : u.types) {
+                item(1, "name", t.name);
+                if (!t.parent.empty()) line(2, "parent", t.parent);
+            }
+        }
+        if (!u.objects.empty()) {
+            key(0, "objects");
+            for (const auto& o : u.objects) {
+                item(1, "name", o.name);
+                line(2, "type", o.type);
+                if (o.fixed) raw(2, "fixed: true");
+                text(2, "description", o.description);
+            }
+        }
+        signatures("predicates", u.predicates);
+        signatures("functions", u.functions);
+        if (!u.states.empty()) {
+            key(0, "states");
+            for (const auto& s : u.states) {
+                item(1, "id", s.id.str());
+                text(2, "label", s.label);
+                if (s.checkpoint) raw(2, "checkpoint: true");
+                if (s.position)
+                    raw(2, "position: {x: " + number(s.position->x) + ", y: " + number(s.position->y) + "}");
+                facts(2, "facts", s.facts);
+                if (!s.conditions.empty()) {
+                    key(2, "conditions");
+                    for (const auto& c : s.conditions) list_item(3, c.text());
+                }
+            }
+        }
+        if (!u.edges.empty()) {
+            key(0, "actions");
+            for (const auto& e : u.edges) {
+                item(1, "id", e.id.str());
+                line(2, "name", e.action);
+                line(2, "source", e.source.str());
+                line(2, "target", e.target.str());
+                if (e.changes_given) {
+                    // Keep explicit changes explicit even when empty ("this action changes nothing").
+                    if (e.add.empty() && e.del.empty() && e.numeric.empty()) raw(2, "add: []");
+                    facts(2, "add", e.add);
+                    facts(2, "delete", e.del);
+                    if (!e.numeric.empty()) {
+                        key(2, "numeric");
+                        for (const auto& n : e.numeric) list_item(3, n.text());
+                    }
+                }
+            }
+        }
+        if (!u.options.empty()) {
+            key(0, "options");
+            for (const auto& o : u.options) {
+                item(1, "name", o.id.str());
+                if (!o.colour.empty()) line(2, "colour", o.colour);
+                text(2, "description", o.description);
+                if (!o.states.empty()) {
+                    key(2, "states");
+                    for (const auto& s : o.states) list_item(3, s.str());
+                }
+                if (!o.edges.empty()) {
+                    key(2, "actions");
+                    for (const auto& e : o.edges) list_item(3, e.str());
+                }
+            }
+        }
+        if (!u.events.empty()) {
+            key(0, "events");
+            for (const auto& e : u.events) {
+                item(1, "predicate", e.predicate);
+                line(2, "recovery", to_string(e.recovery));
+                text(2, "description", e.description);
+            }
+        }
+        if (!u.problems.empty()) {
+            key(0, "problems");
+            for (const auto& p : u.problems) {
+                item(1, "name", p.id.str());
+                text(2, "description", p.description);
+                if (!p.init.empty() || !p.init_values.empty()) {
+                    key(2, "initial");
+                    for (const auto& f : p.init) list_item(3, f.text());
+                    for (const auto& v : p.init_values) list_item(3, v.text());
+                }
+                facts(2, "goals", p.goals);
+                if (p.goals.empty()) raw(2, "goals: []");
+                if (p.metric) {
+                    line(2, "metric",
+                         std::string("(") + (p.metric->minimize ? "minimize " : "maximize ") +
+                             p.metric->expression.text() + ")");
+                }
+            }
+        }
+        const bool h2l = !u.rules.high_to_low.high_to_low.empty();
+        const bool l2h = !u.rules.low_to_high.low_to_high.empty();
+        if (h2l || l2h) {
+            key(0, "rules");
+            if (h2l) block(1, "high_to_low", rules::write_rules(u.rules.high_to_low));
+            if (l2h) block(1, "low_to_high", rules::write_rules(u.rules.low_to_high));
+        }
+        if (u.fallback) {
+            key(0, "fallback");
+            facts(1, "goals", u.fallback->goals);
+        }
+        return out_.str();
+    }
+
+private:
+    void indent(int level) { out_ << std::string(static_cast<std::size_t>(level) * 2, ' '); }
+    void raw(int level, const std::string& text) {
+        indent(level);
+        out_ << text << "\n";
+    }
+    void key(int level, const std::string& name) { raw(level, name + ":"); }
+    void line(int level, const std::string& name, const std::string& value) {
+        raw(level, name + ": " + scalar(value));
+    }
+    // A first key of a list item: "  - name: value".
+    void item(int level, const std::string& name, const std::string& value) {
+        raw(level, "- " + name + ": " + scalar(value));
+    }
+    void list_item(int level, const std::string& value) { raw(level, "- " + scalar(value)); }
+    void text(int level, const std::string& name, const std::string& value) {
+        if (value.empty()) return;
+        if (value.find('\n') != std::string::npos) {
+            block(level, name, value);
+        } else {
+            line(level, name, value);
+        }
+    }
+    void block(int level, const std::string& name, std::string value) {
+        // "|-" keeps the value free of a trailing newline when it had none.
+        const bool newline = !value.empty() && value.back() == '\n';
+        while (!value.empty() && value.back() == '\n') value.pop_back();
+        raw(level, name + (newline ? ": |" : ": |-"));
+        std::istringstream lines(value);
+        std::string l;
+        while (std::getline(lines, l)) {
+            if (l.empty()) {
+                out_ << "\n";
+            } else {
+                raw(level + 1, l);
+            }
+        }
+    }
+    void facts(int level, const std::string& name, const std::vector<Fact>& list) {
+        if (list.empty()) return;
+        key(level, name);
+        for (const auto& f : list) list_item(level + 1, f.text());
+    }
+    void signatures(const std::string& name, const std::vector<Signature>& list) {
+        if (list.empty()) return;
+        key(0, name);
+        for (const auto& s : list) {
+            item(1, "name", s.name);
+            std::string params = "parameters: [";
+            for (std::size_t i = 0; i < s.parameters.size(); ++i) params += (i ? ", " : "") + s.parameters[i];
+            raw(2, params + "]");
+            text(2, "description", s.description);
+        }
+    }
+
+    std::ostringstream out_;
+};
+
+}  // namespace
+
+std::string write_use_case(const UseCase& use_case) {
+    return Writer().run(use_case);
+}
+
+}  // namespace optio::usecase
