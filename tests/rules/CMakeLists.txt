@@ -1,0 +1,1 @@
+optio_test(rules DEPS optio_rules optio_usecase)

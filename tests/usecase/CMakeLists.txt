@@ -1,0 +1,1 @@
+optio_test(usecase DEPS optio_usecase)
