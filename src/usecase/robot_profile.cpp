@@ -322,7 +322,8 @@ public:
                 Diagnostic& d = out_.error("profile.unknown-type", span(table, r, "type"),
                                            "unknown type '" + type + "' for variable '" + spec.name + "'");
                 d.notes.push_back("types are bool, int, float, string and enum(a|b|c)");
-                if (auto near = closest_match(to_lower(type), {"bool", "int", "float", "string"});
+                if (auto near = closest_match(to_lower(type),
+                                              {"bool", "int", "float", "string", "boolean", "integer"});
                     !near.empty())
                     d.notes.push_back("did you mean '" + near + "'?");
                 continue;
@@ -380,8 +381,11 @@ Result<RobotProfile> read_profile(const ProfileTexts& texts, ProfileFiles files)
     YamlReader yaml(texts.robot_yaml, files.robot_yaml, out);
     yaml.read(profile);
     CatalogueReader reader(out);
+    std::size_t errors_before = out.error_count();
     if (auto table = reader.table(texts.low_actions, files.low_actions, {"name", "parameters"}))
         reader.low_actions(*table, profile.catalogue);
+    // A timeout can only be checked against a LowActions catalogue that read cleanly.
+    bool low_actions_ok = out.error_count() == errors_before;
     if (auto table = reader.table(texts.variables, files.variables, {"name", "type"}))
         reader.variables(*table, profile.catalogue);
     if (texts.speech)
@@ -390,7 +394,7 @@ Result<RobotProfile> read_profile(const ProfileTexts& texts, ProfileFiles files)
     if (texts.animations)
         if (auto table = reader.table(*texts.animations, files.animations, {"name"}))
             reader.animations(*table, profile.catalogue);
-    yaml.check_timeouts(profile);
+    if (low_actions_ok) yaml.check_timeouts(profile);
     profile.files = std::move(files);
     if (out.has_errors()) return Result<RobotProfile>(std::move(out));
     return Result<RobotProfile>(std::move(profile), std::move(out));

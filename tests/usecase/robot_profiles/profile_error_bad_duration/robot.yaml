@@ -1,0 +1,3 @@
+name: mini
+link:
+  default_timeout: soon

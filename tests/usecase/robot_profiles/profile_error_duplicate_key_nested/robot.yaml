@@ -1,0 +1,5 @@
+name: mini
+link:
+  timeouts:
+    move: 2m
+    move: 3m

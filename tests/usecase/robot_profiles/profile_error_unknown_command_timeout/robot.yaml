@@ -1,0 +1,4 @@
+name: mini
+link:
+  timeouts:
+    moves: 2m

@@ -1,0 +1,2 @@
+name: mini
+descripton: typo
