@@ -1,0 +1,43 @@
+// Socket-independent HTTP values. The studio's request handling is a plain
+// function HttpRequest -> HttpResponse (see studio_api.h), so it can be tested
+// and fuzzed without a socket; the cpp-httplib adapter in server.cpp only
+// copies these values to and from the wire.
+#pragma once
+
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace optio::server {
+
+struct HttpRequest {
+    std::string method = "GET";                  // upper case
+    std::string path = "/";                      // already percent-decoded
+    std::map<std::string, std::string> query;    // decoded query parameters
+    std::map<std::string, std::string> headers;  // keys in lower case
+    std::string body;
+    std::string remote_address;
+
+    [[nodiscard]] std::string header(const std::string& lower_name) const {
+        auto it = headers.find(lower_name);
+        return it == headers.end() ? std::string() : it->second;
+    }
+    [[nodiscard]] std::string query_value(const std::string& name) const {
+        auto it = query.find(name);
+        return it == query.end() ? std::string() : it->second;
+    }
+};
+
+struct HttpResponse {
+    int status = 200;
+    // "; charset=utf-8" is part of every type on purpose: it also keeps
+    // cpp-httplib from brotli-compressing bodies on each request.
+    std::string content_type = "application/json; charset=utf-8";
+    std::string body;
+    std::vector<std::pair<std::string, std::string>> headers;
+    // Set for /api/events: the adapter streams server-sent events instead of `body`.
+    bool event_stream = false;
+};
+
+}  // namespace optio::server

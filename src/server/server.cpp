@@ -1,0 +1,208 @@
+#include "server/server.h"
+
+#include <atomic>
+#include <chrono>
+#include <random>
+#include <thread>
+
+#include <httplib.h>
+
+#include "server/studio_api.h"
+
+namespace optio::server {
+
+namespace {
+
+std::string lower(std::string text) {
+    for (auto& c : text) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+HttpRequest to_request(const httplib::Request& in) {
+    HttpRequest out;
+    out.method = in.method;
+    out.path = in.path;
+    out.body = in.body;
+    out.remote_address = in.remote_addr;
+    for (const auto& [key, value] : in.params) out.query.emplace(key, value);
+    for (const auto& [key, value] : in.headers) out.headers.emplace(lower(key), value);
+    return out;
+}
+
+}  // namespace
+
+bool is_loopback_host(const std::string& host) {
+    return host == "localhost" || host == "::1" || host.rfind("127.", 0) == 0;
+}
+
+std::string generate_token() {
+    std::random_device device;
+    std::string token;
+    const char* digits = "0123456789abcdef";
+    for (int i = 0; i < 32; ++i) token += digits[device() % 16];
+    return token;
+}
+
+struct StudioServer::Impl {
+    ServerOptions options;
+    std::unique_ptr<StudioApi> api;
+    httplib::Server http;
+    std::thread thread;
+    int port = 0;
+    std::atomic<bool> stopping{false};
+
+    void answer(const httplib::Request& request, httplib::Response& response) {
+        HttpResponse out = api->handle(to_request(request));
+        response.status = out.status;
+        for (const auto& [key, value] : out.headers) response.set_header(key, value);
+        if (out.event_stream) {
+            stream_events(response);
+            return;
+        }
+        if (out.body.empty()) {
+            response.set_content("", out.content_type);
+            return;
+        }
+        // A content provider with a known length is never compressed by
+        // cpp-httplib, so static files are not brotli-compressed on each request.
+        auto body = std::make_shared<std::string>(std::move(out.body));
+        response.set_content_provider(
+            body->size(), out.content_type,
+            [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                sink.write(body->data() + offset, length);
+                return true;
+            });
+    }
+
+    void stream_events(httplib::Response& response) {
+        auto subscription = api->events().subscribe();
+        response.set_header("Cache-Control", "no-cache");
+        response.set_header("X-Accel-Buffering", "no");
+        response.set_chunked_content_provider(
+            "text/event-stream",
+            [this, subscription, first = true](std::size_t, httplib::DataSink& sink) mutable {
+                if (first) {
+                    first = false;
+                    const std::string hello = "retry: 2000\nevent: hello\ndata: {}\n\n";
+                    return sink.write(hello.data(), hello.size());
+                }
+                if (stopping || subscription->closed()) return false;
+                auto event = subscription->next(std::chrono::seconds(15));
+                if (stopping || subscription->closed()) return false;
+                const std::string chunk = event ? format_sse(*event) : std::string(": keep-alive\n\n");
+                return sink.write(chunk.data(), chunk.size());
+            },
+            [this, subscription](bool) { api->events().unsubscribe(subscription); });
+    }
+};
+
+StudioServer::StudioServer(ServerOptions options) : impl_(std::make_unique<Impl>()) {
+    impl_->options = std::move(options);
+    if (!is_loopback_host(impl_->options.host) && impl_->options.token.empty()) {
+        impl_->options.token = generate_token();
+    }
+}
+
+StudioServer::~StudioServer() {
+    stop();
+}
+
+Result<int> StudioServer::bind() {
+    auto& o = impl_->options;
+    try {
+        ApiOptions api_options{o.project_dir, o.web_dir, o.token, true};
+        impl_->api = std::make_unique<StudioApi>(api_options);
+    } catch (const std::exception& error) {
+        Diagnostic d;
+        d.code = "studio.bad-project";
+        d.span.file = o.project_dir.string();
+        d.message = error.what();
+        return d;
+    }
+    const int threads = std::max(4, o.threads);
+    impl_->http.new_task_queue = [threads] {
+        return new httplib::ThreadPool(static_cast<std::size_t>(threads));
+    };
+    impl_->http.set_payload_max_length(8 * 1024 * 1024);
+    impl_->http.set_keep_alive_max_count(1000);
+    impl_->http.set_read_timeout(30, 0);
+    auto handler = [this](const httplib::Request& request, httplib::Response& response) {
+        impl_->answer(request, response);
+    };
+    const std::string any = R"(/.*)";
+    impl_->http.Get(any, handler);
+    impl_->http.Post(any, handler);
+    impl_->http.Put(any, handler);
+    impl_->http.Delete(any, handler);
+    impl_->http.Patch(any, handler);
+    impl_->http.set_exception_handler(
+        [](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
+            response.status = 500;
+            response.set_content(R"({"error":{"code":"studio.internal-error","message":"internal error"}})",
+                                 "application/json; charset=utf-8");
+        });
+    impl_->http.set_error_handler([](const httplib::Request&, httplib::Response& response) {
+        if (!response.body.empty()) return;
+        if (response.status == 413) {
+            response.set_content(
+                R"({"error":{"code":"studio.too-large","message":"request body larger than 8 MiB"}})",
+                "application/json; charset=utf-8");
+        }
+    });
+    int port = 0;
+    if (o.port == 0) {
+        port = impl_->http.bind_to_any_port(o.host);
+    } else {
+        port = impl_->http.bind_to_port(o.host, o.port) ? o.port : -1;
+    }
+    if (port <= 0) {
+        Diagnostic d;
+        d.code = "studio.cannot-bind";
+        d.message = "cannot listen on " + o.host + ":" + std::to_string(o.port) +
+                    " (port in use or address not available)";
+        d.notes.push_back("choose another port with --port, or --port 0 for any free port");
+        return d;
+    }
+    impl_->port = port;
+    return port;
+}
+
+void StudioServer::run() {
+    impl_->http.listen_after_bind();
+}
+
+void StudioServer::start() {
+    impl_->thread = std::thread([this] { impl_->http.listen_after_bind(); });
+    // listen_after_bind() sets is_running() before it accepts; wait for it with a deadline.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    while (!impl_->http.is_running() && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::yield();
+}
+
+void StudioServer::stop() {
+    if (!impl_) return;
+    impl_->stopping = true;
+    if (impl_->api) impl_->api->events().close();
+    if (impl_->http.is_running()) impl_->http.stop();
+    if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+int StudioServer::port() const {
+    return impl_->port;
+}
+
+const std::string& StudioServer::token() const {
+    return impl_->options.token;
+}
+
+std::string StudioServer::url() const {
+    const auto& host = impl_->options.host;
+    const std::string shown = host == "0.0.0.0"                     ? "127.0.0.1"
+                              : host.find(':') != std::string::npos ? "[" + host + "]"
+                                                                    : host;
+    std::string url = "http://" + shown + ":" + std::to_string(impl_->port) + "/";
+    if (!impl_->options.token.empty()) url += "?token=" + impl_->options.token;
+    return url;
+}
+
+}  // namespace optio::server

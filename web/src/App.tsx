@@ -1,0 +1,279 @@
+// Optio Studio: pick or create a use case, draw it, see its diagnostics, its
+// PDDL and its plan update as you edit, and save it (with conflict detection).
+import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { ReactFlowProvider } from '@xyflow/react';
+import { api, ApiError, CLIENT_ID, type Diagnostic, type PlanInfo, type RefreshResult, type RobotEntry, type UseCaseEntry } from './api';
+import { BottomPanel, type Tab } from './BottomPanel';
+import { Canvas, type Selection } from './Canvas';
+import { Inspector } from './Inspector';
+import { Sidebar } from './Sidebar';
+import { autoLayout, elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+
+interface Open { id: string; revision: string; saved: string }
+interface Conflict { yours: string; current: string }
+
+const REFRESH_DELAY_MS = 150;
+
+function currentHashId(): string {
+  const m = /^#\/usecase\/([A-Za-z0-9_-]+)/.exec(window.location.hash);
+  return m ? m[1] : '';
+}
+
+export function App() {
+  const [entries, setEntries] = useState<UseCaseEntry[] | null>(null);
+  const [robots, setRobots] = useState<RobotEntry[]>([]);
+  const [open, setOpen] = useState<Open | null>(null);
+  const [history, setHistory] = useState<History<UseCase> | null>(null);
+  const [selection, setSelection] = useState<Selection | null>(null);
+  const [problem, setProblem] = useState('');
+  const [result, setResult] = useState<RefreshResult | null>(null);
+  const [plan, setPlan] = useState<PlanInfo | null>(null);
+  const [showPlan, setShowPlan] = useState(false);
+  const [tab, setTab] = useState<Tab>('diagnostics');
+  const [busy, setBusy] = useState(false);
+  const [message, setMessage] = useState<{ kind: 'error' | 'info'; text: string } | null>(null);
+  const [conflict, setConflict] = useState<Conflict | null>(null);
+  const [staleNotice, setStaleNotice] = useState(false);
+  const [newName, setNewName] = useState('');
+  const [newRobot, setNewRobot] = useState('');
+  const [hashId, setHashId] = useState(currentHashId());
+  const model = history?.present ?? null;
+  const dirty = !!open && !!model && JSON.stringify(model) !== open.saved;
+  const refreshSeq = useRef(0);
+
+  const reportError = (error: unknown) => {
+    const text = error instanceof ApiError ? error.message : 'Something went wrong in the studio. Try again, or reload the page.';
+    setMessage({ kind: 'error', text });
+  };
+
+  const loadList = useCallback(() => {
+    api.listUseCases().then(setEntries, reportError);
+    api.listRobots().then(setRobots, reportError);
+  }, []);
+  useEffect(loadList, [loadList]);
+
+  useEffect(() => {
+    const onHash = () => setHashId(currentHashId());
+    window.addEventListener('hashchange', onHash);
+    return () => window.removeEventListener('hashchange', onHash);
+  }, []);
+
+  // Open the use case named in the URL.
+  useEffect(() => {
+    if (!hashId) { setOpen(null); setHistory(null); return; }
+    api.readUseCase(hashId).then((doc) => {
+      if (!doc.model) {
+        setMessage({ kind: 'error', text: `This use case file cannot be read: line ${doc.parse_error?.line}, column ${doc.parse_error?.column}: ${doc.parse_error?.message}. Fix it in a text editor.` });
+        return;
+      }
+      setOpen({ id: doc.id, revision: doc.revision, saved: JSON.stringify(doc.model) });
+      setHistory(historyOf(doc.model));
+      setSelection(null);
+      setPlan(null);
+      setShowPlan(false);
+      setResult(null);
+      setConflict(null);
+      setStaleNotice(false);
+      setProblem(doc.model.problems?.[0]?.name ?? '');
+      setMessage(null);
+    }, (error) => { reportError(error); window.location.hash = ''; });
+  }, [hashId]);
+
+  // Other tabs' saves: warn that this copy is stale before the save is refused.
+  useEffect(() => api.events((type, data) => {
+    if (data.kind === 'usecase') loadList();
+    if (type === 'saved' && data.client !== CLIENT_ID && open && data.id === open.id && data.revision !== open.revision) setStaleNotice(true);
+  }), [open, loadList]);
+
+  const change = useCallback((next: UseCase) => setHistory((h) => (h ? push(h, next) : h)), []);
+
+  // Diagnostics, generated files and plan, refreshed shortly after each edit.
+  useEffect(() => {
+    if (!model || !open) return;
+    const seq = ++refreshSeq.current;
+    setBusy(true);
+    const timer = window.setTimeout(() => {
+      api.refresh(open.id, model, problem).then((r) => {
+        if (seq !== refreshSeq.current) return;
+        setResult(r);
+        setBusy(false);
+        if (showPlan) setPlan(r.plan);
+      }, (error) => { if (seq === refreshSeq.current) { setBusy(false); reportError(error); } });
+    }, REFRESH_DELAY_MS);
+    return () => window.clearTimeout(timer);
+  }, [model, open, problem, showPlan]);
+
+  const save = useCallback(async (overwriteRevision?: string) => {
+    if (!open || !model) return;
+    try {
+      const saved = await api.saveUseCase(open.id, overwriteRevision ?? open.revision, model);
+      setOpen({ id: open.id, revision: saved.revision, saved: JSON.stringify(model) });
+      setConflict(null);
+      setStaleNotice(false);
+      setMessage({ kind: 'info', text: 'Saved.' });
+    } catch (error) {
+      if (error instanceof ApiError && error.status === 409) {
+        setConflict({ yours: String(error.details.your_revision ?? ''), current: String(error.details.current_revision ?? '') });
+      } else reportError(error);
+    }
+  }, [open, model]);
+
+  const runPlan = useCallback(async () => {
+    if (!open || !model) return;
+    setShowPlan(true);
+    setTab('plan');
+    try {
+      const r = await api.plan(open.id, model, problem);
+      setPlan(r.plan);
+    } catch (error) { reportError(error); }
+  }, [open, model, problem]);
+
+  // Shortcuts: Ctrl+S save, Ctrl+Z / Ctrl+Shift+Z (or Ctrl+Y) undo/redo, Ctrl+Enter plan.
+  useEffect(() => {
+    const onKey = (event: KeyboardEvent) => {
+      if (!(event.ctrlKey || event.metaKey)) return;
+      const key = event.key.toLowerCase();
+      const inText = event.target instanceof HTMLInputElement || event.target instanceof HTMLTextAreaElement;
+      if (key === 's') { event.preventDefault(); void save(); }
+      else if (key === 'enter') { event.preventDefault(); void runPlan(); }
+      else if (!inText && key === 'z' && !event.shiftKey) { event.preventDefault(); setHistory((h) => (h ? undo(h) : h)); }
+      else if (!inText && (key === 'y' || (key === 'z' && event.shiftKey))) { event.preventDefault(); setHistory((h) => (h ? redo(h) : h)); }
+    };
+    window.addEventListener('keydown', onKey);
+    return () => window.removeEventListener('keydown', onKey);
+  }, [save, runPlan]);
+
+  // A warning before leaving with unsaved changes.
+  useEffect(() => {
+    const onLeave = (event: BeforeUnloadEvent) => { if (dirty) { event.preventDefault(); event.returnValue = ''; } };
+    window.addEventListener('beforeunload', onLeave);
+    return () => window.removeEventListener('beforeunload', onLeave);
+  }, [dirty]);
+
+  const errorElements = useMemo(() => new Set((result?.diagnostics ?? []).filter((d) => d.severity === 'error' && d.element).map((d) => d.element)), [result]);
+  const planSteps = useMemo(() => {
+    const map = new Map<string, number[]>();
+    if (showPlan && plan) for (const s of plan.steps) if (s.edge) map.set(s.edge, [...(map.get(s.edge) ?? []), s.index]);
+    return map;
+  }, [plan, showPlan]);
+  const plannedStates = useMemo(() => {
+    const set = new Set<string>();
+    if (showPlan && plan) for (const s of plan.steps) { if (s.source) set.add(s.source); if (s.target) set.add(s.target); }
+    return set;
+  }, [plan, showPlan]);
+
+  const onDiagnostic = (d: Diagnostic) => {
+    if (!model) return;
+    const kind = elementKind(model, d.element);
+    if (kind) setSelection({ kind, id: d.element });
+  };
+  const onRenameState = useCallback((id: string, label: string) => {
+    setHistory((h) => (h ? push(h, updateState(h.present, id, { label })) : h));
+  }, []);
+  const onMove = useCallback((moves: { id: string; x: number; y: number }[]) => {
+    setHistory((h) => {
+      if (!h) return h;
+      let next = h.present;
+      for (const m of moves) next = updateState(next, m.id, { position: { x: m.x, y: m.y } });
+      return push(h, next);
+    });
+  }, []);
+  const onConnect = useCallback((source: string, target: string) => {
+    setHistory((h) => {
+      if (!h) return h;
+      const id = `action_${source}_${target}`.slice(0, 60);
+      const taken = new Set((h.present.actions ?? []).map((a) => a.id));
+      let unique = id;
+      for (let i = 2; taken.has(unique); i++) unique = `${id}_${i}`;
+      setSelection({ kind: 'edge', id: unique });
+      return push(h, { ...h.present, actions: [...(h.present.actions ?? []), { id: unique, name: 'new_action', source, target }] });
+    });
+  }, []);
+
+  const createUseCase = async () => {
+    const id = slug(newName);
+    if (!newName.trim()) return;
+    try {
+      await api.createUseCase(id, emptyUseCase(id, newRobot || robots[0]?.name || ''));
+      setNewName('');
+      window.location.hash = `#/usecase/${id}`;
+      loadList();
+    } catch (error) { reportError(error); }
+  };
+
+  const reloadTheirs = () => {
+    if (!open) return;
+    setConflict(null);
+    setHashId('');
+    setTimeout(() => setHashId(open.id), 0);
+  };
+
+  return (
+    <div className="app">
+      <header>
+        <a className="brand" href="#/">Optio Studio</a>
+        <select data-testid="usecase-select" value={open?.id ?? ''} onChange={(e) => { if (!dirty || window.confirm('Leave without saving your changes?')) window.location.hash = e.target.value ? `#/usecase/${e.target.value}` : '#/'; }}>
+          <option value="">Use cases…</option>
+          {(entries ?? []).map((u) => <option key={u.id} value={u.id}>{u.id}</option>)}
+        </select>
+        {open && model && (
+          <>
+            <button data-testid="undo" title="Undo (Ctrl+Z)" disabled={!history?.past.length} onClick={() => setHistory((h) => (h ? undo(h) : h))}>↶ Undo</button>
+            <button data-testid="redo" title="Redo (Ctrl+Shift+Z)" disabled={!history?.future.length} onClick={() => setHistory((h) => (h ? redo(h) : h))}>↷ Redo</button>
+            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => change(autoLayout(model))}>Arrange</button>
+            <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
+            <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
+            <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
+            <span className="status" data-testid="save-status">{dirty ? 'unsaved changes' : 'all changes saved'}</span>
+          </>
+        )}
+      </header>
+      {message && (
+        <div className={`message ${message.kind}`} data-testid={`message-${message.kind}`} onClick={() => setMessage(null)}>{message.text}</div>
+      )}
+      {conflict && (
+        <div className="message conflict" data-testid="conflict-banner">
+          <b>This use case was saved from another tab or window</b> since you opened it (your version {conflict.yours.slice(0, 8)}, saved version {conflict.current.slice(0, 8)}). Nothing was overwritten.
+          <button data-testid="conflict-reload" onClick={reloadTheirs}>Load the saved version (drop my changes)</button>
+          <button data-testid="conflict-overwrite" onClick={() => void save(conflict.current)}>Keep my version (overwrite)</button>
+        </div>
+      )}
+      {staleNotice && !conflict && (
+        <div className="message info" data-testid="stale-notice">Someone saved this use case in another tab. Saving now will ask you which version to keep.</div>
+      )}
+      {!open || !model ? (
+        <main className="home" data-testid="home">
+          <h1>Design what your robot does</h1>
+          {entries === null ? <p>Loading…</p> : entries.length === 0 ? (
+            <p data-testid="home-empty">This project has no use cases yet. Give your first one a name to start.</p>
+          ) : (
+            <ul className="usecases" data-testid="usecase-list">
+              {entries.map((u) => <li key={u.id}><a data-testid={`open-${u.id}`} href={`#/usecase/${u.id}`}>{u.id}</a></li>)}
+            </ul>
+          )}
+          <div className="row new-usecase">
+            <input data-testid="new-usecase-name" placeholder="Name of a new use case, e.g. announcer" value={newName} onChange={(e) => setNewName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && void createUseCase()} />
+            <select data-testid="new-usecase-robot" value={newRobot} onChange={(e) => setNewRobot(e.target.value)}>
+              <option value="">{robots.length ? `robot: ${robots[0].name}` : 'no robot'}</option>
+              {robots.map((r) => <option key={r.name} value={r.name}>robot: {r.name}</option>)}
+            </select>
+            <button data-testid="new-usecase-create" onClick={() => void createUseCase()}>Create</button>
+          </div>
+        </main>
+      ) : (
+        <div className="workspace">
+          <Sidebar model={model} robots={robots} onChange={change} />
+          <div className="center">
+            <ReactFlowProvider>
+              <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} plannedStates={plannedStates}
+                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} />
+            </ReactFlowProvider>
+            <BottomPanel tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
+              onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />
+          </div>
+          <Inspector model={model} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />
+        </div>
+      )}
+    </div>
+  );
+}

@@ -1,0 +1,91 @@
+// Under the canvas: diagnostics (updated while editing), the plan, and the
+// generated PDDL and rules in read-only views.
+import { CodeView } from './CodeView';
+import type { Diagnostic, PlanInfo, RefreshResult } from './api';
+
+export type Tab = 'diagnostics' | 'plan' | 'domain' | 'problem' | 'rules';
+
+interface Props {
+  tab: Tab;
+  onTab: (tab: Tab) => void;
+  result: RefreshResult | null;
+  plan: PlanInfo | null;
+  problem: string;
+  busy: boolean;
+  onDiagnostic: (d: Diagnostic) => void;
+  onStep: (edge: string | null) => void;
+}
+
+const STATUS_TEXT: Record<string, string> = {
+  solved: 'Plan found',
+  unsolvable: 'No plan exists: the goal cannot be reached from the start with these actions.',
+  no_plan_found: 'No plan found in the time allowed.',
+  time_limit: 'Planning took too long and was stopped.',
+  'not-compiled': 'Fix the errors in the Problems tab first.',
+  'no-problem': 'Add a start and a goal first.',
+};
+
+export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep }: Props) {
+  const diagnostics = result?.diagnostics ?? [];
+  const errors = diagnostics.filter((d) => d.severity === 'error').length;
+  const files = result?.files ?? [];
+  const domain = files.find((f) => f.kind === 'domain')?.text ?? '';
+  const problemFile = files.find((f) => f.kind === 'problem' && f.problem === problem) ?? files.find((f) => f.kind === 'problem');
+  const rules = files.filter((f) => f.kind === 'rules').map((f) => `; ${f.name}\n${f.text}`).join('\n');
+  const tabs: [Tab, string][] = [
+    ['diagnostics', `Problems${diagnostics.length ? ` (${diagnostics.length})` : ''}`],
+    ['plan', 'Plan'],
+    ['domain', 'Domain (PDDL)'],
+    ['problem', 'Problem (PDDL)'],
+    ['rules', 'Rules'],
+  ];
+  return (
+    <section className="bottom" data-testid="bottom-panel">
+      <nav>
+        {tabs.map(([t, label]) => (
+          <button key={t} className={tab === t ? 'active' : ''} data-testid={`tab-${t}`} onClick={() => onTab(t)}>
+            {label}{t === 'diagnostics' && errors > 0 && <span className="count">{errors}</span>}
+          </button>
+        ))}
+        <span className="busy" data-testid="refresh-status">{busy ? 'checking…' : result ? `checked in ${Math.round(result.time_ms)} ms` : ''}</span>
+      </nav>
+      <div className="tab-body">
+        {tab === 'diagnostics' && (
+          diagnostics.length === 0 ? (
+            <p className="empty" data-testid="diagnostics-empty">{result ? 'No problems found. Press Plan to see what the robot would do.' : 'Nothing checked yet.'}</p>
+          ) : (
+            <ul className="diagnostics" data-testid="diagnostics">
+              {diagnostics.map((d, i) => (
+                <li key={i} className={d.severity} data-testid={`diagnostic-${i}`} data-element={d.element} data-code={d.code} onClick={() => onDiagnostic(d)}>
+                  <span className="sev">{d.severity}</span> {d.message}
+                  {d.element && <small> — {d.element}</small>}
+                  {d.notes.map((n, j) => <div key={j} className="note">{n}</div>)}
+                </li>
+              ))}
+            </ul>
+          )
+        )}
+        {tab === 'plan' && (
+          !plan ? <p className="empty">Press <b>Plan</b> to let Optio find the actions that reach the goal.</p> : (
+            <div data-testid="plan-panel">
+              <p className={`plan-status ${plan.status}`} data-testid="plan-status">
+                {STATUS_TEXT[plan.status] ?? plan.status}
+                {plan.status === 'solved' && ` for “${plan.problem}”: ${plan.steps.length} steps, ${Math.round(plan.time_ms ?? 0)} ms`}
+              </p>
+              <ol className="plan" data-testid="plan-list" start={0}>
+                {plan.steps.map((s) => (
+                  <li key={s.index} data-testid={`plan-step-${s.index}`} data-edge={s.edge ?? ''} onClick={() => onStep(s.edge)}>
+                    <code>{s.index}: {s.text}</code>
+                  </li>
+                ))}
+              </ol>
+            </div>
+          )
+        )}
+        {tab === 'domain' && <CodeView testId="code-domain" text={domain || '; the domain appears here once the use case compiles'} />}
+        {tab === 'problem' && <CodeView testId="code-problem" text={problemFile?.text || '; the problem appears here once the use case compiles'} />}
+        {tab === 'rules' && <CodeView testId="code-rules" text={rules || '; no translation rules yet'} />}
+      </div>
+    </section>
+  );
+}

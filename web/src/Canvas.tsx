@@ -1,0 +1,194 @@
+// The drawing: partial states as boxes listing their facts, actions as edges
+// labelled with their name and changes. Drag from a box's right handle to
+// another box to add an action; drag boxes to move them.
+import { useCallback, useEffect, useMemo, useState } from 'react';
+import {
+  Background, BaseEdge, Controls, EdgeLabelRenderer, getBezierPath, Handle, MiniMap, Position, ReactFlow,
+  applyNodeChanges, type Connection, type EdgeProps, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
+  type ReactFlowInstance,
+} from '@xyflow/react';
+import { edgeChanges, optionColours, type UseCase } from './model';
+
+export interface Selection { kind: 'state' | 'edge'; id: string }
+
+interface StateData extends Record<string, unknown> {
+  label: string;
+  facts: string[];
+  checkpoint: boolean;
+  colour?: string;
+  error: boolean;
+  planned: boolean;
+  focused: boolean;
+  onRename: (label: string) => void;
+}
+
+function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
+  const [editing, setEditing] = useState(false);
+  const [label, setLabel] = useState(data.label);
+  const classes = ['state-box', selected ? 'selected' : '', data.error ? 'has-error' : '', data.planned ? 'in-plan' : '',
+    data.focused ? 'focused' : ''].join(' ');
+  return (
+    <div className={classes} data-testid={`state-box-${id}`} style={data.colour ? { borderTopColor: data.colour } : undefined}>
+      <Handle type="target" position={Position.Left} />
+      <div className="state-title" onDoubleClick={() => { setLabel(data.label); setEditing(true); }}>
+        {editing ? (
+          <input
+            className="nodrag"
+            autoFocus
+            data-testid={`state-label-edit-${id}`}
+            value={label}
+            onChange={(e) => setLabel(e.target.value)}
+            onBlur={() => { setEditing(false); data.onRename(label); }}
+            onKeyDown={(e) => { if (e.key === 'Enter') { setEditing(false); data.onRename(label); } if (e.key === 'Escape') setEditing(false); }}
+          />
+        ) : (
+          <span>{data.label}</span>
+        )}
+        {data.checkpoint && <span className="badge" title="Checkpoint: the plan restarts here after an interruption">⚑ checkpoint</span>}
+      </div>
+      {data.facts.length === 0 ? <div className="state-empty">no facts yet</div> : (
+        <ul>{data.facts.map((f, i) => <li key={i}>{f}</li>)}</ul>
+      )}
+      <Handle type="source" position={Position.Right} />
+    </div>
+  );
+}
+
+interface EdgeData extends Record<string, unknown> {
+  name: string;
+  add: string[];
+  del: string[];
+  colour?: string;
+  error: boolean;
+  steps: number[];
+  focused: boolean;
+}
+
+function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
+  const { id, sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition, data, selected, markerEnd } = props;
+  const [path, labelX, labelY] = getBezierPath({ sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition });
+  const planned = (data?.steps.length ?? 0) > 0;
+  const stroke = data?.error ? '#d62728' : planned ? '#f5a400' : selected || data?.focused ? '#0b5cad' : data?.colour ?? '#777';
+  return (
+    <>
+      <BaseEdge id={id} path={path} markerEnd={markerEnd} style={{ stroke, strokeWidth: planned || selected ? 3 : 1.6 }} />
+      <EdgeLabelRenderer>
+        <div
+          className={`edge-label ${planned ? 'in-plan' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
+          data-testid={`edge-label-${id}`}
+          style={{ transform: `translate(-50%, -50%) translate(${labelX}px, ${labelY}px)` }}
+        >
+          {planned && <span className="step-numbers" data-testid={`edge-steps-${id}`}>{data!.steps.join(', ')}</span>}
+          <b>{data?.name}</b>
+          {data?.add.map((f) => <div key={`a${f}`} className="add">+ {f}</div>)}
+          {data?.del.map((f) => <div key={`d${f}`} className="del">− {f}</div>)}
+        </div>
+      </EdgeLabelRenderer>
+    </>
+  );
+}
+
+const nodeTypes = { state: StateBox };
+const edgeTypes = { action: ActionEdge };
+
+interface Props {
+  model: UseCase;
+  selection: Selection | null;
+  errorElements: Set<string>;
+  planSteps: Map<string, number[]>;
+  plannedStates: Set<string>;
+  onSelect: (selection: Selection | null) => void;
+  onMove: (moves: { id: string; x: number; y: number }[]) => void;
+  onConnect: (source: string, target: string) => void;
+  onRenameState: (id: string, label: string) => void;
+}
+
+export function Canvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState }: Props) {
+  const colours = useMemo(() => optionColours(model), [model]);
+  const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
+  const derivedNodes = useMemo<Node<StateData>[]>(
+    () => (model.states ?? []).map((s, i) => ({
+      id: s.id,
+      type: 'state',
+      position: s.position ?? { x: (i % 4) * 260, y: Math.floor(i / 4) * 200 },
+      selected: selection?.kind === 'state' && selection.id === s.id,
+      data: {
+        label: s.label || s.id, facts: s.facts ?? [], checkpoint: !!s.checkpoint, colour: colours.get(s.id),
+        error: errorElements.has(s.id), planned: plannedStates.has(s.id),
+        focused: selection?.kind === 'state' && selection.id === s.id,
+        onRename: (label: string) => onRenameState(s.id, label),
+      },
+    })),
+    [model, colours, errorElements, plannedStates, selection, onRenameState],
+  );
+  const [nodes, setNodes] = useState(derivedNodes);
+  useEffect(() => setNodes(derivedNodes), [derivedNodes]);
+
+  const edges = useMemo<FlowEdge<EdgeData>[]>(
+    () => (model.actions ?? []).map((e) => {
+      const changes = edgeChanges(model, e);
+      return {
+        id: e.id, source: e.source, target: e.target, type: 'action',
+        selected: selection?.kind === 'edge' && selection.id === e.id,
+        markerEnd: { type: 'arrowclosed' as never },
+        data: { name: e.name, add: changes.add, del: changes.del, colour: colours.get(e.id), error: errorElements.has(e.id),
+          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id },
+      };
+    }),
+    [model, colours, errorElements, planSteps, selection],
+  );
+
+  // Bring the element a diagnostic points at into view.
+  useEffect(() => {
+    if (!flow || !selection || selection.kind !== 'state') return;
+    const node = flow.getNode(selection.id);
+    if (node) flow.fitView({ nodes: [node], maxZoom: 1.2, duration: 200, padding: 1.5 });
+  }, [flow, selection]);
+
+  const onNodesChange = useCallback((changes: NodeChange<Node<StateData>>[]) => {
+    setNodes((current) => applyNodeChanges(changes, current));
+  }, []);
+
+  if ((model.states ?? []).length === 0) {
+    return (
+      <div className="canvas empty-state" data-testid="canvas-empty">
+        <h2>Draw what the robot does</h2>
+        <p>Each <b>box</b> is a situation the robot can be in, described by a few facts, like <code>(robot_at charging_base)</code>.</p>
+        <p>Each <b>arrow</b> is an action that takes the robot from one situation to the next.</p>
+        <p>Start with <b>Add a situation</b> on the right. Then drag from the dot on the right of a box to another box to add an action.</p>
+      </div>
+    );
+  }
+
+  return (
+    <div className="canvas" data-testid="canvas">
+      <ReactFlow<Node<StateData>, FlowEdge<EdgeData>>
+        nodes={nodes}
+        edges={edges}
+        nodeTypes={nodeTypes}
+        edgeTypes={edgeTypes}
+        onInit={setFlow}
+        onNodesChange={onNodesChange}
+        onNodeDragStop={(_, __, dragged) => onMove(dragged.map((n) => ({ id: n.id, x: Math.round(n.position.x), y: Math.round(n.position.y) })))}
+        onNodeClick={(_, node) => onSelect({ kind: 'state', id: node.id })}
+        onEdgeClick={(_, edge) => onSelect({ kind: 'edge', id: edge.id })}
+        onPaneClick={() => onSelect(null)}
+        onConnect={(c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); }}
+        deleteKeyCode={null}
+        fitView
+        minZoom={0.2}
+      >
+        <Background />
+        <MiniMap pannable zoomable />
+        <Controls />
+      </ReactFlow>
+      {(model.options ?? []).length > 0 && (
+        <div className="legend" data-testid="options-legend">
+          {(model.options ?? []).map((o) => (
+            <div key={o.name}><span className="swatch" style={{ background: colours.get(o.states?.[0] ?? '') ?? o.colour }} /> {o.name}</div>
+          ))}
+        </div>
+      )}
+    </div>
+  );
+}

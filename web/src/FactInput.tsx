@@ -1,0 +1,106 @@
+// A box to type a fact: autocompletes predicates and objects, and offers to
+// declare an unknown predicate on the spot with argument types inferred.
+import { useState } from 'react';
+import { declarePredicate, factProblem, factSuggestions, normaliseFact, type UseCase } from './model';
+
+interface Props {
+  model: UseCase;
+  testId: string;
+  placeholder?: string;
+  onAdd: (fact: string, model: UseCase) => void;
+}
+
+export function FactInput({ model, testId, placeholder, onAdd }: Props) {
+  const [text, setText] = useState('');
+  const [active, setActive] = useState(0);
+  const [focused, setFocused] = useState(false);
+  const suggestions = text.trim().length > 0 ? factSuggestions(model, text).slice(0, 8) : [];
+  const problem = text.trim().length > 0 ? factProblem(model, text) : null;
+  const complete = normaliseFact(text);
+
+  const add = (withModel: UseCase) => {
+    if (!complete) return;
+    onAdd(complete, withModel);
+    setText('');
+    setActive(0);
+  };
+
+  const onKeyDown = (event: React.KeyboardEvent<HTMLInputElement>) => {
+    if (event.key === 'ArrowDown') { setActive((a) => Math.min(a + 1, suggestions.length - 1)); event.preventDefault(); }
+    else if (event.key === 'ArrowUp') { setActive((a) => Math.max(a - 1, 0)); event.preventDefault(); }
+    else if (event.key === 'Tab' && suggestions.length > 0) { setText(suggestions[active].insert); setActive(0); event.preventDefault(); }
+    else if (event.key === 'Enter') {
+      event.preventDefault();
+      if (!problem) add(model);
+      else if (suggestions.length > 0 && text !== suggestions[active].insert) { setText(suggestions[active].insert); setActive(0); }
+    } else if (event.key === 'Escape') setText('');
+  };
+
+  let hint: React.ReactNode = null;
+  if (problem?.kind === 'syntax') hint = <span>Write a fact as <code>(predicate object …)</code>, e.g. <code>(robot_at charging_base)</code>.</span>;
+  else if (problem?.kind === 'unknown-object') hint = <span>There is no object called <b>{problem.object}</b> yet: add it under Objects first.</span>;
+  else if (problem?.kind === 'arity') hint = <span><b>{problem.predicate}</b> takes {problem.expected} argument(s), not {problem.got}.</span>;
+  else if (problem?.kind === 'unknown-predicate') {
+    const inferred = problem.inferred;
+    hint = inferred ? (
+      <span>
+        <b>{problem.predicate}</b> is new.{' '}
+        <button
+          data-testid="declare-predicate"
+          className="link"
+          onClick={() => add(declarePredicate(model, inferred))}
+        >
+          Declare {inferred.name}({inferred.parameters.join(', ')}) and add the fact
+        </button>
+      </span>
+    ) : <span><b>{problem.predicate}</b> is not a known predicate.</span>;
+  }
+
+  return (
+    <div className="fact-input">
+      <div className="row">
+        <input
+          data-testid={testId}
+          value={text}
+          placeholder={placeholder ?? '(predicate object …)'}
+          onChange={(e) => { setText(e.target.value); setActive(0); }}
+          onKeyDown={onKeyDown}
+          onFocus={() => setFocused(true)}
+          onBlur={() => setTimeout(() => setFocused(false), 150)}
+          spellCheck={false}
+          autoComplete="off"
+        />
+        <button data-testid={`${testId}-add`} disabled={!complete || problem !== null} onClick={() => add(model)}>Add</button>
+      </div>
+      {focused && suggestions.length > 0 && (
+        <ul className="suggestions" data-testid={`${testId}-suggestions`}>
+          {suggestions.map((s, i) => (
+            <li
+              key={s.label}
+              className={i === active ? 'active' : ''}
+              data-testid={`${testId}-suggestion-${s.label}`}
+              onMouseDown={(e) => { e.preventDefault(); setText(s.insert); setActive(0); }}
+            >
+              <span>{s.label}</span> <small>{s.detail}</small>
+            </li>
+          ))}
+        </ul>
+      )}
+      {hint && <div className="hint" data-testid={`${testId}-hint`}>{hint}</div>}
+    </div>
+  );
+}
+
+export function FactList({ facts, testId, onRemove, errorFacts }: { facts: string[]; testId: string; onRemove: (i: number) => void; errorFacts?: Set<string> }) {
+  if (facts.length === 0) return <p className="empty">No facts yet.</p>;
+  return (
+    <ul className="fact-list" data-testid={testId}>
+      {facts.map((f, i) => (
+        <li key={`${f}-${i}`} className={errorFacts?.has(f) ? 'error' : ''} data-testid={`${testId}-item-${i}`}>
+          <code>{f}</code>
+          <button className="icon" title="Remove this fact" data-testid={`${testId}-remove-${i}`} onClick={() => onRemove(i)}>×</button>
+        </li>
+      ))}
+    </ul>
+  );
+}

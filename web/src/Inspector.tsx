@@ -1,0 +1,148 @@
+// Right column: add situations and actions, edit the selected box or arrow,
+// and the problems (where the robot starts and what it must achieve).
+import { useState } from 'react';
+import { FactInput, FactList } from './FactInput';
+import { addEdge, addState, edgeChanges, removeEdge, removeState, slug, updateEdge, updateProblem, updateState, type UseCase } from './model';
+import type { Selection } from './Canvas';
+
+interface Props {
+  model: UseCase;
+  selection: Selection | null;
+  problem: string;
+  onChange: (model: UseCase) => void;
+  onSelect: (selection: Selection | null) => void;
+  onProblem: (name: string) => void;
+}
+
+export function Inspector({ model, selection, problem, onChange, onSelect, onProblem }: Props) {
+  const [stateLabel, setStateLabel] = useState('');
+  const [edgeSource, setEdgeSource] = useState('');
+  const [edgeTarget, setEdgeTarget] = useState('');
+  const [edgeName, setEdgeName] = useState('');
+  const [problemName, setProblemName] = useState('');
+  const states = model.states ?? [];
+  const state = selection?.kind === 'state' ? states.find((s) => s.id === selection.id) : undefined;
+  const edge = selection?.kind === 'edge' ? (model.actions ?? []).find((e) => e.id === selection.id) : undefined;
+  const current = (model.problems ?? []).find((p) => p.name === problem) ?? (model.problems ?? [])[0];
+
+  const createState = () => {
+    const label = stateLabel.trim();
+    if (!label) return;
+    const made = addState(model, label);
+    onChange(made.model);
+    onSelect({ kind: 'state', id: made.id });
+    setStateLabel('');
+  };
+  const createEdge = () => {
+    const source = edgeSource || states[0]?.id;
+    const target = edgeTarget || states[0]?.id;
+    if (!source || !target || !edgeName.trim()) return;
+    const made = addEdge(model, source, target, edgeName);
+    onChange(made.model);
+    onSelect({ kind: 'edge', id: made.id });
+    setEdgeName('');
+  };
+
+  return (
+    <aside className="inspector" data-testid="inspector">
+      <section>
+        <h3>Add a situation</h3>
+        <div className="row">
+          <input data-testid="state-label" placeholder="e.g. At the charging base" value={stateLabel} onChange={(e) => setStateLabel(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && createState()} />
+          <button data-testid="state-add" onClick={createState}>Add</button>
+        </div>
+      </section>
+      {states.length > 0 && (
+        <section>
+          <h3>Add an action</h3>
+          <div className="grid2">
+            <label>from <select data-testid="edge-source" value={edgeSource || states[0].id} onChange={(e) => setEdgeSource(e.target.value)}>
+              {states.map((s) => <option key={s.id} value={s.id}>{s.label || s.id}</option>)}
+            </select></label>
+            <label>to <select data-testid="edge-target" value={edgeTarget || states[0].id} onChange={(e) => setEdgeTarget(e.target.value)}>
+              {states.map((s) => <option key={s.id} value={s.id}>{s.label || s.id}</option>)}
+            </select></label>
+          </div>
+          <div className="row">
+            <input data-testid="edge-name" placeholder="action, e.g. move" value={edgeName} onChange={(e) => setEdgeName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && createEdge()} />
+            <button data-testid="edge-add" onClick={createEdge}>Add</button>
+          </div>
+        </section>
+      )}
+
+      {state && (
+        <section className="selected" data-testid="state-inspector">
+          <h3>Situation <code>{state.id}</code></h3>
+          <label>Name <input data-testid="state-edit-label" value={state.label ?? ''} onChange={(e) => onChange(updateState(model, state.id, { label: e.target.value }))} /></label>
+          <label className="check"><input type="checkbox" data-testid="state-checkpoint" checked={!!state.checkpoint} onChange={(e) => onChange(updateState(model, state.id, { checkpoint: e.target.checked || undefined }))} /> Checkpoint (restart here after an interruption)</label>
+          <h4>Facts that hold here</h4>
+          <FactList facts={state.facts ?? []} testId="state-facts" onRemove={(i) => onChange(updateState(model, state.id, { facts: (state.facts ?? []).filter((_, j) => j !== i) }))} />
+          <FactInput model={model} testId="fact-input" onAdd={(fact, m) => {
+            const s = (m.states ?? []).find((x) => x.id === state.id)!;
+            if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
+          }} />
+          <button className="danger" data-testid="state-delete" onClick={() => { onChange(removeState(model, state.id)); onSelect(null); }}>Delete this situation</button>
+        </section>
+      )}
+
+      {edge && (
+        <section className="selected" data-testid="edge-inspector">
+          <h3>Action <code>{edge.id}</code></h3>
+          <label>Action name <input data-testid="edge-edit-name" value={edge.name} onChange={(e) => onChange(updateEdge(model, edge.id, { name: slug(e.target.value) }))} /></label>
+          <p className="help">From <b>{states.find((s) => s.id === edge.source)?.label ?? edge.source}</b> to <b>{states.find((s) => s.id === edge.target)?.label ?? edge.target}</b>.</p>
+          <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={edge.add !== undefined || edge.delete !== undefined}
+            onChange={(e) => {
+              const derived = edgeChanges(model, { ...edge, add: undefined, delete: undefined });
+              onChange(updateEdge(model, edge.id, e.target.checked ? { add: derived.add, delete: derived.del } : { add: undefined, delete: undefined }));
+            }} /> Set the changes myself (otherwise: what differs between the two situations)</label>
+          {(edge.add !== undefined || edge.delete !== undefined) ? (
+            <>
+              <h4>Becomes true</h4>
+              <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
+              <FactInput model={model} testId="edge-add-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
+              <h4>Stops being true</h4>
+              <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
+              <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
+            </>
+          ) : (
+            <ul className="changes">
+              {edgeChanges(model, edge).add.map((f) => <li key={`a${f}`} className="add">+ {f}</li>)}
+              {edgeChanges(model, edge).del.map((f) => <li key={`d${f}`} className="del">− {f}</li>)}
+            </ul>
+          )}
+          <button className="danger" data-testid="edge-delete" onClick={() => { onChange(removeEdge(model, edge.id)); onSelect(null); }}>Delete this action</button>
+        </section>
+      )}
+
+      <section data-testid="problem-editor">
+        <h3>Start and goal</h3>
+        <div className="row">
+          <select data-testid="problem-select" value={current?.name ?? ''} onChange={(e) => onProblem(e.target.value)}>
+            {(model.problems ?? []).map((p) => <option key={p.name} value={p.name}>{p.name}</option>)}
+          </select>
+          <input data-testid="problem-name" placeholder="new problem" value={problemName} onChange={(e) => setProblemName(e.target.value)} />
+          <button data-testid="problem-add" onClick={() => {
+            const name = slug(problemName);
+            if (!problemName.trim() || (model.problems ?? []).some((p) => p.name === name)) return;
+            onChange({ ...model, problems: [...(model.problems ?? []), { name, initial: [...(current?.initial ?? [])], goals: [] }] });
+            onProblem(name);
+            setProblemName('');
+          }}>New</button>
+        </div>
+        {!current ? <p className="empty">No problem yet: add one to tell the robot where it starts and what to achieve.</p> : (
+          <>
+            <h4>At the start</h4>
+            <FactList facts={current.initial ?? []} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((_, j) => j !== i) }))} />
+            <FactInput model={model} testId="init-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
+            <h4>Goal: what must be true at the end</h4>
+            <FactList facts={current.goals ?? []} testId="goal-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
+            <FactInput model={model} testId="goal-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            {(model.problems ?? []).length > 1 && (
+              <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
+            )}
+          </>
+        )}
+      </section>
+    </aside>
+  );
+}

@@ -1,0 +1,198 @@
+// Left column: the robot and its catalogues, then the vocabulary of the use
+// case (types, objects, predicates, functions) and its exogenous events.
+import { useEffect, useState } from 'react';
+import { api, parseCsv, type RobotDocument, type RobotEntry } from './api';
+import { typeTree, type UseCase } from './model';
+
+interface Props { model: UseCase; robots: RobotEntry[]; onChange: (model: UseCase) => void }
+
+function Section({ title, children, testId, open = true }: { title: string; children: React.ReactNode; testId: string; open?: boolean }) {
+  return (
+    <details className="section" open={open} data-testid={testId}>
+      <summary>{title}</summary>
+      {children}
+    </details>
+  );
+}
+
+const NAME = /^[a-z][a-z0-9_-]*$/;
+
+export function Sidebar({ model, robots, onChange }: Props) {
+  const [robot, setRobot] = useState<RobotDocument | null>(null);
+  const [openCatalogue, setOpenCatalogue] = useState<string | null>(null);
+  const [typeName, setTypeName] = useState('');
+  const [typeParent, setTypeParent] = useState('');
+  const [objectName, setObjectName] = useState('');
+  const [objectType, setObjectType] = useState('');
+  const [predicateName, setPredicateName] = useState('');
+  const [predicateParams, setPredicateParams] = useState('');
+  const [functionName, setFunctionName] = useState('');
+  const [functionParams, setFunctionParams] = useState('');
+  const [eventPredicate, setEventPredicate] = useState('');
+  const types = model.types ?? [];
+  const typeNames = types.map((t) => t.name);
+
+  useEffect(() => {
+    if (!model.robot) { setRobot(null); return; }
+    api.readRobot(model.robot).then(setRobot, () => setRobot(null));
+  }, [model.robot]);
+
+  const addType = () => {
+    const name = typeName.trim().toLowerCase();
+    if (!NAME.test(name) || typeNames.includes(name)) return;
+    onChange({ ...model, types: [...types, typeParent ? { name, parent: typeParent } : { name }] });
+    setTypeName('');
+  };
+  const addObject = () => {
+    const name = objectName.trim().toLowerCase();
+    const type = objectType || typeNames[0];
+    if (!NAME.test(name) || !type || (model.objects ?? []).some((o) => o.name === name)) return;
+    onChange({ ...model, objects: [...(model.objects ?? []), { name, type }] });
+    setObjectName('');
+  };
+  const parseParams = (text: string) => text.split(/[\s,]+/).map((p) => p.trim().toLowerCase()).filter((p) => p.length > 0);
+  const addSignature = (kind: 'predicates' | 'functions', name: string, params: string) => {
+    const n = name.trim().toLowerCase();
+    if (!NAME.test(n) || (model[kind] ?? []).some((p) => p.name === n)) return false;
+    onChange({ ...model, [kind]: [...(model[kind] ?? []), { name: n, parameters: parseParams(params) }] });
+    return true;
+  };
+
+  return (
+    <aside className="sidebar" data-testid="sidebar">
+      <Section title="Robot" testId="section-robot">
+        {robots.length === 0 ? (
+          <p className="empty">This project has no robot profiles yet. Put one in the project's <code>robots/</code> folder (a folder of CSV catalogues).</p>
+        ) : (
+          <select data-testid="robot-select" value={model.robot ?? ''} onChange={(e) => onChange({ ...model, robot: e.target.value })}>
+            <option value="">Choose the robot…</option>
+            {robots.map((r) => <option key={r.name} value={r.name}>{r.name}</option>)}
+          </select>
+        )}
+        {robot && (
+          <ul className="catalogues" data-testid="robot-catalogues">
+            {robot.files.filter((f) => f.name.endsWith('.csv')).map((f) => {
+              const rows = parseCsv(f.text);
+              const open = openCatalogue === f.name;
+              return (
+                <li key={f.name}>
+                  <button className="link" data-testid={`catalogue-${f.name}`} onClick={() => setOpenCatalogue(open ? null : f.name)}>
+                    {open ? '▾' : '▸'} {f.name.replace('.csv', '')} ({Math.max(0, rows.length - 1)})
+                  </button>
+                  {open && (
+                    <table className="catalogue" data-testid={`catalogue-table-${f.name}`}>
+                      <thead><tr>{rows[0]?.map((h, i) => <th key={i}>{h}</th>)}</tr></thead>
+                      <tbody>{rows.slice(1).map((r, i) => <tr key={i}>{r.map((c, j) => <td key={j}>{c}</td>)}</tr>)}</tbody>
+                    </table>
+                  )}
+                </li>
+              );
+            })}
+          </ul>
+        )}
+      </Section>
+
+      <Section title={`Types (${types.length})`} testId="section-types">
+        <p className="help">Kinds of things the robot deals with: places, people…</p>
+        <ul className="tree" data-testid="type-list">
+          {typeTree(model).map((t) => (
+            <li key={t.name} style={{ paddingLeft: 8 + t.depth * 14 }}>
+              {t.depth > 0 ? '└ ' : ''}{t.name}
+              <button className="icon" title="Remove" onClick={() => onChange({ ...model, types: types.filter((x) => x.name !== t.name) })}>×</button>
+            </li>
+          ))}
+        </ul>
+        <div className="row">
+          <input data-testid="type-name" placeholder="new type, e.g. point" value={typeName} onChange={(e) => setTypeName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addType()} />
+          <select data-testid="type-parent" value={typeParent} onChange={(e) => setTypeParent(e.target.value)} title="A kind of…">
+            <option value="">(top level)</option>
+            {typeNames.map((t) => <option key={t} value={t}>a kind of {t}</option>)}
+          </select>
+          <button data-testid="type-add" onClick={addType}>Add</button>
+        </div>
+      </Section>
+
+      <Section title={`Objects (${(model.objects ?? []).length})`} testId="section-objects">
+        <p className="help">The actual places, people and things, each of a type.</p>
+        <ul data-testid="object-list">
+          {(model.objects ?? []).map((o) => (
+            <li key={o.name}>
+              <code>{o.name}</code> <small>{o.type}</small>
+              <button className="icon" title="Remove" onClick={() => onChange({ ...model, objects: (model.objects ?? []).filter((x) => x.name !== o.name) })}>×</button>
+            </li>
+          ))}
+        </ul>
+        {typeNames.length === 0 ? <p className="empty">Add a type first.</p> : (
+          <div className="row">
+            <input data-testid="object-name" placeholder="e.g. charging_base" value={objectName} onChange={(e) => setObjectName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addObject()} />
+            <select data-testid="object-type" value={objectType || typeNames[0]} onChange={(e) => setObjectType(e.target.value)}>
+              {typeNames.map((t) => <option key={t} value={t}>{t}</option>)}
+            </select>
+            <button data-testid="object-add" onClick={addObject}>Add</button>
+          </div>
+        )}
+      </Section>
+
+      <Section title={`Predicates (${(model.predicates ?? []).length})`} testId="section-predicates">
+        <p className="help">Facts that can be true or false, e.g. <code>robot_at(point)</code>. You can also declare them while typing a fact.</p>
+        <ul data-testid="predicate-list">
+          {(model.predicates ?? []).map((p) => (
+            <li key={p.name}>
+              <code>{p.name}({p.parameters.join(', ')})</code>
+              <button className="icon" title="Remove" onClick={() => onChange({ ...model, predicates: (model.predicates ?? []).filter((x) => x.name !== p.name) })}>×</button>
+            </li>
+          ))}
+        </ul>
+        <div className="row">
+          <input data-testid="predicate-name" placeholder="name" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} />
+          <input data-testid="predicate-params" placeholder="argument types" value={predicateParams} onChange={(e) => setPredicateParams(e.target.value)} />
+          <button data-testid="predicate-add" onClick={() => { if (addSignature('predicates', predicateName, predicateParams)) { setPredicateName(''); setPredicateParams(''); } }}>Add</button>
+        </div>
+      </Section>
+
+      <Section title={`Functions (${(model.functions ?? []).length})`} testId="section-functions" open={false}>
+        <p className="help">Numbers the robot tracks, e.g. <code>battery_level()</code>.</p>
+        <ul>
+          {(model.functions ?? []).map((p) => (
+            <li key={p.name}>
+              <code>{p.name}({p.parameters.join(', ')})</code>
+              <button className="icon" title="Remove" onClick={() => onChange({ ...model, functions: (model.functions ?? []).filter((x) => x.name !== p.name) })}>×</button>
+            </li>
+          ))}
+        </ul>
+        <div className="row">
+          <input data-testid="function-name" placeholder="name" value={functionName} onChange={(e) => setFunctionName(e.target.value)} />
+          <input data-testid="function-params" placeholder="argument types" value={functionParams} onChange={(e) => setFunctionParams(e.target.value)} />
+          <button data-testid="function-add" onClick={() => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } }}>Add</button>
+        </div>
+      </Section>
+
+      <Section title={`Interruptions (${(model.events ?? []).length})`} testId="section-events" open={(model.events ?? []).length > 0}>
+        <p className="help">Things that can happen from outside and break the normal flow, like a cancelled call.</p>
+        <ul data-testid="event-list">
+          {(model.events ?? []).map((ev, i) => (
+            <li key={ev.predicate}>
+              <code>{ev.predicate}</code>
+              <select
+                value={ev.recovery ?? 'handlers'}
+                title="How the robot recovers"
+                onChange={(e) => onChange({ ...model, events: (model.events ?? []).map((x, j) => (j === i ? { ...x, recovery: e.target.value as 'handlers' | 'checkpoint' } : x)) })}
+              >
+                <option value="handlers">handled by actions</option>
+                <option value="checkpoint">restart from last checkpoint</option>
+              </select>
+              <button className="icon" title="Remove" onClick={() => onChange({ ...model, events: (model.events ?? []).filter((_, j) => j !== i) })}>×</button>
+            </li>
+          ))}
+        </ul>
+        <div className="row">
+          <select data-testid="event-predicate" value={eventPredicate} onChange={(e) => setEventPredicate(e.target.value)}>
+            <option value="">Choose a predicate…</option>
+            {(model.predicates ?? []).filter((p) => !(model.events ?? []).some((e) => e.predicate === p.name)).map((p) => <option key={p.name} value={p.name}>{p.name}</option>)}
+          </select>
+          <button data-testid="event-add" disabled={!eventPredicate} onClick={() => { onChange({ ...model, events: [...(model.events ?? []), { predicate: eventPredicate, recovery: 'handlers' }] }); setEventPredicate(''); }}>Add</button>
+        </div>
+      </Section>
+    </aside>
+  );
+}

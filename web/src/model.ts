@@ -1,0 +1,316 @@
+// The use case as the editor holds it: the JSON form of the YAML use case file
+// (docs/usecase-format.md), plus pure functions over it. No React, no fetch:
+// everything here is tested by Vitest (model.test.ts).
+import dagre from '@dagrejs/dagre';
+
+export interface TypeDecl { name: string; parent?: string }
+export interface ObjectDecl { name: string; type: string; fixed?: boolean; description?: string }
+export interface Signature { name: string; parameters: string[]; description?: string }
+export interface Position { x: number; y: number }
+export interface State {
+  id: string;
+  label?: string;
+  checkpoint?: boolean;
+  position?: Position;
+  facts?: string[];
+  conditions?: string[];
+}
+export interface Edge {
+  id: string;
+  name: string;
+  source: string;
+  target: string;
+  add?: string[];
+  delete?: string[];
+  numeric?: string[];
+}
+export interface OptionGroup { name: string; colour?: string; description?: string; states?: string[]; actions?: string[] }
+export interface ExogenousEvent { predicate: string; recovery?: 'handlers' | 'checkpoint'; description?: string }
+export interface Problem { name: string; description?: string; initial?: string[]; goals?: string[]; metric?: string }
+export interface UseCase {
+  name: string;
+  robot?: string;
+  description?: string;
+  types?: TypeDecl[];
+  objects?: ObjectDecl[];
+  predicates?: Signature[];
+  functions?: Signature[];
+  states?: State[];
+  actions?: Edge[];
+  options?: OptionGroup[];
+  events?: ExogenousEvent[];
+  problems?: Problem[];
+  rules?: { high_to_low?: string; low_to_high?: string };
+  fallback?: { goals?: string[] };
+}
+
+export interface Fact { predicate: string; args: string[]; negated: boolean }
+
+export function emptyUseCase(name: string, robot: string): UseCase {
+  return { name, robot, types: [], objects: [], predicates: [], states: [], actions: [], problems: [{ name: 'main', initial: [], goals: [] }] };
+}
+
+// "(robot_at hall)", "robot_at hall", "(not (robot_at hall))" -> Fact; null if malformed.
+export function parseFact(text: string): Fact | null {
+  let t = text.trim().toLowerCase();
+  let negated = false;
+  const not = /^\(\s*not\s+(\(.*\))\s*\)$/.exec(t);
+  if (not) { negated = true; t = not[1]; }
+  if (t.startsWith('(')) {
+    if (!t.endsWith(')')) return null;
+    t = t.slice(1, -1).trim();
+  }
+  if (t.includes('(') || t.includes(')')) return null;
+  const words = t.split(/\s+/).filter((w) => w.length > 0);
+  if (words.length === 0) return null;
+  const name = /^[a-z][a-z0-9_-]*$/;
+  if (!words.every((w) => name.test(w))) return null;
+  return { predicate: words[0], args: words.slice(1), negated };
+}
+
+export function formatFact(fact: Fact): string {
+  const atom = `(${[fact.predicate, ...fact.args].join(' ')})`;
+  return fact.negated ? `(not ${atom})` : atom;
+}
+
+// Normalises what a person typed: "robot_at  hall" -> "(robot_at hall)".
+export function normaliseFact(text: string): string | null {
+  const fact = parseFact(text);
+  return fact ? formatFact(fact) : null;
+}
+
+export type FactProblem =
+  | { kind: 'syntax' }
+  | { kind: 'unknown-object'; object: string }
+  | { kind: 'unknown-predicate'; predicate: string; inferred: Signature | null }
+  | { kind: 'arity'; predicate: string; expected: number; got: number };
+
+// What is wrong with a fact in this use case, or null if it is fine.
+export function factProblem(model: UseCase, text: string): FactProblem | null {
+  const fact = parseFact(text);
+  if (!fact) return { kind: 'syntax' };
+  for (const arg of fact.args) {
+    if (!(model.objects ?? []).some((o) => o.name === arg)) return { kind: 'unknown-object', object: arg };
+  }
+  const predicate = (model.predicates ?? []).find((p) => p.name === fact.predicate);
+  if (!predicate) return { kind: 'unknown-predicate', predicate: fact.predicate, inferred: inferSignature(model, fact) };
+  if (predicate.parameters.length !== fact.args.length) {
+    return { kind: 'arity', predicate: fact.predicate, expected: predicate.parameters.length, got: fact.args.length };
+  }
+  return null;
+}
+
+// The predicate a fact would need, its argument types taken from the objects used.
+export function inferSignature(model: UseCase, fact: Fact): Signature | null {
+  const parameters: string[] = [];
+  for (const arg of fact.args) {
+    const object = (model.objects ?? []).find((o) => o.name === arg);
+    if (!object) return null;
+    parameters.push(object.type);
+  }
+  return { name: fact.predicate, parameters };
+}
+
+export interface Suggestion { label: string; insert: string; detail: string }
+
+// Autocompletion for a fact being typed: predicates for the first word, then
+// objects whose type fits the predicate's parameter at that position.
+export function factSuggestions(model: UseCase, input: string): Suggestion[] {
+  const text = input.replace(/^\s*\(?\s*(not\s+\(\s*)?/i, '');
+  const prefix = input.slice(0, input.length - text.length);
+  const words = text.split(/\s+/);
+  const current = (words[words.length - 1] ?? '').toLowerCase();
+  const done = words.slice(0, -1);
+  if (done.length === 0) {
+    return (model.predicates ?? [])
+      .filter((p) => p.name.startsWith(current))
+      .map((p) => ({
+        label: p.name,
+        insert: `${prefix}${p.name}${p.parameters.length ? ' ' : ''}`,
+        detail: p.parameters.length ? p.parameters.join(', ') : 'no arguments',
+      }));
+  }
+  const predicate = (model.predicates ?? []).find((p) => p.name === done[0].toLowerCase());
+  const position = done.length - 1;
+  const wanted = predicate?.parameters[position];
+  if (predicate && wanted === undefined) return [];
+  return (model.objects ?? [])
+    .filter((o) => o.name.startsWith(current))
+    .filter((o) => !wanted || isSubtype(model, o.type, wanted))
+    .map((o) => {
+      const last = predicate ? position === predicate.parameters.length - 1 : false;
+      return { label: o.name, insert: `${prefix}${[...done, o.name].join(' ')}${last ? '' : ' '}`, detail: o.type };
+    });
+}
+
+export function isSubtype(model: UseCase, type: string, ancestor: string): boolean {
+  if (ancestor === 'object' || type === ancestor) return true;
+  const seen = new Set<string>();
+  let current: string | undefined = type;
+  while (current && !seen.has(current)) {
+    seen.add(current);
+    if (current === ancestor) return true;
+    current = (model.types ?? []).find((t) => t.name === current)?.parent;
+  }
+  return false;
+}
+
+// Types as a tree: [{type, depth}] in display order.
+export function typeTree(model: UseCase): { name: string; depth: number }[] {
+  const out: { name: string; depth: number }[] = [];
+  const types = model.types ?? [];
+  const visit = (parent: string | undefined, depth: number) => {
+    for (const t of types) {
+      const p = t.parent && t.parent !== 'object' ? t.parent : undefined;
+      if (p === parent && !out.some((o) => o.name === t.name)) {
+        out.push({ name: t.name, depth });
+        visit(t.name, depth + 1);
+      }
+    }
+  };
+  visit(undefined, 0);
+  for (const t of types) if (!out.some((o) => o.name === t.name)) out.push({ name: t.name, depth: 0 });
+  return out;
+}
+
+export function slug(text: string): string {
+  const s = text.toLowerCase().replace(/[^a-z0-9]+/g, '_').replace(/^_+|_+$/g, '');
+  return s.length === 0 ? 'item' : /^[a-z]/.test(s) ? s : `s_${s}`;
+}
+
+export function uniqueId(base: string, taken: Iterable<string>): string {
+  const set = new Set(taken);
+  if (!set.has(base)) return base;
+  for (let i = 2; ; i++) if (!set.has(`${base}_${i}`)) return `${base}_${i}`;
+}
+
+export function allIds(model: UseCase): string[] {
+  return [...(model.states ?? []).map((s) => s.id), ...(model.actions ?? []).map((e) => e.id)];
+}
+
+// Changes of an edge: the explicit ones, else target facts minus source facts.
+export function edgeChanges(model: UseCase, edge: Edge): { add: string[]; del: string[] } {
+  if (edge.add || edge.delete) return { add: edge.add ?? [], del: edge.delete ?? [] };
+  const source = (model.states ?? []).find((s) => s.id === edge.source)?.facts ?? [];
+  const target = (model.states ?? []).find((s) => s.id === edge.target)?.facts ?? [];
+  return { add: target.filter((f) => !source.includes(f)), del: source.filter((f) => !target.includes(f)) };
+}
+
+// --- edits: each returns a new model, the old one is left untouched (undo keeps it) ---
+
+export function addState(model: UseCase, label: string, position?: Position): { model: UseCase; id: string } {
+  const id = uniqueId(slug(label), allIds(model));
+  const state: State = { id, label, facts: [], position: position ?? nextPosition(model) };
+  return { model: { ...model, states: [...(model.states ?? []), state] }, id };
+}
+
+function nextPosition(model: UseCase): Position {
+  const n = (model.states ?? []).length;
+  return { x: (n % 4) * 260, y: Math.floor(n / 4) * 200 };
+}
+
+export function updateState(model: UseCase, id: string, change: Partial<State>): UseCase {
+  return { ...model, states: (model.states ?? []).map((s) => (s.id === id ? { ...s, ...change } : s)) };
+}
+
+export function removeState(model: UseCase, id: string): UseCase {
+  return {
+    ...model,
+    states: (model.states ?? []).filter((s) => s.id !== id),
+    actions: (model.actions ?? []).filter((e) => e.source !== id && e.target !== id),
+    options: (model.options ?? []).map((o) => ({ ...o, states: (o.states ?? []).filter((s) => s !== id) })),
+  };
+}
+
+export function addEdge(model: UseCase, source: string, target: string, name: string): { model: UseCase; id: string } {
+  const action = slug(name);
+  const id = uniqueId(`${action}_${source}`.slice(0, 60), allIds(model));
+  const edge: Edge = { id, name: action, source, target };
+  return { model: { ...model, actions: [...(model.actions ?? []), edge] }, id };
+}
+
+export function updateEdge(model: UseCase, id: string, change: Partial<Edge>): UseCase {
+  return { ...model, actions: (model.actions ?? []).map((e) => (e.id === id ? { ...e, ...change } : e)) };
+}
+
+export function removeEdge(model: UseCase, id: string): UseCase {
+  return {
+    ...model,
+    actions: (model.actions ?? []).filter((e) => e.id !== id),
+    options: (model.options ?? []).map((o) => ({ ...o, actions: (o.actions ?? []).filter((a) => a !== id) })),
+  };
+}
+
+export function declarePredicate(model: UseCase, signature: Signature): UseCase {
+  if ((model.predicates ?? []).some((p) => p.name === signature.name)) return model;
+  return { ...model, predicates: [...(model.predicates ?? []), signature] };
+}
+
+export function updateProblem(model: UseCase, name: string, change: Partial<Problem>): UseCase {
+  return { ...model, problems: (model.problems ?? []).map((p) => (p.name === name ? { ...p, ...change } : p)) };
+}
+
+// Automatic layout (dagre, left to right); returns the model with new positions.
+export function autoLayout(model: UseCase): UseCase {
+  const graph = new dagre.graphlib.Graph();
+  graph.setGraph({ rankdir: 'LR', nodesep: 50, ranksep: 90 });
+  graph.setDefaultEdgeLabel(() => ({}));
+  for (const s of model.states ?? []) {
+    graph.setNode(s.id, { width: 220, height: 60 + 18 * (s.facts?.length ?? 0) });
+  }
+  for (const e of model.actions ?? []) {
+    if (graph.hasNode(e.source) && graph.hasNode(e.target)) graph.setEdge(e.source, e.target);
+  }
+  dagre.layout(graph);
+  return {
+    ...model,
+    states: (model.states ?? []).map((s) => {
+      const node = graph.node(s.id);
+      return node ? { ...s, position: { x: Math.round(node.x - node.width / 2), y: Math.round(node.y - node.height / 2) } } : s;
+    }),
+  };
+}
+
+// --- undo / redo ---
+
+export interface History<T> { past: T[]; present: T; future: T[] }
+
+export function historyOf<T>(present: T): History<T> {
+  return { past: [], present, future: [] };
+}
+
+export function push<T>(history: History<T>, next: T, limit = 200): History<T> {
+  if (next === history.present) return history;
+  return { past: [...history.past, history.present].slice(-limit), present: next, future: [] };
+}
+
+export function undo<T>(history: History<T>): History<T> {
+  if (history.past.length === 0) return history;
+  const previous = history.past[history.past.length - 1];
+  return { past: history.past.slice(0, -1), present: previous, future: [history.present, ...history.future] };
+}
+
+export function redo<T>(history: History<T>): History<T> {
+  if (history.future.length === 0) return history;
+  const [next, ...rest] = history.future;
+  return { past: [...history.past, history.present], present: next, future: rest };
+}
+
+// The element a diagnostic concerns: a state, an edge, or nothing on the canvas.
+export function elementKind(model: UseCase, element: string): 'state' | 'edge' | null {
+  if ((model.states ?? []).some((s) => s.id === element)) return 'state';
+  if ((model.actions ?? []).some((e) => e.id === element)) return 'edge';
+  return null;
+}
+
+// The option colour of each state and edge (the first option listing it wins).
+export function optionColours(model: UseCase): Map<string, string> {
+  const colours = new Map<string, string>();
+  const palette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'];
+  (model.options ?? []).forEach((o, i) => {
+    const colour = o.colour ?? palette[i % palette.length];
+    for (const s of o.states ?? []) if (!colours.has(s)) colours.set(s, colour);
+    for (const a of o.actions ?? []) if (!colours.has(a)) colours.set(a, colour);
+  });
+  return colours;
+}
