@@ -1,0 +1,5 @@
+name: mini
+description: first
+link:
+  default_timeout: 10s
+description: second
