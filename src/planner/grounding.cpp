@@ -1,0 +1,1080 @@
+#include "planner/grounding.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <limits>
+#include <map>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace optio::planner {
+namespace {
+
+using pddl::ConditionId;
+using pddl::ConditionKind;
+using pddl::EffectId;
+using pddl::EffectKind;
+using pddl::ExpressionId;
+using pddl::ExpressionKind;
+using pddl::ObjectId;
+using pddl::Term;
+
+struct TimeUp {};
+
+using Binding = std::vector<ObjectId>;  // per variable; invalid = unbound
+
+struct CoreAtom {
+    pddl::PredicateId predicate;
+    std::vector<Term> args;
+    bool is_static = false;
+};
+
+struct Constraint {
+    Term a;
+    Term b;
+    bool equal = true;
+};
+
+struct Schema {
+    pddl::ActionId id;
+    std::vector<CoreAtom> atoms;
+    std::vector<Constraint> constraints;
+    bool has_fluent_atom = false;
+};
+
+struct Clause {
+    std::vector<FactId> positive;
+    std::vector<FactId> negative;
+    std::vector<NumericCondition> numeric;
+};
+using Dnf = std::vector<Clause>;  // empty = false; one empty clause = true
+
+// Which formulas and variables a formula refers to (domain action or problem goal).
+struct Scope {
+    const pddl::Formulas* formulas;
+    const std::vector<pddl::Variable>* variables;
+};
+
+enum class ExprStatus { ok, undefined, nonlinear, irrelevant };
+
+struct Linear {
+    double constant = 0.0;
+    std::map<std::uint32_t, double> terms;  // relevant var -> coefficient (ordered: deterministic)
+    [[nodiscard]] bool is_constant() const { return terms.empty(); }
+};
+
+struct Instance {
+    std::uint32_t schema;
+    std::vector<ObjectId> args;
+};
+
+class Grounder {
+public:
+    Grounder(const pddl::Domain& domain, const pddl::Problem& problem, const GroundingOptions& options)
+        : domain_(domain), problem_(problem), options_(options) {}
+
+    GroundTask run();
+
+private:
+    void check_time() {
+        if (options_.deadline && (++ticks_ & 255) == 0 &&
+            std::chrono::steady_clock::now() > *options_.deadline)
+            throw TimeUp{};
+    }
+    [[noreturn]] void fail(std::string code, const SourceSpan& span, std::string message) {
+        Diagnostic d;
+        d.code = std::move(code);
+        d.span = span;
+        d.message = std::move(message);
+        throw DiagnosticError(std::move(d));
+    }
+
+    // set-up
+    void classify_symbols();
+    void mark_condition_functions(const pddl::Formulas& formulas, ConditionId id);
+    void mark_expression_functions(const pddl::Formulas& formulas, ExpressionId id, std::vector<bool>& out);
+    void build_type_table();
+    void build_schemas();
+    void collect_core(const pddl::Formulas& f, ConditionId id, Schema& schema);
+    [[nodiscard]] bool has_type(ObjectId object, const pddl::Variable& variable) const;
+    [[nodiscard]] std::vector<ObjectId> objects_of(const pddl::Variable& variable) const;
+
+    // atoms and the join index
+    std::uint32_t intern_atom(pddl::PredicateId predicate, const std::vector<ObjectId>& args, bool is_static);
+    void make_available(std::uint32_t atom);
+    [[nodiscard]] const std::vector<std::uint32_t>* candidates(const CoreAtom& atom, const Binding& b) const;
+
+    // relaxed fixpoint
+    void trigger(std::uint32_t atom);
+    void extend(const Schema& schema, std::vector<char>& used, Binding& binding, std::size_t left);
+    void bind_free(const Schema& schema, Binding& binding, std::size_t parameter);
+    void record(const Schema& schema, const Binding& binding);
+    void relaxed_effects(const pddl::Action& action, EffectId id, Binding& binding);
+    [[nodiscard]] bool may_hold(const pddl::Formulas& f, ConditionId id, const Binding& b,
+                                bool negated) const;
+    [[nodiscard]] ObjectId resolve(const Term& term, const Binding& b) const {
+        return term.is_variable() ? b[term.variable_id().index()] : term.object_id();
+    }
+    [[nodiscard]] std::vector<ObjectId> resolve_all(const std::vector<Term>& terms, const Binding& b) const;
+
+    // final ground form
+    Dnf dnf(const Scope& scope, ConditionId id, Binding& binding, bool negated);
+    Dnf product(const Dnf& a, const Dnf& b);
+    void limit(const Dnf& d, const SourceSpan& span);
+    ExprStatus linear(const Scope& scope, ExpressionId id, const Binding& b, Linear& out);
+    void finish_instance(const Instance& instance, GroundTask& task);
+    void ground_effects(const pddl::Action& action, EffectId id, Binding& binding, const Clause* context,
+                        GroundAction& out, bool& valid, std::map<std::string, double>* cost_deltas);
+    NumericVarId numeric_var(pddl::FunctionId function, const std::vector<ObjectId>& args);
+    static LinearExpression to_expression(const Linear& l);
+
+    const pddl::Domain& domain_;
+    const pddl::Problem& problem_;
+    const GroundingOptions& options_;
+    std::uint64_t ticks_ = 0;
+
+    std::vector<bool> static_predicate_;
+    std::vector<bool> static_function_;
+    std::vector<bool> relevant_function_;
+    std::vector<char> is_of_type_;  // [type * objects + object]
+    std::size_t object_count_ = 0;
+    std::vector<std::vector<ObjectId>> objects_of_type_;
+    std::vector<Schema> schemas_;
+    std::vector<std::vector<std::pair<std::uint32_t, std::uint32_t>>>
+        triggers_;  // predicate -> (schema, atom)
+
+    std::vector<pddl::GroundAtom> atoms_;
+    std::vector<bool> atom_static_;
+    std::vector<std::int64_t> atom_fact_;  // fact index for fluent atoms
+    std::unordered_map<std::string, std::uint32_t> atom_ids_;
+    std::vector<std::vector<std::uint32_t>> by_predicate_;
+    std::unordered_map<std::uint64_t, std::vector<std::uint32_t>> by_argument_;
+    std::deque<std::uint32_t> queue_;
+    std::vector<GroundFact> fact_table_;
+
+    std::unordered_set<std::string> instance_keys_;
+    std::vector<Instance> instances_;
+    std::vector<std::size_t> pending_;
+
+    std::unordered_map<std::string, double> init_values_;
+    std::unordered_map<std::string, NumericVarId> numeric_ids_;
+    std::vector<NumericVariable> numeric_vars_;
+    std::map<std::string, double> metric_coefficients_;
+    bool metric_usable_ = false;
+};
+
+// ---------------------------------------------------------------- set-up
+
+void Grounder::mark_expression_functions(const pddl::Formulas& f, ExpressionId id, std::vector<bool>& out) {
+    if (!id.valid()) return;
+    const pddl::ExpressionNode& node = f.at(id);
+    if (node.kind == ExpressionKind::fluent) out[node.function.index()] = true;
+    for (ExpressionId child : node.children) mark_expression_functions(f, child, out);
+}
+
+void Grounder::mark_condition_functions(const pddl::Formulas& f, ConditionId id) {
+    if (!id.valid()) return;
+    const pddl::ConditionNode& node = f.at(id);
+    if (node.kind == ConditionKind::compare) {
+        mark_expression_functions(f, node.lhs, relevant_function_);
+        mark_expression_functions(f, node.rhs, relevant_function_);
+    }
+    for (ConditionId child : node.children) mark_condition_functions(f, child);
+}
+
+void Grounder::classify_symbols() {
+    static_predicate_.assign(domain_.predicates.size(), true);
+    static_function_.assign(domain_.functions.size(), true);
+    relevant_function_.assign(domain_.functions.size(), false);
+    for (const pddl::EffectNode& e : domain_.formulas.effects) {
+        if (e.kind == EffectKind::add || e.kind == EffectKind::del)
+            static_predicate_[e.predicate.index()] = false;
+        if (e.kind >= EffectKind::assign) static_function_[e.function.index()] = false;
+    }
+    // Relevant: appears in a condition, or feeds a relevant variable (fixpoint).
+    for (const pddl::Action& a : domain_.actions) mark_condition_functions(domain_.formulas, a.precondition);
+    for (const pddl::EffectNode& e : domain_.formulas.effects)
+        if (e.kind == EffectKind::when) mark_condition_functions(domain_.formulas, e.condition);
+    mark_condition_functions(problem_.formulas, problem_.goal);
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (const pddl::EffectNode& e : domain_.formulas.effects) {
+            if (e.kind < EffectKind::assign || !relevant_function_[e.function.index()]) continue;
+            std::vector<bool> used(domain_.functions.size(), false);
+            mark_expression_functions(domain_.formulas, e.value, used);
+            for (std::size_t i = 0; i < used.size(); ++i)
+                if (used[i] && !relevant_function_[i]) relevant_function_[i] = changed = true;
+        }
+    }
+    for (std::size_t i = 0; i < relevant_function_.size(); ++i)
+        if (static_function_[i]) relevant_function_[i] = false;
+    for (const pddl::FluentValue& v : problem_.init_fluents)
+        init_values_[symbol_key(v.function.value(), v.args)] = v.value;
+}
+
+void Grounder::build_type_table() {
+    object_count_ = problem_.objects.size();
+    const std::size_t types = domain_.types.size();
+    is_of_type_.assign(types * object_count_, 0);
+    objects_of_type_.assign(types, {});
+    for (std::size_t t = 0; t < types; ++t)
+        for (std::size_t o = 0; o < object_count_; ++o) {
+            bool match = t == 0;  // everything is an object
+            for (pddl::TypeId ot : problem_.objects[o].types)
+                if (domain_.is_subtype(ot, pddl::TypeId(t))) match = true;
+            if (match) {
+                is_of_type_[t * object_count_ + o] = 1;
+                objects_of_type_[t].push_back(ObjectId(o));
+            }
+        }
+}
+
+bool Grounder::has_type(ObjectId object, const pddl::Variable& variable) const {
+    if (variable.types.empty()) return true;
+    for (pddl::TypeId t : variable.types)
+        if (is_of_type_[t.index() * object_count_ + object.index()]) return true;
+    return false;
+}
+
+std::vector<ObjectId> Grounder::objects_of(const pddl::Variable& variable) const {
+    if (variable.types.empty()) return objects_of_type_[0];
+    if (variable.types.size() == 1) return objects_of_type_[variable.types[0].index()];
+    std::vector<ObjectId> out;
+    for (std::size_t o = 0; o < object_count_; ++o)
+        if (has_type(ObjectId(o), variable)) out.push_back(ObjectId(o));
+    return out;
+}
+
+void Grounder::collect_core(const pddl::Formulas& f, ConditionId id, Schema& schema) {
+    if (!id.valid()) return;
+    const pddl::ConditionNode& node = f.at(id);
+    const pddl::Action& action = domain_.action(schema.id);
+    auto is_parameter = [&](const Term& t) {
+        return !t.is_variable() || t.variable_id().index() < action.parameter_count;
+    };
+    if (node.kind == ConditionKind::conjunction) {
+        for (ConditionId child : node.children) collect_core(f, child, schema);
+    } else if (node.kind == ConditionKind::atom) {
+        if (!std::all_of(node.args.begin(), node.args.end(), is_parameter)) return;
+        CoreAtom atom{node.predicate, node.args, static_predicate_[node.predicate.index()]};
+        if (!atom.is_static) schema.has_fluent_atom = true;
+        schema.atoms.push_back(std::move(atom));
+    } else if (node.kind == ConditionKind::equality) {
+        if (is_parameter(node.args[0]) && is_parameter(node.args[1]))
+            schema.constraints.push_back({node.args[0], node.args[1], true});
+    } else if (node.kind == ConditionKind::negation) {
+        const pddl::ConditionNode& inner = f.at(node.children[0]);
+        if (inner.kind == ConditionKind::equality && is_parameter(inner.args[0]) &&
+            is_parameter(inner.args[1]))
+            schema.constraints.push_back({inner.args[0], inner.args[1], false});
+    }
+}
+
+void Grounder::build_schemas() {
+    triggers_.assign(domain_.predicates.size(), {});
+    for (std::size_t a = 0; a < domain_.actions.size(); ++a) {
+        Schema schema;
+        schema.id = pddl::ActionId(a);
+        collect_core(domain_.formulas, domain_.actions[a].precondition, schema);
+        for (std::size_t i = 0; i < schema.atoms.size(); ++i)
+            if (!schema.atoms[i].is_static)
+                triggers_[schema.atoms[i].predicate.index()].emplace_back(static_cast<std::uint32_t>(a),
+                                                                          static_cast<std::uint32_t>(i));
+        schemas_.push_back(std::move(schema));
+    }
+}
+
+// ---------------------------------------------------------------- atoms
+
+std::uint32_t Grounder::intern_atom(pddl::PredicateId predicate, const std::vector<ObjectId>& args,
+                                    bool is_static) {
+    std::string key = symbol_key(predicate.value(), args);
+    auto [it, inserted] = atom_ids_.try_emplace(std::move(key), static_cast<std::uint32_t>(atoms_.size()));
+    if (!inserted) return it->second;
+    atoms_.push_back(pddl::GroundAtom{predicate, args, {}});
+    atom_static_.push_back(is_static);
+    if (is_static) {
+        atom_fact_.push_back(-1);
+        make_available(it->second);
+    } else {
+        atom_fact_.push_back(static_cast<std::int64_t>(fact_table_.size()));
+        fact_table_.push_back(GroundFact{predicate, args});
+        queue_.push_back(it->second);
+    }
+    return it->second;
+}
+
+static std::uint64_t argument_key(std::uint32_t predicate, std::size_t position, std::uint32_t object) {
+    return (static_cast<std::uint64_t>(predicate) << 40) | (static_cast<std::uint64_t>(position) << 32) |
+           object;
+}
+
+void Grounder::make_available(std::uint32_t atom) {
+    const pddl::GroundAtom& a = atoms_[atom];
+    if (by_predicate_.size() <= a.predicate.index()) by_predicate_.resize(domain_.predicates.size());
+    by_predicate_[a.predicate.index()].push_back(atom);
+    for (std::size_t i = 0; i < a.args.size(); ++i)
+        by_argument_[argument_key(a.predicate.value(), i, a.args[i].value())].push_back(atom);
+}
+
+const std::vector<std::uint32_t>* Grounder::candidates(const CoreAtom& atom, const Binding& b) const {
+    static const std::vector<std::uint32_t> NONE;
+    const std::vector<std::uint32_t>* best = &by_predicate_[atom.predicate.index()];
+    for (std::size_t i = 0; i < atom.args.size(); ++i) {
+        const ObjectId o = resolve(atom.args[i], b);
+        if (!o.valid()) continue;
+        auto it = by_argument_.find(argument_key(atom.predicate.value(), i, o.value()));
+        if (it == by_argument_.end()) return &NONE;
+        if (it->second.size() < best->size()) best = &it->second;
+    }
+    return best;
+}
+
+std::vector<ObjectId> Grounder::resolve_all(const std::vector<Term>& terms, const Binding& b) const {
+    std::vector<ObjectId> out;
+    out.reserve(terms.size());
+    for (const Term& t : terms) out.push_back(resolve(t, b));
+    return out;
+}
+
+// ---------------------------------------------------------------- relaxed fixpoint
+
+void Grounder::extend(const Schema& schema, std::vector<char>& used, Binding& binding, std::size_t left) {
+    check_time();
+    if (left == 0) {
+        bind_free(schema, binding, 0);
+        return;
+    }
+    std::size_t best = schema.atoms.size();
+    const std::vector<std::uint32_t>* best_list = nullptr;
+    for (std::size_t i = 0; i < schema.atoms.size(); ++i) {
+        if (used[i]) continue;
+        const std::vector<std::uint32_t>* list = candidates(schema.atoms[i], binding);
+        if (best_list == nullptr || list->size() < best_list->size()) {
+            best = i;
+            best_list = list;
+        }
+    }
+    if (best_list->empty()) return;
+    const CoreAtom& core = schema.atoms[best];
+    const pddl::Action& action = domain_.action(schema.id);
+    used[best] = 1;
+    std::vector<std::size_t> bound_here;
+    // Index by position: the list is not modified while we iterate (atoms become
+    // available only when popped from the queue, never during a join).
+    for (std::size_t k = 0; k < best_list->size(); ++k) {
+        const std::uint32_t atom = (*best_list)[k];
+        bool ok = true;
+        bound_here.clear();
+        for (std::size_t i = 0; i < core.args.size() && ok; ++i) {
+            const ObjectId value = atoms_[atom].args[i];
+            const Term& t = core.args[i];
+            if (!t.is_variable()) {
+                ok = t.object_id() == value;
+            } else {
+                ObjectId& slot = binding[t.variable_id().index()];
+                if (slot.valid()) {
+                    ok = slot == value;
+                } else if (has_type(value, action.variable(t.variable_id()))) {
+                    slot = value;
+                    bound_here.push_back(t.variable_id().index());
+                } else {
+                    ok = false;
+                }
+            }
+        }
+        if (ok) extend(schema, used, binding, left - 1);
+        for (std::size_t v : bound_here) binding[v] = ObjectId();
+    }
+    used[best] = 0;
+}
+
+void Grounder::bind_free(const Schema& schema, Binding& binding, std::size_t parameter) {
+    const pddl::Action& action = domain_.action(schema.id);
+    if (parameter == action.parameter_count) {
+        for (const Constraint& c : schema.constraints)
+            if ((resolve(c.a, binding) == resolve(c.b, binding)) != c.equal) return;
+        record(schema, binding);
+        return;
+    }
+    if (binding[parameter].valid()) {
+        bind_free(schema, binding, parameter + 1);
+        return;
+    }
+    for (ObjectId o : objects_of(action.variables[parameter])) {
+        binding[parameter] = o;
+        bind_free(schema, binding, parameter + 1);
+    }
+    binding[parameter] = ObjectId();
+}
+
+void Grounder::record(const Schema& schema, const Binding& binding) {
+    const pddl::Action& action = domain_.action(schema.id);
+    std::vector<ObjectId> args(binding.begin(),
+                               binding.begin() + static_cast<std::ptrdiff_t>(action.parameter_count));
+    std::string key = symbol_key(schema.id.value(), args);
+    if (!instance_keys_.insert(std::move(key)).second) return;
+    if (!may_hold(domain_.formulas, action.precondition, binding, false)) return;
+    pending_.push_back(instances_.size());
+    instances_.push_back(Instance{schema.id.value(), std::move(args)});
+}
+
+// Conservative test: false only if the formula is certainly false in every
+// reachable state (static atoms, equality). Fluent atoms count as possible.
+bool Grounder::may_hold(const pddl::Formulas& f, ConditionId id, const Binding& b, bool negated) const {
+    if (!id.valid()) return true;
+    const pddl::ConditionNode& node = f.at(id);
+    switch (node.kind) {
+        case ConditionKind::truth: return !negated;
+        case ConditionKind::atom: {
+            if (!static_predicate_[node.predicate.index()]) return true;
+            std::vector<ObjectId> args;
+            for (const Term& t : node.args) {
+                const ObjectId o = resolve(t, b);
+                if (!o.valid()) return true;  // quantified variable: unknown here
+                args.push_back(o);
+            }
+            const bool value = atom_ids_.count(symbol_key(node.predicate.value(), args)) != 0;
+            return value != negated;
+        }
+        case ConditionKind::equality: {
+            const ObjectId x = resolve(node.args[0], b);
+            const ObjectId y = resolve(node.args[1], b);
+            if (!x.valid() || !y.valid()) return true;
+            return (x == y) != negated;
+        }
+        case ConditionKind::negation: return may_hold(f, node.children[0], b, !negated);
+        case ConditionKind::conjunction:
+        case ConditionKind::disjunction: {
+            const bool all = (node.kind == ConditionKind::conjunction) != negated;
+            for (ConditionId child : node.children) {
+                const bool v = may_hold(f, child, b, negated);
+                if (all && !v) return false;
+                if (!all && v) return true;
+            }
+            return all;
+        }
+        default: return true;
+    }
+}
+
+void Grounder::relaxed_effects(const pddl::Action& action, EffectId id, Binding& binding) {
+    if (!id.valid()) return;
+    const pddl::EffectNode& node = domain_.formulas.at(id);
+    switch (node.kind) {
+        case EffectKind::conjunction:
+            for (EffectId child : node.children) relaxed_effects(action, child, binding);
+            break;
+        case EffectKind::add: intern_atom(node.predicate, resolve_all(node.args, binding), false); break;
+        case EffectKind::forall: {
+            // Expand one bound variable at a time.
+            std::function<void(std::size_t)> expand = [&](std::size_t i) {
+                if (i == node.bound.size()) {
+                    relaxed_effects(action, node.children[0], binding);
+                    return;
+                }
+                const std::size_t v = node.bound[i].index();
+                for (ObjectId o : objects_of(action.variables[v])) {
+                    binding[v] = o;
+                    expand(i + 1);
+                }
+                binding[v] = ObjectId();
+            };
+            expand(0);
+            break;
+        }
+        case EffectKind::when:
+            if (may_hold(domain_.formulas, node.condition, binding, false))
+                relaxed_effects(action, node.children[0], binding);
+            break;
+        default: break;
+    }
+}
+
+void Grounder::trigger(std::uint32_t atom) {
+    const pddl::PredicateId predicate = atoms_[atom].predicate;
+    for (const auto& [s, i] : triggers_[predicate.index()]) {
+        const Schema& schema = schemas_[s];
+        const pddl::Action& action = domain_.action(schema.id);
+        Binding binding(action.variables.size());
+        const CoreAtom& core = schema.atoms[i];
+        bool ok = true;
+        for (std::size_t k = 0; k < core.args.size() && ok; ++k) {
+            const ObjectId value = atoms_[atom].args[k];
+            const Term& t = core.args[k];
+            if (!t.is_variable()) {
+                ok = t.object_id() == value;
+            } else {
+                ObjectId& slot = binding[t.variable_id().index()];
+                if (slot.valid())
+                    ok = slot == value;
+                else if (has_type(value, action.variable(t.variable_id())))
+                    slot = value;
+                else
+                    ok = false;
+            }
+        }
+        if (!ok) continue;
+        std::vector<char> used(schema.atoms.size(), 0);
+        used[i] = 1;
+        extend(schema, used, binding, schema.atoms.size() - 1);
+    }
+}
+
+// ---------------------------------------------------------------- ground form
+
+void Grounder::limit(const Dnf& d, const SourceSpan& span) {
+    if (d.size() > options_.max_dnf_alternatives)
+        fail("planner.dnf-too-large", span,
+             "condition has more than " + std::to_string(options_.max_dnf_alternatives) +
+                 " alternatives once brought to disjunctive normal form");
+}
+
+Dnf Grounder::product(const Dnf& a, const Dnf& b) {
+    Dnf out;
+    for (const Clause& x : a)
+        for (const Clause& y : b) {
+            Clause c = x;
+            c.positive.insert(c.positive.end(), y.positive.begin(), y.positive.end());
+            c.negative.insert(c.negative.end(), y.negative.begin(), y.negative.end());
+            c.numeric.insert(c.numeric.end(), y.numeric.begin(), y.numeric.end());
+            bool contradiction = false;
+            for (FactId p : c.positive)
+                if (std::find(c.negative.begin(), c.negative.end(), p) != c.negative.end())
+                    contradiction = true;
+            if (!contradiction) out.push_back(std::move(c));
+        }
+    return out;
+}
+
+static pddl::Comparator negate(pddl::Comparator c) {
+    switch (c) {
+        case pddl::Comparator::less: return pddl::Comparator::greater_equal;
+        case pddl::Comparator::less_equal: return pddl::Comparator::greater;
+        case pddl::Comparator::greater_equal: return pddl::Comparator::less;
+        case pddl::Comparator::greater: return pddl::Comparator::less_equal;
+        case pddl::Comparator::equal: return pddl::Comparator::equal;  // handled by the caller
+    }
+    return c;
+}
+
+Dnf Grounder::dnf(const Scope& scope, ConditionId id, Binding& binding, bool negated) {
+    const Dnf TRUE{Clause{}};
+    const Dnf FALSE{};
+    if (!id.valid()) return negated ? FALSE : TRUE;
+    const pddl::ConditionNode& node = scope.formulas->at(id);
+    switch (node.kind) {
+        case ConditionKind::truth: return negated ? FALSE : TRUE;
+        case ConditionKind::atom: {
+            const std::vector<ObjectId> args = resolve_all(node.args, binding);
+            const std::string key = symbol_key(node.predicate.value(), args);
+            auto it = atom_ids_.find(key);
+            if (it == atom_ids_.end()) return negated ? TRUE : FALSE;  // unreachable or false static
+            if (atom_static_[it->second]) return negated ? FALSE : TRUE;
+            Clause c;
+            (negated ? c.negative : c.positive)
+                .push_back(FactId(static_cast<std::size_t>(atom_fact_[it->second])));
+            return Dnf{std::move(c)};
+        }
+        case ConditionKind::equality:
+            return ((resolve(node.args[0], binding) == resolve(node.args[1], binding)) != negated) ? TRUE
+                                                                                                   : FALSE;
+        case ConditionKind::compare: {
+            Linear l;
+            Linear r;
+            const ExprStatus sl = linear(scope, node.lhs, binding, l);
+            const ExprStatus sr = linear(scope, node.rhs, binding, r);
+            if (sl == ExprStatus::nonlinear || sr == ExprStatus::nonlinear)
+                fail("planner.nonlinear-expression", node.span,
+                     "numeric condition is not linear in the changing fluents");
+            if (sl != ExprStatus::ok || sr != ExprStatus::ok) return FALSE;  // undefined fluent
+            Linear d = l;
+            d.constant -= r.constant;
+            for (const auto& [v, c] : r.terms) d.terms[v] -= c;
+            for (auto it = d.terms.begin(); it != d.terms.end();)
+                it = std::fabs(it->second) < 1e-12 ? d.terms.erase(it) : std::next(it);
+            std::vector<NumericCondition> conditions;
+            if (negated && node.comparator == pddl::Comparator::equal) {
+                conditions.push_back({to_expression(d), pddl::Comparator::less});
+                conditions.push_back({to_expression(d), pddl::Comparator::greater});
+            } else {
+                conditions.push_back({to_expression(d), negated ? negate(node.comparator) : node.comparator});
+            }
+            Dnf out;
+            for (NumericCondition& c : conditions) {
+                if (c.expression.is_constant()) {
+                    if (holds(c, {})) return TRUE;
+                    continue;
+                }
+                Clause clause;
+                clause.numeric.push_back(std::move(c));
+                out.push_back(std::move(clause));
+            }
+            return out;
+        }
+        case ConditionKind::negation: return dnf(scope, node.children[0], binding, !negated);
+        case ConditionKind::implication: {
+            // a -> b  ==  (not a) or b
+            if (!negated) {
+                Dnf out = dnf(scope, node.children[0], binding, true);
+                Dnf b = dnf(scope, node.children[1], binding, false);
+                out.insert(out.end(), b.begin(), b.end());
+                limit(out, node.span);
+                return out;
+            }
+            return product(dnf(scope, node.children[0], binding, false),
+                           dnf(scope, node.children[1], binding, true));
+        }
+        case ConditionKind::conjunction:
+        case ConditionKind::disjunction: {
+            const bool is_and = (node.kind == ConditionKind::conjunction) != negated;
+            Dnf out = is_and ? TRUE : FALSE;
+            for (ConditionId child : node.children) {
+                Dnf d = dnf(scope, child, binding, negated);
+                if (is_and) {
+                    out = product(out, d);
+                    if (out.empty()) return out;
+                } else {
+                    out.insert(out.end(), d.begin(), d.end());
+                }
+                limit(out, node.span);
+            }
+            return out;
+        }
+        case ConditionKind::exists:
+        case ConditionKind::forall: {
+            const bool is_and = (node.kind == ConditionKind::forall) != negated;
+            Dnf out = is_and ? TRUE : FALSE;
+            std::function<void(std::size_t)> expand = [&](std::size_t i) {
+                if (is_and && out.empty()) return;
+                if (i == node.bound.size()) {
+                    Dnf d = dnf(scope, node.children[0], binding, negated);
+                    if (is_and)
+                        out = product(out, d);
+                    else
+                        out.insert(out.end(), d.begin(), d.end());
+                    limit(out, node.span);
+                    return;
+                }
+                const std::size_t v = node.bound[i].index();
+                for (ObjectId o : objects_of((*scope.variables)[v])) {
+                    binding[v] = o;
+                    expand(i + 1);
+                }
+                binding[v] = ObjectId();
+            };
+            expand(0);
+            return out;
+        }
+    }
+    return FALSE;
+}
+
+NumericVarId Grounder::numeric_var(pddl::FunctionId function, const std::vector<ObjectId>& args) {
+    std::string key = symbol_key(function.value(), args);
+    auto [it, inserted] = numeric_ids_.try_emplace(std::move(key), NumericVarId(numeric_vars_.size()));
+    if (inserted) numeric_vars_.push_back(NumericVariable{function, args});
+    return it->second;
+}
+
+ExprStatus Grounder::linear(const Scope& scope, ExpressionId id, const Binding& b, Linear& out) {
+    out = Linear{};
+    const pddl::ExpressionNode& node = scope.formulas->at(id);
+    auto worst = [](ExprStatus a, ExprStatus c) { return static_cast<int>(a) > static_cast<int>(c) ? a : c; };
+    switch (node.kind) {
+        case ExpressionKind::number: out.constant = node.value; return ExprStatus::ok;
+        case ExpressionKind::total_time: return ExprStatus::irrelevant;
+        case ExpressionKind::fluent: {
+            const std::vector<ObjectId> args = resolve_all(node.args, b);
+            if (static_function_[node.function.index()]) {
+                auto it = init_values_.find(symbol_key(node.function.value(), args));
+                if (it == init_values_.end()) return ExprStatus::undefined;
+                out.constant = it->second;
+                return ExprStatus::ok;
+            }
+            if (!relevant_function_[node.function.index()]) return ExprStatus::irrelevant;
+            out.terms[numeric_var(node.function, args).value()] = 1.0;
+            return ExprStatus::ok;
+        }
+        case ExpressionKind::add:
+        case ExpressionKind::subtract:
+        case ExpressionKind::negate: {
+            ExprStatus status = ExprStatus::ok;
+            for (std::size_t i = 0; i < node.children.size(); ++i) {
+                Linear c;
+                status = worst(status, linear(scope, node.children[i], b, c));
+                const double sign =
+                    (node.kind == ExpressionKind::negate || (node.kind == ExpressionKind::subtract && i > 0))
+                        ? -1.0
+                        : 1.0;
+                out.constant += sign * c.constant;
+                for (const auto& [v, k] : c.terms) out.terms[v] += sign * k;
+            }
+            return status;
+        }
+        case ExpressionKind::multiply: {
+            out.constant = 1.0;
+            ExprStatus status = ExprStatus::ok;
+            for (ExpressionId child : node.children) {
+                Linear c;
+                status = worst(status, linear(scope, child, b, c));
+                if (status != ExprStatus::ok) return status;
+                if (!out.is_constant() && !c.is_constant()) return ExprStatus::nonlinear;
+                if (c.is_constant()) {
+                    for (auto& [v, k] : out.terms) k *= c.constant;
+                    out.constant *= c.constant;
+                } else {
+                    const double s = out.constant;
+                    out = c;
+                    out.constant *= s;
+                    for (auto& [v, k] : out.terms) k *= s;
+                }
+            }
+            return status;
+        }
+        case ExpressionKind::divide: {
+            Linear d;
+            ExprStatus status =
+                worst(linear(scope, node.children[0], b, out), linear(scope, node.children[1], b, d));
+            if (status != ExprStatus::ok) return status;
+            if (!d.is_constant()) return ExprStatus::nonlinear;
+            if (d.constant == 0.0) return ExprStatus::undefined;
+            out.constant /= d.constant;
+            for (auto& [v, k] : out.terms) k /= d.constant;
+            return status;
+        }
+    }
+    return ExprStatus::undefined;
+}
+
+LinearExpression Grounder::to_expression(const Linear& l) {
+    LinearExpression e;
+    e.constant = l.constant;
+    for (const auto& [v, k] : l.terms)
+        if (k != 0.0) e.terms.emplace_back(NumericVarId(v), k);
+    return e;
+}
+
+void Grounder::ground_effects(const pddl::Action& action, EffectId id, Binding& binding,
+                              const Clause* context, GroundAction& out, bool& valid,
+                              std::map<std::string, double>* cost_deltas) {
+    if (!id.valid()) return;
+    const pddl::EffectNode& node = domain_.formulas.at(id);
+    const Scope scope{&domain_.formulas, &action.variables};
+    auto target = [&]() -> ConditionalEffect* {
+        if (context == nullptr) return nullptr;
+        if (out.conditional.empty() || out.conditional.back().condition.positive != context->positive ||
+            out.conditional.back().condition.negative != context->negative ||
+            out.conditional.back().condition.numeric.size() != context->numeric.size()) {
+            ConditionalEffect e;
+            e.condition.positive = context->positive;
+            e.condition.negative = context->negative;
+            e.condition.numeric = context->numeric;
+            out.conditional.push_back(std::move(e));
+        }
+        return &out.conditional.back();
+    };
+    switch (node.kind) {
+        case EffectKind::conjunction:
+            for (EffectId child : node.children)
+                ground_effects(action, child, binding, context, out, valid, cost_deltas);
+            break;
+        case EffectKind::add:
+        case EffectKind::del: {
+            auto it = atom_ids_.find(symbol_key(node.predicate.value(), resolve_all(node.args, binding)));
+            if (it == atom_ids_.end() || atom_static_[it->second]) break;  // deleting an unreachable fact
+            const FactId f(static_cast<std::size_t>(atom_fact_[it->second]));
+            ConditionalEffect* c = target();
+            if (node.kind == EffectKind::add)
+                (c ? c->add : out.add).push_back(f);
+            else
+                (c ? c->del : out.del).push_back(f);
+            break;
+        }
+        case EffectKind::forall: {
+            std::function<void(std::size_t)> expand = [&](std::size_t i) {
+                if (i == node.bound.size()) {
+                    ground_effects(action, node.children[0], binding, context, out, valid, cost_deltas);
+                    return;
+                }
+                const std::size_t v = node.bound[i].index();
+                for (ObjectId o : objects_of(action.variables[v])) {
+                    binding[v] = o;
+                    expand(i + 1);
+                }
+                binding[v] = ObjectId();
+            };
+            expand(0);
+            break;
+        }
+        case EffectKind::when: {
+            const Dnf d = dnf(scope, node.condition, binding, false);
+            for (const Clause& clause : d) {
+                Clause merged = clause;
+                if (context != nullptr) {
+                    Dnf both = product(Dnf{*context}, Dnf{clause});
+                    if (both.empty()) continue;  // contradicts the enclosing condition
+                    merged = std::move(both[0]);
+                }
+                if (merged.positive.empty() && merged.negative.empty() && merged.numeric.empty())
+                    ground_effects(action, node.children[0], binding, nullptr, out, valid, cost_deltas);
+                else
+                    ground_effects(action, node.children[0], binding, &merged, out, valid, cost_deltas);
+            }
+            break;
+        }
+        default: {  // numeric effects
+            const std::vector<ObjectId> args = resolve_all(node.args, binding);
+            const std::string key = symbol_key(node.function.value(), args);
+            Linear value;
+            const ExprStatus status = linear(scope, node.value, binding, value);
+            if (cost_deltas != nullptr && context == nullptr && metric_coefficients_.count(key) != 0) {
+                if (status == ExprStatus::ok && value.is_constant() &&
+                    (node.kind == EffectKind::increase || node.kind == EffectKind::decrease))
+                    (*cost_deltas)[key] +=
+                        node.kind == EffectKind::increase ? value.constant : -value.constant;
+                else
+                    (*cost_deltas)[key] = std::numeric_limits<double>::quiet_NaN();
+            }
+            if (!relevant_function_[node.function.index()]) break;
+            if (status == ExprStatus::nonlinear)
+                fail("planner.nonlinear-expression", node.span,
+                     "numeric effect is not linear in the changing fluents");
+            if (status != ExprStatus::ok) {
+                valid = false;  // undefined value: the action cannot be applied
+                break;
+            }
+            NumericEffect e;
+            e.variable = numeric_var(node.function, args);
+            e.value = to_expression(value);
+            switch (node.kind) {
+                case EffectKind::assign: e.kind = NumericEffectKind::assign; break;
+                case EffectKind::increase: e.kind = NumericEffectKind::increase; break;
+                case EffectKind::decrease: e.kind = NumericEffectKind::decrease; break;
+                case EffectKind::scale_up: e.kind = NumericEffectKind::scale_up; break;
+                default: e.kind = NumericEffectKind::scale_down; break;
+            }
+            if ((e.kind == NumericEffectKind::scale_up || e.kind == NumericEffectKind::scale_down) &&
+                !e.value.is_constant())
+                fail("planner.nonlinear-expression", node.span, "scaling by a changing fluent is not linear");
+            ConditionalEffect* c = target();
+            (c ? c->numeric : out.numeric).push_back(std::move(e));
+            break;
+        }
+    }
+}
+
+static void sort_unique(std::vector<FactId>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
+    const pddl::Action& action = domain_.actions[instance.schema];
+    Binding binding(action.variables.size());
+    std::copy(instance.args.begin(), instance.args.end(), binding.begin());
+    const Scope scope{&domain_.formulas, &action.variables};
+    const Dnf pre = dnf(scope, action.precondition, binding, false);
+    if (pre.empty()) return;
+    GroundAction base;
+    base.schema = pddl::ActionId(instance.schema);
+    base.args = instance.args;
+    bool valid = true;
+    std::map<std::string, double> deltas;
+    ground_effects(action, action.effect, binding, nullptr, base, valid, metric_usable_ ? &deltas : nullptr);
+    if (!valid) return;
+    if (metric_usable_) {
+        double cost = 0.0;
+        for (const auto& [key, delta] : deltas) cost += metric_coefficients_[key] * delta;
+        base.cost = std::isnan(cost) ? 1.0 : std::max(0.0, cost);
+    }
+    sort_unique(base.add);
+    sort_unique(base.del);
+    for (ConditionalEffect& e : base.conditional) {
+        sort_unique(e.add);
+        sort_unique(e.del);
+        sort_unique(e.condition.positive);
+        sort_unique(e.condition.negative);
+    }
+    for (const Clause& clause : pre) {
+        GroundAction a = base;
+        a.precondition.positive = clause.positive;
+        a.precondition.negative = clause.negative;
+        a.precondition.numeric = clause.numeric;
+        sort_unique(a.precondition.positive);
+        sort_unique(a.precondition.negative);
+        // An add that is already required and not deleted changes nothing.
+        if (a.add.empty() && a.del.empty() && a.numeric.empty() && a.conditional.empty()) continue;
+        task.actions.push_back(std::move(a));
+    }
+}
+
+GroundTask Grounder::run() {
+    classify_symbols();
+    build_type_table();
+    build_schemas();
+    by_predicate_.assign(domain_.predicates.size(), {});
+
+    // Metric: minimise a linear combination of changing fluents -> action costs.
+    if (problem_.metric && problem_.metric->expression.valid()) {
+        std::function<bool(ExpressionId, double)> collect = [&](ExpressionId id, double sign) -> bool {
+            const pddl::ExpressionNode& n = problem_.formulas.at(id);
+            switch (n.kind) {
+                case ExpressionKind::number: return true;
+                case ExpressionKind::fluent:
+                    if (!static_function_[n.function.index()])
+                        metric_coefficients_[symbol_key(n.function.value(), [&] {
+                            std::vector<ObjectId> a;
+                            for (const Term& t : n.args) a.push_back(t.object_id());
+                            return a;
+                        }())] += sign;
+                    return true;
+                case ExpressionKind::add:
+                    for (ExpressionId c : n.children)
+                        if (!collect(c, sign)) return false;
+                    return true;
+                case ExpressionKind::subtract:
+                    return collect(n.children[0], sign) &&
+                           (n.children.size() < 2 || collect(n.children[1], -sign));
+                case ExpressionKind::negate: return collect(n.children[0], -sign);
+                case ExpressionKind::multiply: {
+                    // constant * fluent only
+                    double k = 1.0;
+                    ExpressionId other;
+                    for (ExpressionId c : n.children) {
+                        if (problem_.formulas.at(c).kind == ExpressionKind::number)
+                            k *= problem_.formulas.at(c).value;
+                        else if (!other.valid())
+                            other = c;
+                        else
+                            return false;
+                    }
+                    return !other.valid() || collect(other, sign * k);
+                }
+                default: return false;
+            }
+        };
+        metric_usable_ = collect(problem_.metric->expression, problem_.metric->minimize ? 1.0 : -1.0) &&
+                         !metric_coefficients_.empty();
+        if (!metric_usable_) metric_coefficients_.clear();
+    }
+
+    for (const pddl::GroundAtom& atom : problem_.init)
+        intern_atom(atom.predicate, atom.args, static_predicate_[atom.predicate.index()]);
+    // Schemas with only static (or no) precondition atoms: enumerate once.
+    for (const Schema& schema : schemas_) {
+        if (schema.has_fluent_atom) continue;
+        Binding binding(domain_.action(schema.id).variables.size());
+        std::vector<char> used(schema.atoms.size(), 0);
+        extend(schema, used, binding, schema.atoms.size());
+    }
+    auto drain_pending = [&] {
+        for (std::size_t k = 0; k < pending_.size(); ++k) {
+            const Instance& inst = instances_[pending_[k]];
+            const pddl::Action& action = domain_.actions[inst.schema];
+            Binding binding(action.variables.size());
+            std::copy(inst.args.begin(), inst.args.end(), binding.begin());
+            relaxed_effects(action, action.effect, binding);
+        }
+        pending_.clear();
+    };
+    drain_pending();
+    while (!queue_.empty()) {
+        const std::uint32_t atom = queue_.front();
+        queue_.pop_front();
+        make_available(atom);
+        trigger(atom);
+        drain_pending();
+        check_time();
+    }
+
+    GroundTask task;
+    task.facts = fact_table_;
+    for (const Instance& inst : instances_) {
+        finish_instance(inst, task);
+        check_time();
+    }
+
+    // Goal: one alternative is the goal itself; several get an artificial action each.
+    {
+        Binding binding(problem_.goal_variables.size());
+        const Scope scope{&problem_.formulas, &problem_.goal_variables};
+        const Dnf goal = dnf(scope, problem_.goal, binding, false);
+        if (goal.empty()) {
+            task.goal_impossible = true;
+        } else if (goal.size() == 1) {
+            task.goal.positive = goal[0].positive;
+            task.goal.negative = goal[0].negative;
+            task.goal.numeric = goal[0].numeric;
+            sort_unique(task.goal.positive);
+            sort_unique(task.goal.negative);
+        } else {
+            const FactId reached(task.facts.size());
+            task.facts.push_back(GroundFact{});
+            for (const Clause& c : goal) {
+                GroundAction a;
+                a.precondition.positive = c.positive;
+                a.precondition.negative = c.negative;
+                a.precondition.numeric = c.numeric;
+                sort_unique(a.precondition.positive);
+                sort_unique(a.precondition.negative);
+                a.add.push_back(reached);
+                a.cost = 0.0;
+                task.actions.push_back(std::move(a));
+            }
+            task.goal.positive.push_back(reached);
+        }
+    }
+
+    task.numeric_vars = numeric_vars_;
+    task.initial_values.assign(numeric_vars_.size(), std::numeric_limits<double>::quiet_NaN());
+    for (std::size_t i = 0; i < numeric_vars_.size(); ++i) {
+        auto it = init_values_.find(symbol_key(numeric_vars_[i].function.value(), numeric_vars_[i].args));
+        if (it != init_values_.end()) task.initial_values[i] = it->second;
+    }
+    for (const pddl::GroundAtom& atom : problem_.init) {
+        auto it = atom_ids_.find(symbol_key(atom.predicate.value(), atom.args));
+        if (!atom_static_[it->second])
+            task.initial_facts.push_back(FactId(static_cast<std::size_t>(atom_fact_[it->second])));
+    }
+    sort_unique(task.initial_facts);
+    task.has_costs = metric_usable_;
+    task.metric_maximize = problem_.metric && !problem_.metric->minimize;
+
+    GroundingIndex& index = task.index;
+    for (std::size_t i = 0; i < fact_table_.size(); ++i)
+        index.facts.emplace(symbol_key(fact_table_[i].predicate.value(), fact_table_[i].args), FactId(i));
+    index.numeric_vars = numeric_ids_;
+    for (std::size_t i = 0; i < atoms_.size(); ++i)
+        if (atom_static_[i])
+            index.static_true.insert(symbol_key(atoms_[i].predicate.value(), atoms_[i].args));
+    for (const pddl::FluentValue& v : problem_.init_fluents)
+        if (static_function_[v.function.index()])
+            index.static_values[symbol_key(v.function.value(), v.args)] = v.value;
+    index.static_predicate = static_predicate_;
+    index.static_function = static_function_;
+    index.relevant_function = relevant_function_;
+    return task;
+}
+
+}  // namespace
+
+Result<GroundTask> ground(const pddl::Domain& domain, const pddl::Problem& problem,
+                          const GroundingOptions& options) {
+    try {
+        Grounder grounder(domain, problem, options);
+        return grounder.run();
+    } catch (const DiagnosticError& error) {
+        return Result<GroundTask>(error.diagnostic());
+    } catch (const TimeUp&) {
+        Diagnostic d;
+        d.code = "planner.time-limit";
+        d.message = "time limit reached while grounding";
+        d.span.file = problem.file;
+        return Result<GroundTask>(std::move(d));
+    }
+}
+
+}  // namespace optio::planner

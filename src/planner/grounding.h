@@ -1,0 +1,37 @@
+// Grounding: lifted pddl::Domain + pddl::Problem -> planner::GroundTask.
+//
+// Relaxed reachability, Datalog style: a fact queue seeded with the initial
+// fluent facts; each fact popped triggers only the action schemas that have a
+// positive precondition atom on its predicate, and the remaining precondition
+// atoms are joined against an index by (predicate, argument position, object),
+// so work is proportional to the instantiations found, not to objects^arity.
+// Static predicates and functions (never changed by an effect) are folded
+// away. After the fixpoint every reached instance is brought to ground form:
+// preconditions in disjunctive normal form (quantifiers expanded over typed
+// objects; one ground action per alternative), conditional effects kept as
+// ground conditional effects, numeric expressions as linear expressions over
+// the relevant numeric variables (products become constant once static
+// functions are folded, as in Metric-FF; a product of two changing variables
+// is reported as planner.nonlinear-expression).
+#pragma once
+
+#include <chrono>
+#include <optional>
+
+#include "core/result.h"
+#include "pddl/ast.h"
+#include "planner/task.h"
+
+namespace optio::planner {
+
+struct GroundingOptions {
+    std::optional<std::chrono::steady_clock::time_point> deadline;  // gives planner.time-limit
+    std::size_t max_dnf_alternatives = 4096;
+};
+
+// Diagnostics: planner.time-limit, planner.nonlinear-expression,
+// planner.dnf-too-large, planner.unsupported.
+[[nodiscard]] Result<GroundTask> ground(const pddl::Domain& domain, const pddl::Problem& problem,
+                                        const GroundingOptions& options = {});
+
+}  // namespace optio::planner

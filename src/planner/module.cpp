@@ -1,2 +1,0 @@
-// placeholder so the module has a translation unit until its first source lands
-namespace optio::planner {}

@@ -1,0 +1,393 @@
+#include "planner/planner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <new>
+
+#include "planner/grounding.h"
+#if OPTIO_HAVE_PDDL_VALIDATOR
+#include "pddl/validator.h"
+#endif
+
+namespace optio::planner {
+
+using Clock = std::chrono::steady_clock;
+
+const char* to_string(PlanStatus status) {
+    switch (status) {
+        case PlanStatus::solved: return "solved";
+        case PlanStatus::unsolvable: return "unsolvable";
+        case PlanStatus::no_plan_found: return "no_plan_found";
+        case PlanStatus::time_limit: return "time_limit";
+        case PlanStatus::memory_limit: return "memory_limit";
+        case PlanStatus::input_error: return "input_error";
+        case PlanStatus::planner_error: return "planner_error";
+    }
+    return "planner_error";
+}
+
+pddl::Plan to_plan(const GroundTask& task, const std::vector<OperatorId>& operators) {
+    pddl::Plan plan;
+    for (OperatorId op : operators) {
+        const GroundAction& a = task.actions[op.index()];
+        if (a.artificial()) continue;
+        plan.steps.push_back(pddl::PlanStep{a.schema, a.args, {}});
+    }
+    return plan;
+}
+
+namespace {
+
+std::optional<Clock::time_point> deadline_of(const PlanOptions& options, Clock::time_point start) {
+    if (!options.time_limit_seconds) return std::nullopt;
+    return start + std::chrono::duration_cast<Clock::duration>(
+                       std::chrono::duration<double>(*options.time_limit_seconds));
+}
+
+PlanStatus status_of(SearchOutcome outcome) {
+    switch (outcome) {
+        case SearchOutcome::solved: return PlanStatus::solved;
+        case SearchOutcome::unsolvable: return PlanStatus::unsolvable;
+        case SearchOutcome::gave_up: return PlanStatus::no_plan_found;
+        case SearchOutcome::time_limit: return PlanStatus::time_limit;
+        case SearchOutcome::memory_limit: return PlanStatus::memory_limit;
+    }
+    return PlanStatus::planner_error;
+}
+
+double plan_cost(const GroundTask& task, const std::vector<OperatorId>& plan) {
+    double cost = 0.0;
+    for (OperatorId op : plan) {
+        const GroundAction& a = task.actions[op.index()];
+        cost += a.artificial() ? 0.0 : (task.has_costs ? a.cost : 1.0);
+    }
+    return cost;
+}
+
+// Replays the plan on the ground task: a cheap self-check independent of the
+// heuristics (the lifted validator is the real check, below).
+bool replays(const GroundTask& task, const State& initial, const Condition& goal,
+             const std::vector<OperatorId>& plan) {
+    State s = initial;
+    for (OperatorId op : plan) {
+        if (!applicable(task.actions[op.index()], s)) return false;
+        s = successor(task.actions[op.index()], s);
+    }
+    return holds(goal, s);
+}
+
+void validate(const pddl::Domain& domain, const pddl::Problem& problem, PlanResult& result) {
+#if OPTIO_HAVE_PDDL_VALIDATOR
+    const pddl::ValidationReport report = pddl::validate_plan(domain, problem, *result.plan);
+    if (!report.valid) {
+        result.status = PlanStatus::planner_error;
+        result.diagnostics.error("planner.invalid-plan", SourceSpan{problem.file},
+                                 "the plan found does not pass the validator: " + report.reason);
+        result.diagnostics.append(report.diagnostics);
+        result.plan.reset();
+        return;
+    }
+    result.cost = report.cost;
+    result.plan->cost = report.cost;
+#else
+    (void)domain;
+    (void)problem;
+    (void)result;
+#endif
+}
+
+// Search (with optional anytime improvement), self-check, validation.
+void solve(const GroundTask& task, const State& initial, const Condition& goal, const PlanOptions& options,
+           std::optional<Clock::time_point> deadline, const pddl::Domain& domain,
+           const pddl::Problem& problem, PlanResult& result) {
+    SearchOptions so;
+    so.algorithm = options.algorithm;
+    so.weight = options.weight;
+    so.deadline = deadline;
+    so.memory_limit_mb = options.memory_limit_mb;
+    SearchResult best = run_search(task, initial, goal, so);
+    result.statistics.expansions += best.statistics.expansions;
+    result.statistics.evaluations += best.statistics.evaluations;
+    result.statistics.generated += best.statistics.generated;
+    result.statistics.search_seconds += best.statistics.seconds;
+    result.status = status_of(best.outcome);
+    if (best.outcome != SearchOutcome::solved) return;
+    best.cost = plan_cost(task, best.plan);
+
+    if (options.anytime_seconds && *options.anytime_seconds > 0 &&
+        options.algorithm != SearchAlgorithm::astar) {
+        // LAMA-style restarts: weighted A* at falling weights, bounded by the best cost so far.
+        auto stop = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(*options.anytime_seconds));
+        if (deadline && *deadline < stop) stop = *deadline;
+        for (double w : {5.0, 3.0, 2.0, 1.5, 1.0}) {
+            if (Clock::now() >= stop) break;
+            SearchOptions again = so;
+            again.algorithm = SearchAlgorithm::wastar;
+            again.weight = w;
+            again.deadline = stop;
+            again.cost_bound = best.cost;
+            SearchResult better = run_search(task, initial, goal, again);
+            result.statistics.expansions += better.statistics.expansions;
+            result.statistics.evaluations += better.statistics.evaluations;
+            result.statistics.search_seconds += better.statistics.seconds;
+            if (better.outcome == SearchOutcome::solved) {
+                better.cost = plan_cost(task, better.plan);
+                if (better.cost < best.cost) best = std::move(better);
+            }
+        }
+    }
+    if (!replays(task, initial, goal, best.plan)) {
+        result.status = PlanStatus::planner_error;
+        result.diagnostics.error("planner.internal", SourceSpan{problem.file},
+                                 "search returned a plan that does not replay on the ground task");
+        return;
+    }
+    result.plan = to_plan(task, best.plan);
+    result.cost = best.cost;
+    result.plan->cost = best.cost;
+    if (options.validate) validate(domain, problem, result);
+}
+
+void fill_task_statistics(const GroundTask& task, PlanStatistics& s) {
+    s.facts = task.fact_count();
+    s.actions = task.actions.size();
+    s.numeric_variables = task.numeric_count();
+}
+
+PlanResult grounding_failure(const Result<GroundTask>& grounded) {
+    PlanResult result;
+    result.diagnostics = grounded.diagnostics();
+    const bool timeout = std::any_of(grounded.diagnostics().begin(), grounded.diagnostics().end(),
+                                     [](const Diagnostic& d) { return d.code == "planner.time-limit"; });
+    result.status = timeout ? PlanStatus::time_limit : PlanStatus::input_error;
+    return result;
+}
+
+}  // namespace
+
+PlanResult EmbeddedPlanner::plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                                 const PlanOptions& options) {
+    const auto start = Clock::now();
+    const auto deadline = deadline_of(options, start);
+    PlanResult result;
+    try {
+        GroundingOptions go;
+        go.deadline = deadline;
+        Result<GroundTask> grounded = ground(domain, problem, go);
+        const double grounding = std::chrono::duration<double>(Clock::now() - start).count();
+        if (!grounded.ok()) {
+            result = grounding_failure(grounded);
+        } else {
+            const GroundTask& task = grounded.value();
+            fill_task_statistics(task, result.statistics);
+            if (task.goal_impossible) {
+                result.status = PlanStatus::unsolvable;
+            } else {
+                solve(task, initial_state(task), task.goal, options, deadline, domain, problem, result);
+            }
+        }
+        result.statistics.grounding_seconds = grounding;
+    } catch (const std::bad_alloc&) {
+        result = PlanResult{};
+        result.status = PlanStatus::memory_limit;
+        result.diagnostics.error("planner.memory-limit", SourceSpan{problem.file}, "out of memory");
+    }
+    result.statistics.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    result.statistics.peak_memory_mb = peak_memory_mb();
+    return result;
+}
+
+// ---------------------------------------------------------------- replanning
+
+Result<Replanner> Replanner::create(const pddl::Domain& domain, const pddl::Problem& problem,
+                                    PlanOptions options) {
+    Replanner replanner(domain, problem, options);
+    GroundingOptions go;
+    if (options.time_limit_seconds) go.deadline = deadline_of(options, Clock::now());
+    Result<GroundTask> grounded = ground(domain, problem, go);
+    if (!grounded.ok()) return Result<Replanner>(grounded.diagnostics());
+    replanner.task_ = std::make_unique<GroundTask>(std::move(grounded).value());
+    return replanner;
+}
+
+namespace {
+
+// The problem with `atoms`/`fluents` as its initial state and `goal` (if any) as its goal.
+pddl::Problem restate(const pddl::Problem& base, const GroundingIndex& index,
+                      const std::vector<pddl::GroundAtom>& atoms,
+                      const std::vector<pddl::FluentValue>& fluents, const std::optional<GoalSpec>& goal) {
+    pddl::Problem p = base;
+    std::vector<pddl::GroundAtom> init;
+    // Static atoms the caller did not list keep their initial truth.
+    std::unordered_set<std::string> given;
+    for (const pddl::GroundAtom& a : atoms) given.insert(symbol_key(a.predicate.value(), a.args));
+    for (const pddl::GroundAtom& a : base.init)
+        if (index.static_predicate[a.predicate.index()] &&
+            !given.count(symbol_key(a.predicate.value(), a.args)))
+            init.push_back(a);
+    init.insert(init.end(), atoms.begin(), atoms.end());
+    p.init = std::move(init);
+    std::unordered_map<std::string, std::size_t> position;
+    for (std::size_t i = 0; i < p.init_fluents.size(); ++i)
+        position[symbol_key(p.init_fluents[i].function.value(), p.init_fluents[i].args)] = i;
+    for (const pddl::FluentValue& v : fluents) {
+        auto it = position.find(symbol_key(v.function.value(), v.args));
+        if (it != position.end())
+            p.init_fluents[it->second].value = v.value;
+        else
+            p.init_fluents.push_back(v);
+    }
+    if (goal) {
+        pddl::ConditionNode conjunction;
+        conjunction.kind = pddl::ConditionKind::conjunction;
+        auto atom_node = [&](const pddl::GroundAtom& a) {
+            pddl::ConditionNode n;
+            n.kind = pddl::ConditionKind::atom;
+            n.predicate = a.predicate;
+            for (pddl::ObjectId o : a.args) n.args.push_back(pddl::Term::object(o));
+            return p.formulas.add(std::move(n));
+        };
+        for (const pddl::GroundAtom& a : goal->atoms) conjunction.children.push_back(atom_node(a));
+        for (const pddl::GroundAtom& a : goal->negated) {
+            pddl::ConditionNode n;
+            n.kind = pddl::ConditionKind::negation;
+            n.children.push_back(atom_node(a));
+            conjunction.children.push_back(p.formulas.add(std::move(n)));
+        }
+        for (const NumericGoal& g : goal->numeric) {
+            pddl::ExpressionNode f;
+            f.kind = pddl::ExpressionKind::fluent;
+            f.function = g.function;
+            for (pddl::ObjectId o : g.args) f.args.push_back(pddl::Term::object(o));
+            pddl::ExpressionNode value;
+            value.kind = pddl::ExpressionKind::number;
+            value.value = g.value;
+            pddl::ConditionNode n;
+            n.kind = pddl::ConditionKind::compare;
+            n.comparator = g.comparator;
+            n.lhs = p.formulas.add(std::move(f));
+            n.rhs = p.formulas.add(std::move(value));
+            conjunction.children.push_back(p.formulas.add(std::move(n)));
+        }
+        p.goal = p.formulas.add(std::move(conjunction));
+        p.goal_variables.clear();
+    }
+    return p;
+}
+
+}  // namespace
+
+PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
+                                const std::vector<pddl::FluentValue>& fluents,
+                                const std::optional<GoalSpec>& goal) {
+    const auto start = Clock::now();
+    const auto deadline = deadline_of(options_, start);
+    PlanResult result;
+    const GroundingIndex* index = &task_->index;
+
+    // Does the state (and goal) stay inside the grounded universe?
+    bool inside = true;
+    std::vector<FactId> facts;
+    for (const pddl::GroundAtom& a : atoms) {
+        const std::string key = symbol_key(a.predicate.value(), a.args);
+        if (index->static_predicate[a.predicate.index()]) {
+            if (!index->static_true.count(key)) inside = false;
+            continue;
+        }
+        auto it = index->facts.find(key);
+        if (it == index->facts.end())
+            inside = false;
+        else
+            facts.push_back(it->second);
+    }
+    std::vector<double> values = task_->initial_values;
+    for (const pddl::FluentValue& v : fluents) {
+        const std::string key = symbol_key(v.function.value(), v.args);
+        if (index->static_function[v.function.index()]) {
+            auto it = index->static_values.find(key);
+            if (it == index->static_values.end() || it->second != v.value) inside = false;
+            continue;
+        }
+        auto it = index->numeric_vars.find(key);
+        if (it != index->numeric_vars.end()) values[it->second.index()] = v.value;
+    }
+    Condition target = task_->goal;
+    bool goal_impossible = task_->goal_impossible;
+    if (goal) {
+        target = Condition{};
+        goal_impossible = false;
+        for (const pddl::GroundAtom& a : goal->atoms) {
+            const std::string key = symbol_key(a.predicate.value(), a.args);
+            if (index->static_predicate[a.predicate.index()]) {
+                if (!index->static_true.count(key)) goal_impossible = true;
+                continue;
+            }
+            auto it = index->facts.find(key);
+            if (it == index->facts.end())
+                goal_impossible = true;  // outside the universe: unreachable from inside it
+            else
+                target.positive.push_back(it->second);
+        }
+        for (const pddl::GroundAtom& a : goal->negated) {
+            const std::string key = symbol_key(a.predicate.value(), a.args);
+            if (index->static_predicate[a.predicate.index()]) {
+                if (index->static_true.count(key)) goal_impossible = true;
+                continue;
+            }
+            auto it = index->facts.find(key);
+            if (it != index->facts.end()) target.negative.push_back(it->second);
+        }
+        for (const NumericGoal& g : goal->numeric) {
+            const std::string key = symbol_key(g.function.value(), g.args);
+            auto it = index->numeric_vars.find(key);
+            if (it == index->numeric_vars.end()) {
+                inside = false;  // not tracked by this grounding: re-ground with the goal
+                continue;
+            }
+            NumericCondition c;
+            c.expression.constant = -g.value;
+            c.expression.terms.emplace_back(it->second, 1.0);
+            c.comparator = g.comparator;
+            target.numeric.push_back(std::move(c));
+        }
+    }
+
+    pddl::Problem stated = restate(problem_, *index, atoms, fluents, goal);
+    try {
+        if (!inside) {
+            GroundingOptions go;
+            go.deadline = deadline;
+            Result<GroundTask> grounded = ground(*domain_, stated, go);
+            if (!grounded.ok()) {
+                result = grounding_failure(grounded);
+                return result;
+            }
+            task_ = std::make_unique<GroundTask>(std::move(grounded).value());
+            problem_ = stated;
+            ++regroundings_;
+            index = &task_->index;
+            facts = task_->initial_facts;
+            values = task_->initial_values;
+            target = task_->goal;
+            goal_impossible = task_->goal_impossible;
+            result.statistics.grounding_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+        }
+        fill_task_statistics(*task_, result.statistics);
+        if (goal_impossible) {
+            result.status = PlanStatus::unsolvable;
+        } else {
+            std::sort(target.positive.begin(), target.positive.end());
+            solve(*task_, make_state(*task_, facts, values), target, options_, deadline, *domain_, stated,
+                  result);
+        }
+    } catch (const std::bad_alloc&) {
+        result = PlanResult{};
+        result.status = PlanStatus::memory_limit;
+    }
+    result.statistics.regroundings = regroundings_;
+    result.statistics.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    return result;
+}
+
+}  // namespace optio::planner

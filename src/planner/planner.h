@@ -1,0 +1,164 @@
+// The planner interface: one call from a lifted task to a typed, validated plan.
+//
+//   Planner            interface: plan(domain, problem, options) -> PlanResult
+//   EmbeddedPlanner    grounding + heuristic search inside this process
+//   ExternalPlanner    any PDDL planner binary, driven by a command template
+//                      "{domain} {problem} {plan}"; the plan is read from the
+//                      {plan} file (IPC format) or from stdout (IPC lines or
+//                      FF's "step 0: MOVE A B" listing); time and memory
+//                      limits enforced with setrlimit and SIGKILL.
+//
+// Every returned plan has been checked with pddl::validate_plan (PlanStatus
+// planner_error if a planner returns a plan the validator rejects).
+//
+// Replanning (for the executor): ground once, then plan from any state.
+//
+//   auto replanner = Replanner::create(domain, problem, options);   // grounds
+//   PlanResult r = replanner->plan_from(atoms, fluents);            // problem's goal
+//   PlanResult r2 = replanner->plan_from(atoms, fluents, GoalSpec{...});  // new goal
+//
+//   - `atoms` lists the fluent atoms that are true (closed world); atoms of
+//     static predicates may be omitted: they keep their initial truth.
+//   - `fluents` gives numeric values; functions not listed keep the problem's
+//     initial values.
+//   - Re-grounding happens only when the state or goal leaves the grounded
+//     universe: a true fluent atom that grounding found unreachable, a static
+//     atom that was false in the initial state, a static function with a new
+//     value, or a numeric goal on a function the search does not track. Then
+//     the task is re-grounded from that state (and goal) once, and kept for
+//     the next calls. statistics().regroundings counts these.
+//   - The Domain passed to create() must outlive the Replanner.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "pddl/ast.h"
+#include "pddl/plan.h"
+#include "planner/search.h"
+#include "planner/task.h"
+
+namespace optio::planner {
+
+enum class PlanStatus {
+    solved,
+    unsolvable,
+    no_plan_found,
+    time_limit,
+    memory_limit,
+    input_error,
+    planner_error
+};
+
+[[nodiscard]] const char* to_string(PlanStatus status);
+
+struct PlanStatistics {
+    std::size_t facts = 0;
+    std::size_t actions = 0;
+    std::size_t numeric_variables = 0;
+    double grounding_seconds = 0.0;
+    double search_seconds = 0.0;
+    double total_seconds = 0.0;
+    std::uint64_t expansions = 0;
+    std::uint64_t evaluations = 0;
+    std::uint64_t generated = 0;
+    std::size_t peak_memory_mb = 0;
+    std::size_t regroundings = 0;    // Replanner only
+    std::optional<int> exit_status;  // ExternalPlanner: the process's exit status
+    std::optional<int> signal;       // ExternalPlanner: the signal that ended it
+    std::string planner_stderr;      // ExternalPlanner: tail of its stderr
+};
+
+struct PlanOptions {
+    SearchAlgorithm algorithm = SearchAlgorithm::gbfs;
+    double weight = 5.0;
+    std::optional<double> time_limit_seconds;
+    std::size_t memory_limit_mb = 0;        // 0 = none
+    std::optional<double> anytime_seconds;  // keep improving the first plan for this long
+    bool validate = true;
+};
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::planner_error;
+    std::optional<pddl::Plan> plan;
+    double cost = 0.0;  // metric value (validator), else plan length
+    PlanStatistics statistics;
+    DiagnosticList diagnostics;
+};
+
+class Planner {
+public:
+    virtual ~Planner() = default;
+    [[nodiscard]] virtual std::string name() const = 0;
+    [[nodiscard]] virtual PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                                          const PlanOptions& options) = 0;
+};
+
+class EmbeddedPlanner final : public Planner {
+public:
+    [[nodiscard]] std::string name() const override { return "embedded"; }
+    [[nodiscard]] PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                                  const PlanOptions& options) override;
+};
+
+struct ExternalPlannerConfig {
+    std::string command;                     // e.g. "ff -o {domain} -f {problem}"; run with /bin/sh -c
+    std::optional<std::string> domain_file;  // use these files as they are, else write the model
+    std::optional<std::string> problem_file;
+    std::string work_directory;  // "" = a fresh directory under $TMPDIR
+};
+
+class ExternalPlanner final : public Planner {
+public:
+    explicit ExternalPlanner(ExternalPlannerConfig config) : config_(std::move(config)) {}
+    [[nodiscard]] std::string name() const override { return "external"; }
+    [[nodiscard]] PlanResult plan(const pddl::Domain& domain, const pddl::Problem& problem,
+                                  const PlanOptions& options) override;
+
+private:
+    ExternalPlannerConfig config_;
+};
+
+// A numeric goal "(comparator (function args) value)".
+struct NumericGoal {
+    pddl::FunctionId function;
+    std::vector<pddl::ObjectId> args;
+    pddl::Comparator comparator = pddl::Comparator::greater_equal;
+    double value = 0.0;
+};
+
+struct GoalSpec {
+    std::vector<pddl::GroundAtom> atoms;    // must be true
+    std::vector<pddl::GroundAtom> negated;  // must be false
+    std::vector<NumericGoal> numeric;
+};
+
+class Replanner {
+public:
+    [[nodiscard]] static Result<Replanner> create(const pddl::Domain& domain, const pddl::Problem& problem,
+                                                  PlanOptions options = {});
+    [[nodiscard]] PlanResult plan_from(const std::vector<pddl::GroundAtom>& atoms,
+                                       const std::vector<pddl::FluentValue>& fluents,
+                                       const std::optional<GoalSpec>& goal = std::nullopt);
+    [[nodiscard]] const GroundTask& task() const { return *task_; }
+    [[nodiscard]] std::size_t regroundings() const { return regroundings_; }
+    void set_options(const PlanOptions& options) { options_ = options; }
+
+private:
+    Replanner(const pddl::Domain& domain, pddl::Problem problem, PlanOptions options)
+        : domain_(&domain), problem_(std::move(problem)), options_(options) {}
+
+    const pddl::Domain* domain_;
+    pddl::Problem problem_;
+    PlanOptions options_;
+    std::unique_ptr<GroundTask> task_;
+    std::size_t regroundings_ = 0;
+};
+
+// Converts a search plan to a typed plan (artificial goal actions dropped).
+[[nodiscard]] pddl::Plan to_plan(const GroundTask& task, const std::vector<OperatorId>& operators);
+
+}  // namespace optio::planner

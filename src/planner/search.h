@@ -1,0 +1,57 @@
+// Search algorithms over a GroundTask, from any state to any goal.
+//
+//   ehc     enforced hill-climbing with helpful actions and the FF heuristic;
+//           when it gets stuck, greedy best-first search takes over (Metric-FF)
+//   gbfs    greedy best-first search, lazy evaluation, FF heuristic, preferred
+//           operators in a second open list boosted on progress (LAMA-style)
+//   wastar  weighted A* (f = g + w h), eager, FF heuristic with action costs
+//   astar   A* with h_max: optimal plans (by metric cost, else length)
+//
+// Deterministic: ties break by insertion order; operators are generated in
+// id order. All algorithms stop at the deadline or the memory limit.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "planner/task.h"
+
+namespace optio::planner {
+
+enum class SearchAlgorithm { ehc, gbfs, wastar, astar };
+
+struct SearchOptions {
+    SearchAlgorithm algorithm = SearchAlgorithm::gbfs;
+    double weight = 5.0;  // wastar
+    std::optional<std::chrono::steady_clock::time_point> deadline;
+    std::size_t memory_limit_mb = 0;   // 0 = none; checked against the resident set size
+    std::optional<double> cost_bound;  // prune states with g >= bound (anytime search)
+};
+
+enum class SearchOutcome { solved, unsolvable, gave_up, time_limit, memory_limit };
+
+struct SearchStatistics {
+    std::uint64_t expansions = 0;
+    std::uint64_t evaluations = 0;
+    std::uint64_t generated = 0;
+    double seconds = 0.0;
+};
+
+struct SearchResult {
+    SearchOutcome outcome = SearchOutcome::gave_up;
+    std::vector<OperatorId> plan;
+    double cost = 0.0;
+    SearchStatistics statistics;
+};
+
+[[nodiscard]] SearchResult run_search(const GroundTask& task, const State& initial, const Condition& goal,
+                                      const SearchOptions& options);
+
+// Resident set size of this process in MB (Linux /proc), 0 if unknown.
+[[nodiscard]] std::size_t resident_memory_mb();
+// Peak resident set size of this process in MB.
+[[nodiscard]] std::size_t peak_memory_mb();
+
+}  // namespace optio::planner

@@ -1,0 +1,47 @@
+#include "planner/search.h"
+
+#include <fstream>
+
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include "planner/search/search_space.h"
+
+namespace optio::planner {
+
+std::size_t resident_memory_mb() {
+    std::ifstream statm("/proc/self/statm");
+    std::size_t pages = 0;
+    std::size_t resident = 0;
+    if (!(statm >> pages >> resident)) return 0;
+    return resident * static_cast<std::size_t>(sysconf(_SC_PAGESIZE)) / (1024 * 1024);
+}
+
+std::size_t peak_memory_mb() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<std::size_t>(usage.ru_maxrss) / 1024;
+}
+
+SearchResult run_search(const GroundTask& task, const State& initial, const Condition& goal,
+                        const SearchOptions& options) {
+    switch (options.algorithm) {
+        case SearchAlgorithm::ehc: {
+            SearchResult first = search::enforced_hill_climbing(task, initial, goal, options);
+            if (first.outcome != SearchOutcome::gave_up) return first;
+            // Metric-FF: hill-climbing failed, restart with a complete search.
+            SearchResult second = search::greedy_best_first(task, initial, goal, options);
+            second.statistics.expansions += first.statistics.expansions;
+            second.statistics.evaluations += first.statistics.evaluations;
+            second.statistics.generated += first.statistics.generated;
+            second.statistics.seconds += first.statistics.seconds;
+            return second;
+        }
+        case SearchAlgorithm::gbfs: return search::greedy_best_first(task, initial, goal, options);
+        case SearchAlgorithm::wastar: return search::weighted_astar(task, initial, goal, options, false);
+        case SearchAlgorithm::astar: return search::weighted_astar(task, initial, goal, options, true);
+    }
+    return {};
+}
+
+}  // namespace optio::planner

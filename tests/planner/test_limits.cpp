@@ -1,0 +1,37 @@
+#include <chrono>
+
+#include <gtest/gtest.h>
+
+#include "support.h"
+
+namespace optio::planner {
+namespace {
+
+TEST(Limits, TimeLimitStopsSearch) {
+    // visitall-16 takes far longer than 0.3 s with A*.
+    auto t = testing::load(testing::benchmark("visitall-sat11", "domain.pddl"),
+                           testing::benchmark("visitall-sat11", "instance-16.pddl"));
+    PlanOptions options;
+    options.algorithm = SearchAlgorithm::astar;
+    options.time_limit_seconds = 0.3;
+    const auto start = std::chrono::steady_clock::now();
+    PlanResult r = EmbeddedPlanner().plan(t.domain, t.problem, options);
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_EQ(r.status, PlanStatus::time_limit);
+    EXPECT_FALSE(r.plan);
+    EXPECT_LT(elapsed, 5.0);  // generous: limits are checked every few expansions
+}
+
+TEST(Limits, MemoryLimitStopsSearch) {
+    auto t = testing::load(testing::benchmark("visitall-sat11", "domain.pddl"),
+                           testing::benchmark("visitall-sat11", "instance-16.pddl"));
+    PlanOptions options;
+    options.algorithm = SearchAlgorithm::astar;
+    options.memory_limit_mb = 1;  // any process is bigger than this
+    options.time_limit_seconds = 30;
+    PlanResult r = EmbeddedPlanner().plan(t.domain, t.problem, options);
+    EXPECT_EQ(r.status, PlanStatus::memory_limit);
+}
+
+}  // namespace
+}  // namespace optio::planner
