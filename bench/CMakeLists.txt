@@ -1,1 +1,7 @@
 # benchmark drivers are added by each module (bench/<module>/)
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/pddl/CMakeLists.txt")
+  add_subdirectory(pddl)
+endif()
+if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/robot/CMakeLists.txt")
+  add_subdirectory(robot)
+endif()

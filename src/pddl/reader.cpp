@@ -1,5 +1,6 @@
 #include "pddl/reader.h"
 
+#include <algorithm>
 #include <array>
 #include <fstream>
 #include <sstream>
@@ -445,7 +446,10 @@ private:
 
     void objects() {
         element_ = "problem " + result_.name + " :objects";
-        for (auto& item : typed_list(TokenKind::name, "an object name")) {
+        std::vector<reading::TypedName> items = typed_list(TokenKind::name, "an object name");
+        result_.objects.reserve(result_.objects.size() + items.size());
+        object_index_.reserve(result_.objects.size() + items.size());
+        for (auto& item : items) {
             const auto id = static_cast<std::uint32_t>(result_.objects.size());
             auto [it, inserted] = object_index_.emplace(item.name, id);
             if (!inserted) {
@@ -503,8 +507,21 @@ private:
         }
     }
 
+    // Initial facts carry line and column only: their file is Problem::file. This saves
+    // an allocation per fact on problems with millions of them.
+    static SourceSpan fact_span(const Token& open) {
+        SourceSpan s;
+        s.line = open.line;
+        s.column = open.column;
+        return s;
+    }
+
     void init() {
         element_ = "problem " + result_.name + " :init";
+        // About one fact per 24 bytes of remaining text: no reallocation on big problems, and the
+        // unused tail of the reservation is never touched (no resident memory).
+        const std::size_t remaining = lexer_.text().size() - lexer_.peek().offset;
+        result_.init.reserve(std::max<std::size_t>(result_.init.size(), remaining / 24));
         std::vector<Token> tokens;
         while (lexer_.peek().kind != TokenKind::close) {
             const Token open = expect_open("'(' starting an initial fact");
@@ -513,7 +530,7 @@ private:
             bool ok = true;
             if (head.text == "=") {
                 FluentValue fluent;
-                fluent.span = span(open);
+                fluent.span = fact_span(open);
                 expect_open("'(' starting the function");
                 const Token name_token = expect(TokenKind::name, "a function name");
                 const auto function = resolve_function(name_token);
@@ -539,7 +556,7 @@ private:
                 continue;
             } else {
                 GroundAtom atom;
-                atom.span = span(open);
+                atom.span = fact_span(open);
                 const auto predicate = resolve_predicate(head);
                 ground_args(atom.args, tokens, ok);
                 if (predicate) {
