@@ -97,6 +97,12 @@ public:
                     .element = "metric";
             }
         }
+        if (plan.cost && std::fabs(*plan.cost - report.cost) > 1e-6 * std::max(1.0, std::fabs(report.cost)))
+            report.diagnostics
+                .warning("plan.cost-mismatch", SourceSpan{},
+                         "the plan states cost " + number_text(*plan.cost) + ", the validator computes " +
+                             number_text(report.cost))
+                .element = "plan";
         return report;
     }
 
