@@ -57,15 +57,10 @@ public:
         if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3, col_ = 1;
     }
 
-    std::vector<Token> run() {
-        std::vector<Token> tokens;
-        for (;;) {
-            skip_space();
-            Token token = next();
-            bool done = token.kind == Tok::end;
-            tokens.push_back(std::move(token));
-            if (done) return tokens;
-        }
+    // Tokens are produced on demand: a token list would cost far more memory than the text.
+    Token next_token() {
+        skip_space();
+        return next();
     }
 
     [[noreturn]] void fail(std::string code, std::uint32_t line, std::uint32_t col, std::string message,
@@ -252,8 +247,8 @@ std::string describe(const Token& token) {
 
 class Parser {
 public:
-    Parser(std::vector<Token> tokens, std::string_view text, std::string file)
-        : tokens_(std::move(tokens)), text_(text), file_(std::move(file)) {}
+    Parser(Lexer& lexer, std::string_view text, std::string file)
+        : lexer_(lexer), current_(lexer.next_token()), text_(text), file_(std::move(file)) {}
 
     RuleSet parse() {
         RuleSet rules;
@@ -272,12 +267,11 @@ public:
     }
 
 private:
-    [[nodiscard]] const Token& peek(std::size_t ahead = 0) const {
-        return tokens_[std::min(pos_ + ahead, tokens_.size() - 1)];
-    }
-    const Token& take() {
-        const Token& token = tokens_[pos_];
-        if (pos_ + 1 < tokens_.size()) ++pos_;
+    // The current token; a reference to it is valid until the next take().
+    [[nodiscard]] const Token& peek() const { return current_; }
+    Token take() {
+        Token token = std::move(current_);
+        current_ = token.kind == Tok::end ? token : lexer_.next_token();
         return token;
     }
     [[noreturn]] void fail(const Token& at, std::string code, std::string message,
@@ -290,7 +284,7 @@ private:
         d.source_line = line_of(text_, at.span.line);
         throw DiagnosticError(std::move(d));
     }
-    const Token& expect(Tok kind, const char* what) {
+    Token expect(Tok kind, const char* what) {
         if (peek().kind != kind)
             fail(peek(), "rules.syntax", std::string("expected ") + what + ", found " + describe(peek()));
         return take();
@@ -310,34 +304,32 @@ private:
     }
 
     ParameterRef ref() {
-        const Token& token = take();
+        Token token = take();
         return {token.text, token.kind == Tok::dollar ? '$' : '?', token.span};
     }
     Literal literal(const char* what) {
-        const Token& token = peek();
-        if (!is_value(token))
-            fail(token, "rules.missing-value",
-                 std::string("expected ") + what + ", found " + describe(token));
-        take();
-        return {token.text, token.kind == Tok::string, token.span};
+        if (!is_value(peek()))
+            fail(peek(), "rules.missing-value",
+                 std::string("expected ") + what + ", found " + describe(peek()));
+        Token token = take();
+        return {std::move(token.text), token.kind == Tok::string, std::move(token.span)};
     }
 
     // --------------------------------------------------------- high to low
     HighToLowRule high_rule() {
         HighToLowRule rule;
         rule.span = take().span;  // High:
-        const Token& head = peek();
         rule.action = name("an action name after 'High:'");
         expect(Tok::lparen, "'(' after the action name");
         if (peek().kind != Tok::rparen) {
             for (;;) {
-                const Token& at = peek();
+                Token at = peek();
                 if (is_ref(at)) take();  // `?speech` in a head is the same as `speech`
                 std::string parameter = name("a parameter name");
                 if (std::find(rule.parameters.begin(), rule.parameters.end(), parameter) !=
                     rule.parameters.end())
                     fail(at, "rules.duplicate-parameter",
-                         "parameter '" + parameter + "' appears twice in '" + head.text + "'");
+                         "parameter '" + parameter + "' appears twice in '" + rule.action + "'");
                 rule.parameters.push_back(parameter);
                 if (peek().kind != Tok::comma) break;
                 take();
@@ -572,8 +564,8 @@ private:
         return effect;
     }
 
-    std::vector<Token> tokens_;
-    std::size_t pos_ = 0;
+    Lexer& lexer_;
+    Token current_;
     std::string_view text_;
     std::string file_;
 };
@@ -583,7 +575,7 @@ private:
 Result<RuleSet> read_rules(std::string_view text, std::string file) {
     try {
         Lexer lexer(text, file);
-        Parser parser(lexer.run(), text, file);
+        Parser parser(lexer, text, file);
         return parser.parse();
     } catch (const DiagnosticError& error) {
         return Result<RuleSet>(error.diagnostic());

@@ -1,12 +1,21 @@
 #include "rules/runtime.h"
 
 #include <algorithm>
+#include <cctype>
 
 #include "core/text.h"
 
 namespace optio::rules {
 
 namespace {
+
+// PDDL names are case-insensitive; compared without allocating (selection runs per plan step).
+bool same_name(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) ==
+                      std::tolower(static_cast<unsigned char>(y));
+           });
+}
 
 Diagnostic make(std::string code, const SourceSpan& span, std::string message, std::string element) {
     Diagnostic d;
@@ -22,7 +31,7 @@ bool condition_holds(const HighToLowRule& rule, const ParameterCondition& condit
     auto it = std::find(rule.parameters.begin(), rule.parameters.end(), condition.parameter.name);
     if (it == rule.parameters.end()) return false;  // the reader rejects this; stay safe on built values
     const std::string& bound = action.args[static_cast<std::size_t>(it - rule.parameters.begin())];
-    bool equal = to_lower(bound) == to_lower(condition.value.text);
+    bool equal = same_name(bound, condition.value.text);
     return equal != condition.negated;
 }
 
@@ -54,10 +63,9 @@ std::optional<std::string> SpeechRotation::next(const Catalogue& catalogue, cons
 
 std::optional<std::size_t> select_variant(const RuleSet& rules, const GroundAction& action) {
     std::optional<std::size_t> best;
-    std::string name = to_lower(action.name);
     for (std::size_t i = 0; i < rules.high_to_low.size(); ++i) {
         const HighToLowRule& rule = rules.high_to_low[i];
-        if (rule.parameters.size() != action.args.size() || to_lower(rule.action) != name) continue;
+        if (rule.parameters.size() != action.args.size() || !same_name(rule.action, action.name)) continue;
         bool applies = std::all_of(rule.conditions.begin(), rule.conditions.end(),
                                    [&](const auto& c) { return condition_holds(rule, c, action); });
         if (!applies) continue;
@@ -76,11 +84,11 @@ Result<Expansion> expand(const RuleSet& rules, const GroundAction& action, const
         shown += ")";
         Diagnostic d = make("rules.no-rule-for-action", SourceSpan{rules.file, 0, 0, 0, 0},
                             "no high-to-low rule applies to '" + shown + "'", action.name);
-        std::size_t same_name = 0;
+        std::size_t named = 0;
         for (const auto& rule : rules.high_to_low)
-            if (to_lower(rule.action) == to_lower(action.name)) ++same_name;
-        if (same_name > 0)
-            d.notes.push_back(std::to_string(same_name) + " rule(s) for '" + action.name +
+            if (same_name(rule.action, action.name)) ++named;
+        if (named > 0)
+            d.notes.push_back(std::to_string(named) + " rule(s) for '" + action.name +
                               "' exist, but none has this arity and matching conditions");
         return Result<Expansion>(std::move(d));
     }

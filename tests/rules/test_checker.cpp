@@ -86,14 +86,7 @@ TEST(RulesChecker, ShadowedVariantIsAWarning) {
     EXPECT_FALSE(list.has_errors());
 }
 
-struct BadCase {
-    const char* file;
-    const char* code;
-    std::uint32_t line;
-    std::uint32_t column;
-    const char* message_part;
-    const char* note;  // expected first note, or ""
-};
+using testing::BadCase;
 
 class RulesCheckerBadInput : public ::testing::TestWithParam<BadCase> {};
 
@@ -104,16 +97,7 @@ TEST_P(RulesCheckerBadInput, GivesLocatedDiagnostic) {
     for (const auto& d : list)
         if (d.severity == Severity::error) errors.push_back(d);
     ASSERT_EQ(errors.size(), 1u) << format_diagnostics(list);
-    const Diagnostic& d = errors[0];
-    EXPECT_EQ(d.code, c.code) << format_diagnostic(d);
-    EXPECT_EQ(d.span.to_string(),
-              fixture(c.file) + ":" + std::to_string(c.line) + ":" + std::to_string(c.column))
-        << format_diagnostic(d);
-    EXPECT_NE(d.message.find(c.message_part), std::string::npos) << d.message;
-    if (*c.note) {
-        ASSERT_FALSE(d.notes.empty());
-        EXPECT_EQ(d.notes[0], c.note);
-    }
+    testing::expect_located(errors[0], c);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -136,10 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"rules_error_ordering_on_bool.rules", "rules.bad-comparison", 1, 5, "'<' needs a number", ""},
         BadCase{"rules_error_numeric_effect_from_string.rules", "rules.value-type-mismatch", 2, 26,
                 "'set' needs a number, but 'current_location' is string", ""}),
-    [](const auto& case_info) {
-        std::string name = case_info.param.file;
-        return name.substr(12, name.size() - 12 - 6);
-    });
+    [](const auto& case_info) { return testing::case_name(case_info.param); });
 
 }  // namespace
 }  // namespace optio::rules

@@ -150,13 +150,7 @@ Lows: print("say \"hi\"\\\n\t"))",
 }
 
 // The bad-input corpus of the reader: every case names its expected code and location.
-struct BadCase {
-    const char* file;
-    const char* code;
-    std::uint32_t line;
-    std::uint32_t column;
-    const char* message_part;
-};
+using testing::BadCase;
 
 class RulesReaderBadInput : public ::testing::TestWithParam<BadCase> {};
 
@@ -166,11 +160,7 @@ TEST_P(RulesReaderBadInput, GivesLocatedDiagnostic) {
     ASSERT_FALSE(result.ok());
     ASSERT_EQ(result.diagnostics().size(), 1u);
     const Diagnostic& d = result.diagnostics().items()[0];
-    EXPECT_EQ(d.code, c.code) << format_diagnostic(d);
-    EXPECT_EQ(d.span.file, fixture(c.file));
-    EXPECT_EQ(d.span.line, c.line) << format_diagnostic(d);
-    EXPECT_EQ(d.span.column, c.column) << format_diagnostic(d);
-    EXPECT_NE(d.message.find(c.message_part), std::string::npos) << d.message;
+    testing::expect_located(d, c);
     EXPECT_FALSE(d.source_line.empty());
 }
 
@@ -189,13 +179,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"rules_error_bad_comparison.rules", "rules.bad-comparison", 1, 20, "expected 'is'"},
         BadCase{"rules_error_condition_without_is.rules", "rules.bad-comparison", 1, 37,
                 "expected 'is' or 'is not'"}),
-    [](const auto& case_info) {
-        std::string name = case_info.param.file;
-        name = name.substr(12, name.size() - 12 - 6);  // strip "rules_error_" and ".rules"
-        for (char& ch : name)
-            if (ch == '-') ch = '_';
-        return name;
-    });
+    [](const auto& case_info) { return testing::case_name(case_info.param); });
 
 TEST(RulesReader, NotesSuggestTheIntendedName) {
     auto result = read_rules_file(fixture("rules_error_unknown_parameter.rules"));
