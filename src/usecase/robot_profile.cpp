@@ -54,10 +54,11 @@ public:
         check_duplicates(root);
         bool have_name = false;
         for (const auto& item : root) {
+            if (!plain_key(item.first)) continue;
             std::string key = item.first.Scalar();
             const YAML::Node& value = item.second;
             if (key == "name") {
-                if (auto text = scalar(value, "name")) {
+                if (auto text = scalar(item.first, value)) {
                     if (!is_name(*text))
                         error("profile.bad-name", value.Mark(),
                               "robot name '" + *text + "' must be a name (letters, digits, '_' or '-')");
@@ -65,7 +66,7 @@ public:
                     have_name = true;
                 }
             } else if (key == "description") {
-                if (auto text = scalar(value, "description")) profile.description = *text;
+                if (auto text = scalar(item.first, value)) profile.description = *text;
             } else if (key == "link") {
                 link(value, profile.link);
             } else {
@@ -117,12 +118,23 @@ private:
         }
     }
 
-    std::optional<std::string> scalar(const YAML::Node& value, const std::string& key) {
+    std::optional<std::string> scalar(const YAML::Node& key, const YAML::Node& value) {
+        if (value.IsNull()) {  // `name:` with nothing after it; the value has no position of its own
+            error("profile.expected-scalar", key.Mark(), "'" + key.Scalar() + "' has no value");
+            return std::nullopt;
+        }
         if (!value.IsScalar()) {
-            error("profile.expected-scalar", value.Mark(), "'" + key + "' must be a single value");
+            error("profile.expected-scalar", value.Mark(), "'" + key.Scalar() + "' must be a single value");
             return std::nullopt;
         }
         return value.Scalar();
+    }
+
+    // Keys are plain names; `? [a, b] : c` is valid YAML but means nothing here.
+    bool plain_key(const YAML::Node& key) {
+        if (key.IsScalar()) return true;
+        error("profile.expected-scalar", key.Mark(), "keys of robot.yaml must be plain names");
+        return false;
     }
 
     void unknown_key(const YAML::Node& key_node, const std::string& key,
@@ -132,8 +144,9 @@ private:
             d.notes.push_back("did you mean '" + near + "'?");
     }
 
-    std::optional<std::chrono::milliseconds> duration(const YAML::Node& value, const std::string& key) {
-        auto text = scalar(value, key);
+    std::optional<std::chrono::milliseconds> duration(const YAML::Node& key_node, const YAML::Node& value) {
+        std::string key = key_node.Scalar();
+        auto text = scalar(key_node, value);
         if (!text) return std::nullopt;
         auto parsed = parse_duration(*text);
         if (!parsed) {
@@ -151,10 +164,11 @@ private:
             return;
         }
         for (const auto& item : node) {
+            if (!plain_key(item.first)) continue;
             std::string key = item.first.Scalar();
             const YAML::Node& value = item.second;
             if (key == "default_timeout") {
-                if (auto d = duration(value, key)) link.default_timeout = *d;
+                if (auto d = duration(item.first, value)) link.default_timeout = *d;
             } else if (key == "timeouts") {
                 if (value.IsNull()) continue;
                 if (!value.IsMap()) {
@@ -163,8 +177,9 @@ private:
                     continue;
                 }
                 for (const auto& timeout : value) {
+                    if (!plain_key(timeout.first)) continue;
                     std::string command = timeout.first.Scalar();
-                    if (auto d = duration(timeout.second, command)) {
+                    if (auto d = duration(timeout.first, timeout.second)) {
                         link.command_timeouts[command] = *d;
                         timeout_marks_.emplace_back(command, timeout.first.Mark());
                     }
