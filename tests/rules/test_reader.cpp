@@ -128,6 +128,17 @@ TEST(RulesReader, DocumentedSuperset) {
     EXPECT_EQ(rules.low_to_high[4].effects[0].kind, EffectKind::del);  // `delete` is an alias
 }
 
+TEST(RulesReader, CrlfLineEndsAndByteOrderMark) {
+    std::string text = "\xEF\xBB\xBF" + slurp(fixture("figure11_golden.rules"));
+    std::string crlf;
+    for (char c : text) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+    auto result = read_rules(crlf, "crlf.rules");
+    ASSERT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
+    EXPECT_EQ(write_rules(result.value()), slurp(fixture("figure11_golden.rules")));
+    EXPECT_EQ(result->high_to_low[1].span.line, 4u);
+    EXPECT_EQ(result->high_to_low[1].span.column, 1u);
+}
+
 TEST(RulesReader, EmptyAndCommentOnlyInputsAreEmptyRuleSets) {
     auto empty = read_rules("", "empty.rules");
     ASSERT_TRUE(empty.ok());
