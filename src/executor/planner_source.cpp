@@ -1,0 +1,102 @@
+#include "executor/planner_source.h"
+
+#include <chrono>
+
+namespace optio::executor {
+
+namespace {
+
+PlanAttempt attempt_of(const planner::PlanResult& result, double seconds) {
+    PlanAttempt attempt;
+    attempt.status = from_planner(result.status);
+    attempt.seconds = seconds;
+    if (result.plan) attempt.plan = *result.plan;
+    if (attempt.status == PlanStatus::found && !result.plan) attempt.status = PlanStatus::error;
+    if (!result.diagnostics.empty()) attempt.message = result.diagnostics.items().front().message;
+    if (attempt.message.empty() && attempt.status == PlanStatus::unsolvable) {
+        attempt.message = "the goals cannot be reached from the current state";
+    }
+    return attempt;
+}
+
+double since(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+PlanStatus from_planner(planner::PlanStatus status) {
+    switch (status) {
+        case planner::PlanStatus::solved: return PlanStatus::found;
+        case planner::PlanStatus::unsolvable: return PlanStatus::unsolvable;
+        case planner::PlanStatus::no_plan_found: return PlanStatus::no_plan_found;
+        case planner::PlanStatus::time_limit: return PlanStatus::time_limit;
+        case planner::PlanStatus::memory_limit: return PlanStatus::memory_limit;
+        case planner::PlanStatus::input_error:
+        case planner::PlanStatus::planner_error: return PlanStatus::error;
+    }
+    return PlanStatus::error;
+}
+
+Result<std::unique_ptr<ReplannerSource>> ReplannerSource::create(const Mission& mission,
+                                                                 planner::PlanOptions options) {
+    auto replanner = planner::Replanner::create(*mission.domain, *mission.problem, options);
+    if (!replanner.ok()) return replanner.diagnostics();
+    return std::unique_ptr<ReplannerSource>(new ReplannerSource(std::move(replanner).value()));
+}
+
+PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
+    const auto start = std::chrono::steady_clock::now();
+    std::optional<planner::GoalSpec> goal;
+    if (!goals.use_problem_goal || !goals.positive.empty() || !goals.negative.empty()) {
+        planner::GoalSpec spec;
+        spec.atoms = goals.positive;
+        spec.negated = goals.negative;
+        goal = std::move(spec);
+    }
+    const auto result = replanner_.plan_from(belief.facts(), belief.fluents(), goal);
+    return attempt_of(result, since(start));
+}
+
+ExternalSource::ExternalSource(const Mission& mission, planner::ExternalPlannerConfig config,
+                               planner::PlanOptions options)
+    : mission_(mission), planner_(config), command_(config.command), options_(options) {}
+
+std::string ExternalSource::describe() const {
+    return "external planner `" + command_ + "`";
+}
+
+PlanAttempt ExternalSource::plan(const Belief& belief, const GoalSet& goals) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto problem = problem_from(belief, goals);
+    const auto result = planner_.plan(*mission_.domain, problem, options_);
+    return attempt_of(result, since(start));
+}
+
+pddl::Problem problem_from(const Belief& belief, const GoalSet& goals) {
+    pddl::Problem problem = belief.problem();
+    problem.init = belief.facts();
+    problem.init_fluents = belief.fluents();
+    if (goals.use_problem_goal && goals.positive.empty() && goals.negative.empty()) return problem;
+    pddl::ConditionNode conjunction;
+    conjunction.kind = pddl::ConditionKind::conjunction;
+    auto atom_node = [&](const pddl::GroundAtom& atom) {
+        pddl::ConditionNode node;
+        node.kind = pddl::ConditionKind::atom;
+        node.predicate = atom.predicate;
+        for (const auto arg : atom.args) node.args.push_back(pddl::Term::object(arg));
+        return problem.formulas.add(std::move(node));
+    };
+    if (goals.use_problem_goal && problem.goal.valid()) conjunction.children.push_back(problem.goal);
+    for (const auto& atom : goals.positive) conjunction.children.push_back(atom_node(atom));
+    for (const auto& atom : goals.negative) {
+        pddl::ConditionNode negation;
+        negation.kind = pddl::ConditionKind::negation;
+        negation.children.push_back(atom_node(atom));
+        conjunction.children.push_back(problem.formulas.add(std::move(negation)));
+    }
+    problem.goal = problem.formulas.add(std::move(conjunction));
+    return problem;
+}
+
+}  // namespace optio::executor

@@ -1,0 +1,53 @@
+// PlanSources backed by the planner module:
+//  - ReplannerSource: the embedded planner's Replanner, grounded once when
+//    made; every call plans from the belief (facts and fluents) with the same
+//    ground task, towards the problem's goal or a GoalSet;
+//  - ExternalSource: any PDDL planner binary; each call writes the belief as
+//    a problem's initial state (an external planner cannot keep a ground task).
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/result.h"
+#include "executor/mission.h"
+#include "executor/plan_source.h"
+#include "planner/planner.h"
+
+namespace optio::executor {
+
+class ReplannerSource final : public PlanSource {
+public:
+    [[nodiscard]] static Result<std::unique_ptr<ReplannerSource>> create(const Mission& mission,
+                                                                         planner::PlanOptions options = {});
+    PlanAttempt plan(const Belief& belief, const GoalSet& goals) override;
+    [[nodiscard]] std::string describe() const override { return "embedded planner"; }
+    [[nodiscard]] const planner::Replanner& replanner() const { return replanner_; }
+
+private:
+    explicit ReplannerSource(planner::Replanner replanner) : replanner_(std::move(replanner)) {}
+    planner::Replanner replanner_;
+};
+
+class ExternalSource final : public PlanSource {
+public:
+    ExternalSource(const Mission& mission, planner::ExternalPlannerConfig config,
+                   planner::PlanOptions options = {});
+    PlanAttempt plan(const Belief& belief, const GoalSet& goals) override;
+    [[nodiscard]] std::string describe() const override;
+
+private:
+    const Mission& mission_;
+    planner::ExternalPlanner planner_;
+    std::string command_;
+    planner::PlanOptions options_;
+};
+
+// planner::PlanStatus -> executor::PlanStatus (input and planner errors are `error`).
+[[nodiscard]] PlanStatus from_planner(planner::PlanStatus status);
+
+// A copy of `problem` whose initial state is the belief and whose goal is `goals`.
+[[nodiscard]] pddl::Problem problem_from(const Belief& belief, const GoalSet& goals);
+
+}  // namespace optio::executor
