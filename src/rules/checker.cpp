@@ -11,12 +11,13 @@ namespace {
 
 class Checker {
 public:
-    Checker(const RuleSet& rules, const Catalogue& catalogue) : rules_(rules), catalogue_(catalogue) {}
+    Checker(const RuleSet& rules, const Catalogue& catalogue, const CheckOptions& options)
+        : rules_(rules), catalogue_(catalogue), options_(options) {}
 
-    DiagnosticList run(const CheckOptions& options) {
+    DiagnosticList run() {
         for (std::size_t i = 0; i < rules_.high_to_low.size(); ++i) high_rule(i);
         for (const auto& rule : rules_.low_to_high) low_rule(rule);
-        if (options.report_unused) unused();
+        if (options_.report_unused) unused();
         return std::move(out_);
     }
 
@@ -136,6 +137,23 @@ private:
         return spec;
     }
 
+    // A `$name` of an effect: a variable, else a plan-context binding (checked when known).
+    const VariableSpec* binding(const ParameterRef& ref) {
+        const VariableSpec* spec = variable(ref, false);
+        if (spec || !options_.bindings) return spec;
+        const auto& names = *options_.bindings;
+        if (std::find(names.begin(), names.end(), ref.name) != names.end()) return nullptr;
+        std::vector<std::string> candidates = names;
+        for (const auto& v : catalogue_.variables) candidates.push_back(v.name);
+        std::string message = "'";
+        message += ref.sigil;
+        message += ref.name;
+        message += "' is neither a robot variable nor bound by the plan context";
+        Diagnostic& d = error("rules.unbound-parameter", ref.span, std::move(message), ref.name);
+        suggest(d, ref.name, candidates);
+        return nullptr;
+    }
+
     void low_rule(const LowToHighRule& rule) {
         for (const auto& condition : rule.conditions) {
             const VariableSpec* spec = variable(condition.variable, true);
@@ -167,7 +185,7 @@ private:
         }
         for (const auto& effect : rule.effects) {
             for (const auto& arg : effect.args)
-                if (arg.kind == Argument::Kind::parameter) variable(arg.parameter, false);
+                if (arg.kind == Argument::Kind::parameter) binding(arg.parameter);
             if (!effect.value) continue;
             const Argument& value = *effect.value;
             if (value.kind == Argument::Kind::constant) {
@@ -178,7 +196,7 @@ private:
                           effect.name);
                 continue;
             }
-            const VariableSpec* spec = variable(value.parameter, false);
+            const VariableSpec* spec = binding(value.parameter);
             if (spec && !spec->type.numeric())
                 error("rules.value-type-mismatch", value.span,
                       std::string("'") + to_string(effect.kind) + "' needs a number, but '" + spec->name +
@@ -216,6 +234,7 @@ private:
 
     const RuleSet& rules_;
     const Catalogue& catalogue_;
+    const CheckOptions& options_;
     DiagnosticList out_;
     std::set<std::string> used_low_, used_variables_, used_speech_, used_animations_;
     bool dynamic_speech_ = false;
@@ -225,7 +244,7 @@ private:
 }  // namespace
 
 DiagnosticList check_rules(const RuleSet& rules, const Catalogue& catalogue, const CheckOptions& options) {
-    return Checker(rules, catalogue).run(options);
+    return Checker(rules, catalogue, options).run();
 }
 
 }  // namespace optio::rules

@@ -86,6 +86,23 @@ TEST(RulesChecker, ShadowedVariantIsAWarning) {
     EXPECT_FALSE(list.has_errors());
 }
 
+TEST(RulesChecker, PlanContextBindingsWhenKnown) {
+    auto rules = read_rules_file(fixture("figure8_paper.rules"));
+    ASSERT_TRUE(rules.ok());
+    CheckOptions unknown;  // no bindings given: $patient is left to run time
+    EXPECT_FALSE(check_rules(rules.value(), clarc().catalogue, unknown).has_errors());
+    CheckOptions known;
+    known.bindings = std::vector<std::string>{"patient", "point"};
+    EXPECT_FALSE(check_rules(rules.value(), clarc().catalogue, known).has_errors());
+    known.bindings = std::vector<std::string>{"patients", "point"};
+    DiagnosticList list = check_rules(rules.value(), clarc().catalogue, known);
+    ASSERT_EQ(list.error_count(), 1u) << format_diagnostics(list);
+    const Diagnostic& d = list.items()[0];
+    EXPECT_EQ(d.code, "rules.unbound-parameter");
+    EXPECT_EQ(d.span.to_string(), fixture("figure8_paper.rules") + ":2:21");
+    EXPECT_EQ(d.notes.at(0), "did you mean 'patients'?");
+}
+
 using testing::BadCase;
 
 class RulesCheckerBadInput : public ::testing::TestWithParam<BadCase> {};
