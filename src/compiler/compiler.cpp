@@ -429,16 +429,20 @@ private:
     }
 
     void add_recovery(const usecase::ExogenousEvent& event, const usecase::PartialState& checkpoint) {
-        uses_negative_ = uses_negative_ || false;
         const auto edges = segment(checkpoint.id);
-        // Facts added downstream, unless the flow also deletes them there (a replaced
-        // value such as the robot's location is kept as observed).
-        std::set<std::string> deleted_predicates;
+        // Facts added downstream, except values that an edge replaces (it adds and deletes
+        // the same predicate, as a move does with the robot's location): those stay as observed.
+        std::set<std::string> replaced;
         std::vector<usecase::Fact> added;
         for (const auto* e : edges) {
             const auto changes = usecase::effective_changes(u_, *e);
-            for (const auto& f : changes.del) deleted_predicates.insert(f.predicate);
-            for (const auto& f : changes.add) added.push_back(f);
+            for (const auto& f : changes.add) {
+                added.push_back(f);
+                const bool also_deleted =
+                    std::any_of(changes.del.begin(), changes.del.end(),
+                                [&](const usecase::Fact& d) { return d.predicate == f.predicate; });
+                if (also_deleted) replaced.insert(f.predicate);
+            }
         }
         pddl::Action action;
         std::string name = pddl_name("recover_" + checkpoint.id.str() + "_after_" + event.predicate);
@@ -490,7 +494,11 @@ private:
         origin.effects.push_back({"(not " + event_text + ")", "event:" + event.predicate});
         std::set<std::string> done;
         for (const auto& f : added) {
-            if (deleted_predicates.count(f.predicate) || u_.find_event(f.predicate)) continue;
+            // Facts of the checkpoint itself must hold for the restart, so they stay.
+            const bool at_checkpoint =
+                std::any_of(checkpoint.facts.begin(), checkpoint.facts.end(),
+                            [&](const usecase::Fact& c) { return !c.negated && c.same_atom(f); });
+            if (at_checkpoint || replaced.count(f.predicate) || u_.find_event(f.predicate)) continue;
             // Every non-fixed argument is quantified: the restart must not depend on a binding choice.
             pddl::EffectNode del;
             del.kind = pddl::EffectKind::del;

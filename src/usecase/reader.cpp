@@ -564,7 +564,13 @@ private:
         if (!expect_map(node, "an option", "")) return;
         Option option;
         option.span = span(node);
-        option.id = OptionId(required_name(node, "name", "an option", "", false));
+        // Option names are for people: any text ("call cancelled").
+        if (auto name = get(node, "name")) {
+            option.id = OptionId(scalar(*name, "'name'", "").value_or(""));
+            if (option.id.empty()) error("usecase.missing-key", span(*name), "an option needs a 'name'", "");
+        } else {
+            error("usecase.missing-key", span(node), "an option needs 'name'", "");
+        }
         const std::string element = option.id.str();
         check_keys(node, {"name", "colour", "description", "states", "actions"}, element);
         option.colour = optional_text(node, "colour", element);

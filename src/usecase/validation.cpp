@@ -192,6 +192,7 @@ private:
 
     void check_fact(const Fact& fact, const std::string& element) {
         const Signature* predicate = u_.find_predicate(fact.predicate);
+        if (predicate == nullptr && is_checkpoint_fact(fact)) return;
         if (predicate == nullptr) {
             std::vector<std::string> names;
             for (const auto& p : u_.predicates) names.push_back(p.name);
@@ -211,6 +212,15 @@ private:
             const SourceSpan& span = i < fact.arg_spans.size() ? fact.arg_spans[i] : fact.span;
             check_object(fact.args[i], predicate->parameters[i], span, "'" + fact.predicate + "'", element);
         }
+    }
+
+    // "(checkpoint_<state>)": the generated fact that marks a checkpoint as reached
+    // (compiler/compiler.h); problems may start from an interrupted state that holds it.
+    bool is_checkpoint_fact(const Fact& fact) const {
+        if (!fact.args.empty() || fact.predicate.rfind("checkpoint_", 0) != 0) return false;
+        const std::string id = fact.predicate.substr(11);
+        return std::any_of(u_.states.begin(), u_.states.end(),
+                           [&](const PartialState& s) { return s.checkpoint && to_lower(s.id.str()) == id; });
     }
 
     void check_term(const NumericTerm& term, const SourceSpan& span, const std::string& element) {
@@ -276,27 +286,6 @@ private:
                                              " but its target state '" + target->id.str() + "' holds it");
                 d.element = element;
             }
-        }
-        // Target facts that neither hold before nor are added: the edge does not lead there.
-        for (const auto& f : target->facts) {
-            if (f.negated) {
-                const bool true_before =
-                    contains(source->facts, f, false) && !contains(changes.del, f, false);
-                if (true_before) {
-                    d_.warning("usecase.target-not-reached", e.span,
-                               "after action '" + element + "', " + f.text().substr(5, f.text().size() - 6) +
-                                   " still holds, but state '" + target->id.str() +
-                                   "' requires it to be false")
-                        .element = element;
-                }
-                continue;
-            }
-            if (contains(source->facts, f, false) && !contains(changes.del, f, false)) continue;
-            if (contains(changes.add, f, false)) continue;
-            d_.warning("usecase.target-not-reached", e.span,
-                       "action '" + element + "' does not make " + f.text() + " of state '" +
-                           target->id.str() + "' true")
-                .element = element;
         }
     }
 

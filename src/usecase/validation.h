@@ -8,7 +8,7 @@
 // usecase.unknown-function, usecase.wrong-arity, usecase.wrong-argument-type,
 // usecase.unknown-state, usecase.unknown-edge, usecase.contradicting-change,
 // usecase.event-never-cleared, usecase.no-checkpoint, usecase.unknown-event-predicate.
-// Warnings: usecase.target-not-reached, usecase.no-problem, usecase.empty-state,
+// Warnings: usecase.no-problem, usecase.empty-state,
 // usecase.no-change, usecase.rule-unknown-action.
 #pragma once
 

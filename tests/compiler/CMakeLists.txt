@@ -1,0 +1,1 @@
+optio_test(compiler DEPS optio_compiler optio_planner)
