@@ -1,0 +1,8 @@
+(define (domain roads) (:requirements :typing :action-costs)
+ (:types city) (:predicates (at ?c - city) (road ?a ?b - city))
+ (:functions (road-length ?a ?b - city) (total-cost) - number)
+ (:action drive :parameters (?a ?b - city) :precondition (and (at ?a) (road ?a ?b))
+  :effect (and (not (at ?a)) (at ?b) (increase (total-cost) (road-length ?a ?b)))))
+(define (problem r1) (:domain roads) (:objects x y - city)
+ (:init (at x) (road x y) (= (road-length x y) 7) (= (total-cost) 0))
+ (:goal (at y)) (:metric minimize (total-cost)))

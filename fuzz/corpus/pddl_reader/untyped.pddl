@@ -1,0 +1,6 @@
+(define (domain gripper) (:predicates (room ?r) (ball ?b) (at ?b ?r) (at-robby ?r) (free ?g) (carry ?o ?g) (gripper ?g))
+ (:action move :parameters (?from ?to) :precondition (and (room ?from) (room ?to) (at-robby ?from))
+  :effect (and (at-robby ?to) (not (at-robby ?from)))))
+(define (problem g1) (:domain gripper) (:objects rooma roomb ball1 left)
+ (:init (room rooma) (room roomb) (ball ball1) (at-robby rooma) (free left) (gripper left) (at ball1 rooma))
+ (:goal (and (at ball1 roomb))))

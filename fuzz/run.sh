@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Builds every fuzz/<name>_fuzzer.cpp with clang (ASan+UBSan+libFuzzer) in
+# build-fuzz/, replays the saved crash files fuzz/regressions/<name>/*, then
+# fuzzes each target from its seed corpus fuzz/corpus/<name>/ (pddl_reader
+# 60 s, the others 30 s). Exits non-zero on the first crash.
+# Override the durations with FUZZ_SECONDS=N (all targets).
+set -euo pipefail
+
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${root}/build-fuzz"
+jobs="${FUZZ_BUILD_JOBS:-2}"
+
+CC=clang CXX=clang++ cmake -S "${root}" -B "${build}" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DOPTIO_BUILD_FUZZ=ON -DOPTIO_BUILD_TESTS=OFF -DOPTIO_BUILD_BENCH=OFF \
+  -DCMAKE_CXX_FLAGS="-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer" >/dev/null
+
+names=()
+for source in "${root}"/fuzz/*_fuzzer.cpp; do
+  [[ -e "${source}" ]] || continue
+  base="$(basename "${source}" .cpp)"
+  names+=("${base%_fuzzer}")
+done
+if [[ ${#names[@]} -eq 0 ]]; then
+  echo "fuzz: no *_fuzzer.cpp targets" >&2
+  exit 0
+fi
+
+targets=()
+for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done
+cmake --build "${build}" --target "${targets[@]}" -j"${jobs}"
+
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+
+status=0
+for name in "${names[@]}"; do
+  binary="$(find "${build}/fuzz" -maxdepth 2 -type f -name "${name}_fuzzer" | head -n 1)"
+  if [[ -z "${binary}" ]]; then
+    echo "fuzz: ${name}_fuzzer was not built" >&2
+    exit 1
+  fi
+  regressions="${root}/fuzz/regressions/${name}"
+  if compgen -G "${regressions}/*" >/dev/null; then
+    echo "fuzz: ${name}: replaying $(ls "${regressions}" | wc -l) regression case(s)"
+    "${binary}" -runs=1 "${regressions}"/* >"${build}/${name}.regressions.log" 2>&1 || {
+      echo "fuzz: ${name}: a regression case crashes again; see ${build}/${name}.regressions.log" >&2
+      tail -n 40 "${build}/${name}.regressions.log" >&2
+      exit 1
+    }
+  fi
+  seconds="${FUZZ_SECONDS:-}"
+  if [[ -z "${seconds}" ]]; then
+    if [[ "${name}" == "pddl_reader" ]]; then seconds=60; else seconds=30; fi
+  fi
+  seeds="${root}/fuzz/corpus/${name}"
+  work="${build}/corpus/${name}"          # new inputs go here, never into the committed seeds
+  artifacts="${build}/artifacts/${name}/"
+  mkdir -p "${work}" "${artifacts}"
+  corpus_dirs=("${work}")
+  [[ -d "${seeds}" ]] && corpus_dirs+=("${seeds}")
+  echo "fuzz: ${name}: ${seconds} s from ${seeds}"
+  if ! "${binary}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+      -print_final_stats=1 -artifact_prefix="${artifacts}" "${corpus_dirs[@]}" >"${build}/${name}.log" 2>&1; then
+    echo "fuzz: ${name}: CRASH; the input is in ${artifacts} (copy it to fuzz/regressions/${name}/)" >&2
+    tail -n 60 "${build}/${name}.log" >&2
+    status=1
+    break
+  fi
+  grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "${build}/${name}.log" | sed "s/^/fuzz: ${name}: /" || true
+done
+exit "${status}"
