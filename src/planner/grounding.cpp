@@ -100,6 +100,22 @@ private:
     void collect_core(const pddl::Formulas& f, ConditionId id, Schema& schema);
     [[nodiscard]] bool has_type(ObjectId object, const pddl::Variable& variable) const;
     [[nodiscard]] std::vector<ObjectId> objects_of(const pddl::Variable& variable) const;
+    // Calls body() once per assignment of typed objects to the quantified variables `bound`.
+    template <class Body>
+    void for_each_binding(const std::vector<pddl::VariableId>& bound,
+                          const std::vector<pddl::Variable>& variables, Binding& binding, Body&& body,
+                          std::size_t i = 0) {
+        if (i == bound.size()) {
+            body();
+            return;
+        }
+        const std::size_t v = bound[i].index();
+        for (ObjectId o : objects_of(variables[v])) {
+            binding[v] = o;
+            for_each_binding(bound, variables, binding, body, i + 1);
+        }
+        binding[v] = ObjectId();
+    }
 
     // atoms and the join index
     std::uint32_t intern_atom(pddl::PredicateId predicate, const std::vector<ObjectId>& args, bool is_static);
@@ -470,19 +486,8 @@ void Grounder::relaxed_effects(const pddl::Action& action, EffectId id, Binding&
         case EffectKind::add: intern_atom(node.predicate, resolve_all(node.args, binding), false); break;
         case EffectKind::forall: {
             // Expand one bound variable at a time.
-            std::function<void(std::size_t)> expand = [&](std::size_t i) {
-                if (i == node.bound.size()) {
-                    relaxed_effects(action, node.children[0], binding);
-                    return;
-                }
-                const std::size_t v = node.bound[i].index();
-                for (ObjectId o : objects_of(action.variables[v])) {
-                    binding[v] = o;
-                    expand(i + 1);
-                }
-                binding[v] = ObjectId();
-            };
-            expand(0);
+            for_each_binding(node.bound, action.variables, binding,
+                             [&] { relaxed_effects(action, node.children[0], binding); });
             break;
         }
         case EffectKind::when:
@@ -647,25 +652,15 @@ Dnf Grounder::dnf(const Scope& scope, ConditionId id, Binding& binding, bool neg
         case ConditionKind::forall: {
             const bool is_and = (node.kind == ConditionKind::forall) != negated;
             Dnf out = is_and ? TRUE : FALSE;
-            std::function<void(std::size_t)> expand = [&](std::size_t i) {
-                if (is_and && out.empty()) return;
-                if (i == node.bound.size()) {
-                    Dnf d = dnf(scope, node.children[0], binding, negated);
-                    if (is_and)
-                        out = product(out, d);
-                    else
-                        out.insert(out.end(), d.begin(), d.end());
-                    limit(out, node.span);
-                    return;
-                }
-                const std::size_t v = node.bound[i].index();
-                for (ObjectId o : objects_of((*scope.variables)[v])) {
-                    binding[v] = o;
-                    expand(i + 1);
-                }
-                binding[v] = ObjectId();
-            };
-            expand(0);
+            for_each_binding(node.bound, *scope.variables, binding, [&] {
+                if (is_and && out.empty()) return;  // already false
+                Dnf d = dnf(scope, node.children[0], binding, negated);
+                if (is_and)
+                    out = product(out, d);
+                else
+                    out.insert(out.end(), d.begin(), d.end());
+                limit(out, node.span);
+            });
             return out;
         }
     }
@@ -794,19 +789,9 @@ void Grounder::ground_effects(const pddl::Action& action, EffectId id, Binding& 
             break;
         }
         case EffectKind::forall: {
-            std::function<void(std::size_t)> expand = [&](std::size_t i) {
-                if (i == node.bound.size()) {
-                    ground_effects(action, node.children[0], binding, context, out, valid, cost_deltas);
-                    return;
-                }
-                const std::size_t v = node.bound[i].index();
-                for (ObjectId o : objects_of(action.variables[v])) {
-                    binding[v] = o;
-                    expand(i + 1);
-                }
-                binding[v] = ObjectId();
-            };
-            expand(0);
+            for_each_binding(node.bound, action.variables, binding, [&] {
+                ground_effects(action, node.children[0], binding, context, out, valid, cost_deltas);
+            });
             break;
         }
         case EffectKind::when: {

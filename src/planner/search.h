@@ -28,6 +28,7 @@ struct SearchOptions {
     std::optional<std::chrono::steady_clock::time_point> deadline;
     std::size_t memory_limit_mb = 0;   // 0 = none; checked against the resident set size
     std::optional<double> cost_bound;  // prune states with g >= bound (anytime search)
+    bool goal_count_queues = true;     // gbfs: add goal-count open lists beside FF's (LAMA-like alternation)
 };
 
 enum class SearchOutcome { solved, unsolvable, gave_up, time_limit, memory_limit };

@@ -49,15 +49,31 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
     SuccessorGenerator generator(task);
     auto heuristic = make_heuristic(HeuristicKind::ff, task, goal, false);
     std::vector<char> closed;
-    OpenList regular;
-    OpenList preferred_list;
+    // Queues: FF preferred, FF all, goal-count preferred, goal-count all. The
+    // goal-count pair plays the part of LAMA's landmark-count queues (in many
+    // domains the goals are most of the landmarks) and breaks FF's plateaus.
+    const bool with_goal_count = options.goal_count_queues;
+    const std::size_t queue_count = with_goal_count ? 4 : 2;
+    OpenList queues[4];
+    int priority[4] = {0, 0, 0, 0};
     std::vector<OperatorId> applicable;
     std::vector<OperatorId> preferred;
     std::vector<char> is_preferred(task.actions.size(), 0);
     std::vector<double> g_values;
-    int regular_priority = 0;
-    int preferred_priority = 0;
     double best_h = Heuristic::DEAD_END;
+    double best_goal_count = Heuristic::DEAD_END;
+    auto goal_count = [&](const State& state) {
+        double count = 0;
+        for (FactId f : goal.positive) count += state.has(f) ? 0 : 1;
+        for (FactId f : goal.negative) count += state.has(f) ? 1 : 0;
+        for (const NumericCondition& c : goal.numeric) count += holds(c, state.values) ? 0 : 1;
+        return count;
+    };
+    auto any_open = [&] {
+        for (std::size_t q = 0; q < queue_count; ++q)
+            if (!queues[q].empty()) return true;
+        return false;
+    };
 
     auto finish = [&](SearchOutcome outcome) {
         result.outcome = outcome;
@@ -67,13 +83,14 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
     };
 
     space.insert(initial, SearchSpace::NONE, OperatorId());
-    regular.push(0.0, Entry{SearchSpace::NONE, OperatorId()});
-    while (!regular.empty() || !preferred_list.empty()) {
+    queues[1].push(0.0, Entry{SearchSpace::NONE, OperatorId()});
+    while (any_open()) {
         if (auto limit = space.out_of_limits()) return finish(*limit);
-        const bool use_preferred =
-            !preferred_list.empty() && (regular.empty() || preferred_priority <= regular_priority);
-        Entry entry = use_preferred ? preferred_list.pop() : regular.pop();
-        (use_preferred ? preferred_priority : regular_priority)++;
+        std::size_t pick = queue_count;
+        for (std::size_t q = 0; q < queue_count; ++q)
+            if (!queues[q].empty() && (pick == queue_count || priority[q] < priority[pick])) pick = q;
+        Entry entry = queues[pick].pop();
+        ++priority[pick];
 
         std::uint32_t id = 0;
         State state;
@@ -85,10 +102,8 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
             State parent_state = space.state(entry.parent);
             state = successor(task.actions[entry.op.index()], parent_state);
             g = g_values[entry.parent] + space.cost(entry.op);
-            auto [sid, inserted] = space.insert(state, entry.parent, entry.op);
-            id = sid;
+            id = space.insert(state, entry.parent, entry.op).first;
             ++result.statistics.generated;
-            (void)inserted;
         }
         if (closed.size() <= id) closed.resize(id + 1, 0);
         if (closed[id]) continue;
@@ -104,16 +119,25 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         const double h = heuristic->evaluate(state, &preferred);
         ++result.statistics.evaluations;
         if (h == Heuristic::DEAD_END) continue;
-        if (h < best_h) {
-            best_h = h;
-            preferred_priority -= 1000;
+        const double gc = with_goal_count ? goal_count(state) : 0.0;
+        bool progress = false;
+        if (h < best_h) best_h = h, progress = true;
+        if (with_goal_count && gc < best_goal_count) best_goal_count = gc, progress = true;
+        if (progress) {
+            priority[0] -= 1000;
+            priority[2] -= 1000;
         }
         ++result.statistics.expansions;
         generator.applicable_operators(state, applicable);
         for (OperatorId op : preferred) is_preferred[op.index()] = 1;
         for (OperatorId op : applicable) {
-            if (is_preferred[op.index()]) preferred_list.push(h, Entry{id, op});
-            regular.push(h, Entry{id, op});
+            const bool pref = is_preferred[op.index()] != 0;
+            if (pref) queues[0].push(h, Entry{id, op});
+            queues[1].push(h, Entry{id, op});
+            if (with_goal_count) {
+                if (pref) queues[2].push(gc, Entry{id, op});
+                queues[3].push(gc, Entry{id, op});
+            }
         }
         for (OperatorId op : preferred) is_preferred[op.index()] = 0;
     }

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""Runs `optio plan` over ../shared/benchmarks and prints per-domain coverage
+and median times; with --peer, runs a peer planner on the same problems in the
+same run (through `optio plan --planner external`, so both planners' plans go
+through the same validator and both times are whole-process wall clock).
+
+  bench/planner/run_benchmarks.py --time-limit 10 \
+      --peer "/work/peers/mff21/ff -s 0 -o {domain} -f {problem}"
+
+Within a domain, problems run in increasing order; a planner's series stops
+after --stop-after consecutive unsolved problems (the rest count as unsolved),
+as in ../shared/benchmarks/baseline.
+"""
+import argparse
+import csv
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(os.path.dirname(HERE))
+
+
+def instance_number(name):
+    m = re.search(r"(\d+)", name)
+    return int(m.group(1)) if m else 0
+
+
+def run_one(optio, domain, problem, args, peer=None):
+    cmd = [optio, "plan", domain, problem, "--json", "--time-limit", str(args.time_limit)]
+    if args.memory_limit:
+        cmd += ["--memory-limit", str(args.memory_limit)]
+    if peer:
+        cmd += ["--planner", "external", "--command", peer]
+    elif args.search:
+        cmd += ["--search", args.search]
+    start = time.monotonic()
+    before = os.times()
+    try:
+        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=args.time_limit + 10)
+        out = proc.stdout
+    except subprocess.TimeoutExpired:
+        out = ""
+    seconds = time.monotonic() - start
+    after = os.times()
+    cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+    row = {"status": "crashed", "seconds": seconds, "cpu_seconds": cpu, "plan_length": "", "expansions": "", "peak_memory_mb": ""}
+    try:
+        j = json.loads(out)
+        row["status"] = j["status"]
+        row["plan_length"] = j.get("length", "")
+        row["expansions"] = j["statistics"].get("expansions", "") if not peer else ""
+        row["peak_memory_mb"] = j["statistics"].get("peak_memory_mb", "")
+    except (ValueError, KeyError):
+        pass
+    row["solved"] = 1 if row["status"] == "solved" else 0
+    return row
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--optio", default=os.path.join(ROOT, "build", "src", "cli", "optio"))
+    ap.add_argument("--benchmarks", default=os.path.join(os.path.dirname(ROOT), "shared", "benchmarks"))
+    ap.add_argument("--time-limit", type=float, default=10.0)
+    ap.add_argument("--memory-limit", type=int, default=4096)
+    ap.add_argument("--search", default="")
+    ap.add_argument("--domains", nargs="*", default=None)
+    ap.add_argument("--peer", default=None, help='command template, e.g. "ff -o {domain} -f {problem}"')
+    ap.add_argument("--peer-name", default="peer")
+    ap.add_argument("--stop-after", type=int, default=3)
+    ap.add_argument("--csv", default="planner-benchmarks.csv")
+    args = ap.parse_args()
+
+    domains = args.domains or sorted(
+        d for d in os.listdir(args.benchmarks)
+        if os.path.isfile(os.path.join(args.benchmarks, d, "domain.pddl")))
+    planners = [("optio", None)] + ([(args.peer_name, args.peer)] if args.peer else [])
+    rows = []
+    with open(args.csv, "w", newline="") as f:
+        writer = csv.writer(f)
+        writer.writerow(["planner", "domain", "problem", "solved", "status", "seconds", "plan_length",
+                         "expansions", "peak_memory_mb", "cpu_seconds"])
+        for d in domains:
+            folder = os.path.join(args.benchmarks, d)
+            problems = sorted((p for p in os.listdir(folder) if p.startswith("instance-") and p.endswith(".pddl")),
+                              key=instance_number)
+            misses = {name: 0 for name, _ in planners}
+            for p in problems:
+                for name, peer in planners:
+                    if misses[name] >= args.stop_after:
+                        row = {"status": "skipped", "solved": 0, "seconds": "", "cpu_seconds": "", "plan_length": "",
+                               "expansions": "", "peak_memory_mb": ""}
+                    else:
+                        row = run_one(args.optio, os.path.join(folder, "domain.pddl"), os.path.join(folder, p),
+                                      args, peer)
+                        misses[name] = 0 if row["solved"] else misses[name] + 1
+                    row.update(planner=name, domain=d, problem=p)
+                    rows.append(row)
+                    writer.writerow([name, d, p, row["solved"], row["status"],
+                                     f"{row['seconds']:.3f}" if row["seconds"] != "" else "",
+                                     row["plan_length"], row["expansions"], row["peak_memory_mb"],
+                                     f"{row['cpu_seconds']:.3f}" if row["cpu_seconds"] != "" else ""])
+                    f.flush()
+                    print(f"{name:8} {d:20} {p:18} {row['status']:14} "
+                          f"{row['seconds'] if row['seconds'] == '' else round(row['seconds'], 3)} "
+                          f"len={row['plan_length']}", file=sys.stderr, flush=True)
+
+    def cell(name, d):
+        rs = [r for r in rows if r["planner"] == name and r["domain"] == d]
+        solved = [r["seconds"] for r in rs if r["solved"]]
+        cpu = [r["cpu_seconds"] for r in rs if r["solved"]]
+        med = f"{statistics.median(solved):.2f} ({statistics.median(cpu):.2f} cpu)" if solved else "-"
+        return len(solved), len(rs), med
+
+    header = "| domain | optio |" + (f" {args.peer_name} | median time ratio optio/{args.peer_name} |" if args.peer else "")
+    print(f"\nper-problem time limit {args.time_limit:g} s, memory {args.memory_limit} MB; cell = solved/problems, median wall s (median cpu s)\n")
+    print(header)
+    print("|---|---|" + ("---|---|" if args.peer else ""))
+    totals = {name: 0 for name, _ in planners}
+    for d in domains:
+        line = f"| {d} |"
+        for name, _ in planners:
+            s, n, med = cell(name, d)
+            totals[name] += s
+            line += f" {s}/{n} {med} |"
+        if args.peer:
+            ours = {r["problem"]: r["seconds"] for r in rows if r["planner"] == "optio" and r["domain"] == d and r["solved"]}
+            theirs = {r["problem"]: r["seconds"] for r in rows
+                      if r["planner"] == args.peer_name and r["domain"] == d and r["solved"]}
+            common = [ours[p] / max(theirs[p], 1e-3) for p in ours if p in theirs]
+            line += f" {statistics.median(common):.2f} |" if common else " - |"
+        print(line)
+    print("| **total** |" + "".join(f" {totals[name]} |" for name, _ in planners) + (" |" if args.peer else ""))
+    print(f"\nCSV: {args.csv}")
+
+
+if __name__ == "__main__":
+    main()
