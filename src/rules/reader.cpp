@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -584,7 +585,8 @@ Result<RuleSet> read_rules(std::string_view text, std::string file) {
 
 Result<RuleSet> read_rules_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // A directory opens as a stream on Linux and reads as empty: refuse it explicitly.
+    if (!in || std::filesystem::is_directory(path)) {
         Diagnostic d;
         d.code = "rules.missing-file";
         d.span.file = path;

@@ -1,6 +1,7 @@
 #include "usecase/csv.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -210,7 +211,8 @@ Result<CsvTable> read_csv(std::string_view text, std::string file) {
 
 Result<CsvTable> read_csv_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) {
+    // A directory opens as a stream on Linux and reads as empty: refuse it explicitly.
+    if (!in || std::filesystem::is_directory(path)) {
         Diagnostic d;
         d.code = "csv.missing-file";
         d.span.file = path;

@@ -382,6 +382,7 @@ private:
 };
 
 std::optional<std::string> read_text(const std::string& path) {
+    if (std::filesystem::is_directory(path)) return std::nullopt;
     std::ifstream in(path, std::ios::binary);
     if (!in) return std::nullopt;
     std::ostringstream buffer;

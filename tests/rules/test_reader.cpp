@@ -218,6 +218,10 @@ TEST(RulesReader, MissingFileIsADiagnostic) {
     auto result = read_rules_file(fixture("no_such.rules"));
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.diagnostics().items()[0].code, "rules.missing-file");
+    // Regression: a directory opened as a stream read as an empty, valid rule file.
+    auto folder = read_rules_file(fixture(""));
+    ASSERT_FALSE(folder.ok());
+    EXPECT_EQ(folder.diagnostics().items()[0].code, "rules.missing-file");
 }
 
 TEST(RulesReader, GarbageNeverThrows) {

@@ -105,6 +105,9 @@ TEST(Csv, MissingFile) {
     auto result = read_csv_file(csv_fixture("nope.csv"));
     ASSERT_FALSE(result.ok());
     EXPECT_EQ(result.diagnostics().items()[0].code, "csv.missing-file");
+    auto folder = read_csv_file(csv_fixture(""));  // a directory is not a CSV file
+    ASSERT_FALSE(folder.ok());
+    EXPECT_EQ(folder.diagnostics().items()[0].code, "csv.missing-file");
 }
 
 }  // namespace
