@@ -6,6 +6,9 @@
 #include <thread>
 
 #include <httplib.h>
+#include <netdb.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "server/studio_api.h"
 
@@ -27,6 +30,28 @@ HttpRequest to_request(const httplib::Request& in) {
     for (const auto& [key, value] : in.params) out.query.emplace(key, value);
     for (const auto& [key, value] : in.headers) out.headers.emplace(lower(key), value);
     return out;
+}
+
+// cpp-httplib sets SO_REUSEPORT, so a second studio could silently share a port
+// with the first. Probe with a plain socket first: it fails if anyone listens.
+bool port_is_free(const std::string& host, int port) {
+    addrinfo hints{};
+    hints.ai_family = AF_UNSPEC;
+    hints.ai_socktype = SOCK_STREAM;
+    hints.ai_flags = AI_PASSIVE;
+    addrinfo* found = nullptr;
+    if (::getaddrinfo(host.c_str(), std::to_string(port).c_str(), &hints, &found) != 0) return false;
+    bool available = false;
+    for (addrinfo* a = found; a != nullptr && !available; a = a->ai_next) {
+        const int fd = ::socket(a->ai_family, a->ai_socktype, a->ai_protocol);
+        if (fd < 0) continue;
+        const int yes = 1;
+        ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);  // TIME_WAIT is fine
+        available = ::bind(fd, a->ai_addr, a->ai_addrlen) == 0;
+        ::close(fd);
+    }
+    ::freeaddrinfo(found);
+    return available;
 }
 
 }  // namespace
@@ -153,7 +178,7 @@ Result<int> StudioServer::bind() {
     if (o.port == 0) {
         port = impl_->http.bind_to_any_port(o.host);
     } else {
-        port = impl_->http.bind_to_port(o.host, o.port) ? o.port : -1;
+        port = port_is_free(o.host, o.port) && impl_->http.bind_to_port(o.host, o.port) ? o.port : -1;
     }
     if (port <= 0) {
         Diagnostic d;

@@ -138,14 +138,6 @@ std::string use_case_text(const json& body) {
     return text;
 }
 
-json model_of(const std::string& text) {
-    try {
-        return yaml_to_json(text);
-    } catch (const YamlSyntaxError&) {
-        return nullptr;
-    }
-}
-
 json use_case_json(const StoredFile& file, bool with_content) {
     json out = {{"id", file.name}, {"revision", file.revision}, {"file", "usecases/" + file.name + ".yaml"}};
     if (with_content) {

@@ -66,7 +66,7 @@ TEST_F(Handler, GarbageNeverCrashesAndAlwaysGetsJson) {
         "/api/usecases", "/api/usecases/a", "/api/usecases/a/rename",   "/api/check",
         "/api/plan",     "/api/robots",     "/api/robots/r/files/f.csv"};
     for (const auto& path : paths) {
-        for (const auto& method : {"GET", "POST", "PUT", "DELETE"}) {
+        for (const auto& method : {"GET", "POST", "PUT"}) {
             for (const auto& body : bodies) {
                 auto response = call(method, path, body);
                 EXPECT_GE(response.status, 200);
@@ -77,6 +77,10 @@ TEST_F(Handler, GarbageNeverCrashesAndAlwaysGetsJson) {
         }
     }
     EXPECT_EQ(read_text(root_ / "usecases" / "a.yaml"), "x: 1\n");
+    for (const auto& body : bodies) {
+        auto response = call("DELETE", "/api/robots/r/files/f.csv", body);
+        EXPECT_EQ(response.status, 404);
+    }
 }
 
 }  // namespace

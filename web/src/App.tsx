@@ -12,7 +12,9 @@ import { autoLayout, elementKind, emptyUseCase, historyOf, push, redo, slug, und
 interface Open { id: string; revision: string; saved: string }
 interface Conflict { yours: string; current: string }
 
-const REFRESH_DELAY_MS = 150;
+// Short enough that an edit shows its diagnostics and plan within the 150 ms target,
+// long enough to coalesce a burst of keystrokes into one request.
+const REFRESH_DELAY_MS = 50;
 
 function currentHashId(): string {
   const m = /^#\/usecase\/([A-Za-z0-9_-]+)/.exec(window.location.hash);
@@ -31,6 +33,8 @@ export function App() {
   const [showPlan, setShowPlan] = useState(false);
   const [tab, setTab] = useState<Tab>('diagnostics');
   const [busy, setBusy] = useState(false);
+  const [refreshes, setRefreshes] = useState(0);
+  const [focus, setFocus] = useState<{ id: string; serial: number } | null>(null);
   const [message, setMessage] = useState<{ kind: 'error' | 'info'; text: string } | null>(null);
   const [conflict, setConflict] = useState<Conflict | null>(null);
   const [staleNotice, setStaleNotice] = useState(false);
@@ -97,6 +101,7 @@ export function App() {
         if (seq !== refreshSeq.current) return;
         setResult(r);
         setBusy(false);
+        setRefreshes((n) => n + 1);
         if (showPlan) setPlan(r.plan);
       }, (error) => { if (seq === refreshSeq.current) { setBusy(false); reportError(error); } });
     }, REFRESH_DELAY_MS);
@@ -166,6 +171,7 @@ export function App() {
     if (!model) return;
     const kind = elementKind(model, d.element);
     if (kind) setSelection({ kind, id: d.element });
+    if (kind === 'state') setFocus((f) => ({ id: d.element, serial: (f?.serial ?? 0) + 1 }));
   };
   const onRenameState = useCallback((id: string, label: string) => {
     setHistory((h) => (h ? push(h, updateState(h.present, id, { label })) : h));
@@ -266,9 +272,9 @@ export function App() {
           <div className="center">
             <ReactFlowProvider>
               <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} plannedStates={plannedStates}
-                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} />
+                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} />
             </ReactFlowProvider>
-            <BottomPanel tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
+            <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />
           </div>
           <Inspector model={model} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />

@@ -14,6 +14,7 @@ interface Props {
   busy: boolean;
   onDiagnostic: (d: Diagnostic) => void;
   onStep: (edge: string | null) => void;
+  refreshes: number;
 }
 
 const STATUS_TEXT: Record<string, string> = {
@@ -25,7 +26,7 @@ const STATUS_TEXT: Record<string, string> = {
   'no-problem': 'Add a start and a goal first.',
 };
 
-export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep }: Props) {
+export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep, refreshes }: Props) {
   const diagnostics = result?.diagnostics ?? [];
   const errors = diagnostics.filter((d) => d.severity === 'error').length;
   const files = result?.files ?? [];
@@ -47,7 +48,7 @@ export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnos
             {label}{t === 'diagnostics' && errors > 0 && <span className="count">{errors}</span>}
           </button>
         ))}
-        <span className="busy" data-testid="refresh-status">{busy ? 'checking…' : result ? `checked in ${Math.round(result.time_ms)} ms` : ''}</span>
+        <span className="busy" data-testid="refresh-status" data-refreshes={refreshes}>{busy ? 'checking…' : result ? `checked in ${Math.round(result.time_ms)} ms` : ''}</span>
       </nav>
       <div className="tab-body">
         {tab === 'diagnostics' && (

@@ -101,9 +101,11 @@ interface Props {
   onMove: (moves: { id: string; x: number; y: number }[]) => void;
   onConnect: (source: string, target: string) => void;
   onRenameState: (id: string, label: string) => void;
+  // Set when a diagnostic is clicked: the canvas brings that box into view.
+  focus: { id: string; serial: number } | null;
 }
 
-export function Canvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState }: Props) {
+export function Canvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -140,10 +142,10 @@ export function Canvas({ model, selection, errorElements, planSteps, plannedStat
 
   // Bring the element a diagnostic points at into view.
   useEffect(() => {
-    if (!flow || !selection || selection.kind !== 'state') return;
-    const node = flow.getNode(selection.id);
+    if (!flow || !focus) return;
+    const node = flow.getNode(focus.id);
     if (node) flow.fitView({ nodes: [node], maxZoom: 1.2, duration: 200, padding: 1.5 });
-  }, [flow, selection]);
+  }, [flow, focus]);
 
   const onNodesChange = useCallback((changes: NodeChange<Node<StateData>>[]) => {
     setNodes((current) => applyNodeChanges(changes, current));

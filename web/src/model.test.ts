@@ -20,9 +20,10 @@ describe('facts', () => {
     expect(parseFact('  Robot_At   hall ')).toEqual({ predicate: 'robot_at', args: ['hall'], negated: false });
     expect(parseFact('(not (robot_at hall))')).toEqual({ predicate: 'robot_at', args: ['hall'], negated: true });
     expect(parseFact('(robot_free)')).toEqual({ predicate: 'robot_free', args: [], negated: false });
+    expect(parseFact('(robot_at hall')).toEqual({ predicate: 'robot_at', args: ['hall'], negated: false });
   });
   it('rejects malformed facts', () => {
-    for (const bad of ['', '()', '(robot_at hall', 'robot_at (hall)', '(1abc)', '(a b!)']) expect(parseFact(bad)).toBeNull();
+    for (const bad of ['', '()', 'robot_at (hall)', '(1abc)', '(a b!)', '((a))']) expect(parseFact(bad)).toBeNull();
   });
   it('normalises to the stored form', () => {
     expect(normaliseFact('robot_at  hall')).toBe('(robot_at hall)');

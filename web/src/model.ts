@@ -57,7 +57,8 @@ export function parseFact(text: string): Fact | null {
   const not = /^\(\s*not\s+(\(.*\))\s*\)$/.exec(t);
   if (not) { negated = true; t = not[1]; }
   if (t.startsWith('(')) {
-    if (!t.endsWith(')')) return null;
+    // Autocompletion leaves the closing parenthesis to the person: accept it missing.
+    if (!t.endsWith(')')) t = `${t})`;
     t = t.slice(1, -1).trim();
   }
   if (t.includes('(') || t.includes(')')) return null;
