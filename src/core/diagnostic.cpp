@@ -73,13 +73,15 @@ std::string format_diagnostic(const Diagnostic& d) {
     if (!d.source_line.empty()) {
         out += "    " + d.source_line + "\n";
         if (d.span.column > 0) {
-            std::string caret(d.span.column - 1, ' ');
+            // The source line is cut at 200 characters (line_of); keep the caret within it.
+            const std::size_t column = std::min<std::size_t>(d.span.column, d.source_line.size() + 1);
+            std::string caret(column - 1, ' ');
             // Keep tabs aligned with the source line.
             for (std::size_t i = 0; i < caret.size() && i < d.source_line.size(); ++i)
                 if (d.source_line[i] == '\t') caret[i] = '\t';
             std::size_t width = 1;
             if (d.span.end_line == d.span.line && d.span.end_column >= d.span.column)
-                width = d.span.end_column - d.span.column + 1;
+                width = std::min<std::size_t>(d.span.end_column - d.span.column + 1, 200);
             out += "    " + caret + std::string(width, '^') + "\n";
         }
     }

@@ -59,3 +59,21 @@ TEST(Result, ValueOrDiagnostics) {
 
 }  // namespace
 }  // namespace optio
+
+namespace optio {
+namespace {
+
+// Regression: an error far along a long (cut) line printed a caret line as long as the column.
+TEST(Diagnostic, CaretStaysWithinTheShownSourceLine) {
+    Diagnostic d;
+    d.code = "x";
+    d.span = {"f", 1, 5000, 1, 5000};
+    d.message = "m";
+    d.source_line = std::string(200, 'a');
+    const std::string text = format_diagnostic(d);
+    const auto caret_line = text.substr(text.rfind("    ", text.find('^')));
+    EXPECT_LE(caret_line.size(), 4u + 201u + 1u);
+}
+
+}  // namespace
+}  // namespace optio
