@@ -94,7 +94,7 @@ async function step(name, body) {
   } catch (error) {
     results.push({ name, ok: false, error });
     console.log(`FAIL ${name}: ${error.message}`);
-    throw error;
+    // Later steps stand on their own (each opens what it needs), so keep going.
   }
 }
 
@@ -232,9 +232,15 @@ async function main() {
       await page.click(tid('declare-predicate'));
       await waitFor('say_menu adds menu_said', async () => (await page.textContent(tid('edge-add-facts'))).includes('(menu_said hall_announce)'));
       // The way back is drawn by dragging from one box's handle to another box.
-      const from = page.locator(`${tid('rf__node-menu_announced')} .react-flow__handle-right`);
-      const to = page.locator(`${tid('rf__node-at_the_charging_base')} .react-flow__handle-left`);
-      await from.dragTo(to);
+      await page.click(tid('layout'));
+      await page.click('.react-flow__controls-fitview');
+      const from = await page.locator(`${tid('rf__node-menu_announced')} .react-flow__handle-right`).boundingBox();
+      const to = await page.locator(`${tid('rf__node-at_the_charging_base')}`).boundingBox();
+      await page.mouse.move(from.x + from.width / 2, from.y + from.height / 2);
+      await page.mouse.down();
+      await page.mouse.move(to.x + to.width / 2, to.y + to.height / 2, { steps: 12 });
+      await page.mouse.move(to.x + 4, to.y + to.height / 2, { steps: 4 });
+      await page.mouse.up();
       await page.waitForSelector(tid('edge-inspector'));
       await page.fill(tid('edge-edit-name'), 'move');
       await waitFor('four actions drawn', async () => (await page.$$('.react-flow__edge')).length === 4);
@@ -351,8 +357,9 @@ async function main() {
 
 main().then(
   () => {
-    console.log(`${results.filter((r) => r.ok).length} passed, ${results.filter((r) => !r.ok).length} failed`);
-    process.exit(0);
+    const failed = results.filter((r) => !r.ok).length;
+    console.log(`${results.filter((r) => r.ok).length} passed, ${failed} failed`);
+    process.exit(failed === 0 ? 0 : 1);
   },
   (error) => {
     if (!results.some((r) => !r.ok)) console.log(`FAIL setup: ${error.message}`);

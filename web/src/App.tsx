@@ -34,6 +34,7 @@ export function App() {
   const [tab, setTab] = useState<Tab>('diagnostics');
   const [busy, setBusy] = useState(false);
   const [refreshes, setRefreshes] = useState(0);
+  const [layoutSerial, setLayoutSerial] = useState(0);
   const [focus, setFocus] = useState<{ id: string; serial: number } | null>(null);
   const [message, setMessage] = useState<{ kind: 'error' | 'info'; text: string } | null>(null);
   const [conflict, setConflict] = useState<Conflict | null>(null);
@@ -226,7 +227,7 @@ export function App() {
           <>
             <button data-testid="undo" title="Undo (Ctrl+Z)" disabled={!history?.past.length} onClick={() => setHistory((h) => (h ? undo(h) : h))}>↶ Undo</button>
             <button data-testid="redo" title="Redo (Ctrl+Shift+Z)" disabled={!history?.future.length} onClick={() => setHistory((h) => (h ? redo(h) : h))}>↷ Redo</button>
-            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => change(autoLayout(model))}>Arrange</button>
+            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { change(autoLayout(model)); setLayoutSerial((n) => n + 1); }}>Arrange</button>
             <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
@@ -272,7 +273,7 @@ export function App() {
           <div className="center">
             <ReactFlowProvider>
               <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} plannedStates={plannedStates}
-                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} />
+                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </ReactFlowProvider>
             <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />

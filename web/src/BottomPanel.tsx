@@ -1,5 +1,6 @@
 // Under the canvas: diagnostics (updated while editing), the plan, and the
 // generated PDDL and rules in read-only views.
+import { useState } from 'react';
 import { CodeView } from './CodeView';
 import type { Diagnostic, PlanInfo, RefreshResult } from './api';
 
@@ -27,14 +28,19 @@ const STATUS_TEXT: Record<string, string> = {
 };
 
 export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep, refreshes }: Props) {
-  const diagnostics = result?.diagnostics ?? [];
-  const errors = diagnostics.filter((d) => d.severity === 'error').length;
+  const [showNotes, setShowNotes] = useState(false);
+  const rank = { error: 0, warning: 1, info: 2 } as const;
+  const all = [...(result?.diagnostics ?? [])].sort((a, b) => rank[a.severity] - rank[b.severity]);
+  const notes = all.filter((d) => d.severity === 'info').length;
+  // Infos (such as catalogue entries no rule uses yet) are many: shown on request.
+  const diagnostics = showNotes ? all : all.filter((d) => d.severity !== 'info');
+  const errors = all.filter((d) => d.severity === 'error').length;
   const files = result?.files ?? [];
   const domain = files.find((f) => f.kind === 'domain')?.text ?? '';
   const problemFile = files.find((f) => f.kind === 'problem' && f.problem === problem) ?? files.find((f) => f.kind === 'problem');
   const rules = files.filter((f) => f.kind === 'rules').map((f) => `; ${f.name}\n${f.text}`).join('\n');
   const tabs: [Tab, string][] = [
-    ['diagnostics', `Problems${diagnostics.length ? ` (${diagnostics.length})` : ''}`],
+    ['diagnostics', `Problems${all.length - notes ? ` (${all.length - notes})` : ''}`],
     ['plan', 'Plan'],
     ['domain', 'Domain (PDDL)'],
     ['problem', 'Problem (PDDL)'],
@@ -51,6 +57,11 @@ export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnos
         <span className="busy" data-testid="refresh-status" data-refreshes={refreshes}>{busy ? 'checking…' : result ? `checked in ${Math.round(result.time_ms)} ms` : ''}</span>
       </nav>
       <div className="tab-body">
+        {tab === 'diagnostics' && notes > 0 && (
+          <button className="link notes-toggle" data-testid="toggle-notes" onClick={() => setShowNotes(!showNotes)}>
+            {showNotes ? 'Hide' : 'Show'} {notes} note{notes === 1 ? '' : 's'}
+          </button>
+        )}
         {tab === 'diagnostics' && (
           diagnostics.length === 0 ? (
             <p className="empty" data-testid="diagnostics-empty">{result ? 'No problems found. Press Plan to see what the robot would do.' : 'Nothing checked yet.'}</p>

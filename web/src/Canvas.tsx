@@ -103,9 +103,10 @@ interface Props {
   onRenameState: (id: string, label: string) => void;
   // Set when a diagnostic is clicked: the canvas brings that box into view.
   focus: { id: string; serial: number } | null;
+  layoutSerial: number;
 }
 
-export function Canvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus }: Props) {
+export function Canvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -147,6 +148,12 @@ export function Canvas({ model, selection, errorElements, planSteps, plannedStat
     if (node) flow.fitView({ nodes: [node], maxZoom: 1.2, duration: 200, padding: 1.5 });
   }, [flow, focus]);
 
+  // Refit when boxes are added or removed, or the layout is rearranged, so all stay in view.
+  const stateCount = (model.states ?? []).length;
+  useEffect(() => {
+    if (flow) window.requestAnimationFrame(() => flow.fitView({ maxZoom: 1, padding: 0.15 }));
+  }, [flow, stateCount, layoutSerial]);
+
   const onNodesChange = useCallback((changes: NodeChange<Node<StateData>>[]) => {
     setNodes((current) => applyNodeChanges(changes, current));
   }, []);
@@ -178,6 +185,7 @@ export function Canvas({ model, selection, errorElements, planSteps, plannedStat
         onConnect={(c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); }}
         deleteKeyCode={null}
         fitView
+        fitViewOptions={{ maxZoom: 1, padding: 0.15 }}
         minZoom={0.2}
       >
         <Background />

@@ -253,14 +253,18 @@ export function updateProblem(model: UseCase, name: string, change: Partial<Prob
 
 // Automatic layout (dagre, left to right); returns the model with new positions.
 export function autoLayout(model: UseCase): UseCase {
-  const graph = new dagre.graphlib.Graph();
-  graph.setGraph({ rankdir: 'LR', nodesep: 50, ranksep: 90 });
+  // Edge labels get their own room (dagre places them like small nodes), so
+  // the action names and changes do not sit on top of the boxes.
+  const graph = new dagre.graphlib.Graph({ multigraph: true });
+  graph.setGraph({ rankdir: 'LR', nodesep: 60, ranksep: 70, edgesep: 30 });
   graph.setDefaultEdgeLabel(() => ({}));
   for (const s of model.states ?? []) {
     graph.setNode(s.id, { width: 220, height: 60 + 18 * (s.facts?.length ?? 0) });
   }
   for (const e of model.actions ?? []) {
-    if (graph.hasNode(e.source) && graph.hasNode(e.target)) graph.setEdge(e.source, e.target);
+    if (!graph.hasNode(e.source) || !graph.hasNode(e.target)) continue;
+    const changes = edgeChanges(model, e);
+    graph.setEdge(e.source, e.target, { width: 170, height: 24 + 14 * (changes.add.length + changes.del.length), labelpos: 'c' }, e.id);
   }
   dagre.layout(graph);
   return {
