@@ -233,7 +233,11 @@ public:
         UseCase use_case;
         use_case.file = file_;
         if (!root.IsDefined() || root.IsNull()) {
-            error("usecase.empty", span(root), "the use case file is empty", "");
+            SourceSpan start;
+            start.file = file_;
+            start.line = 1;
+            start.column = 1;
+            error("usecase.empty", start, "the use case file is empty", "");
             return Result<UseCase>(std::move(diagnostics_));
         }
         if (!expect_map(root, "the use case", "")) return Result<UseCase>(std::move(diagnostics_));
@@ -471,6 +475,7 @@ private:
         object.name = required_name(node, "name", "an object", "");
         check_keys(node, {"name", "type", "fixed", "description"}, object.name);
         object.type = required_name(node, "type", "object '" + object.name + "'", object.name);
+        if (auto type = get(node, "type")) object.type_span = content_span(*type);
         object.fixed = optional_bool(node, "fixed", object.name);
         object.description = optional_text(node, "description", object.name);
         if (!object.name.empty()) use_case.objects.push_back(std::move(object));

@@ -112,6 +112,7 @@ struct ObjectDecl {
     bool fixed = false;  // stays a PDDL constant instead of being lifted to a parameter
     std::string description;
     SourceSpan span;
+    SourceSpan type_span;
 };
 
 // A predicate or a function: name and the types of its arguments.

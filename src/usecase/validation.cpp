@@ -23,7 +23,7 @@ public:
         check_names();
         check_types();
         for (const auto& o : u_.objects) {
-            check_type_name(o.type, o.span, o.name);
+            check_type_name(o.type, o.type_span.known() ? o.type_span : o.span, o.name);
         }
         for (const auto& p : u_.predicates) {
             for (const auto& t : p.parameters) check_type_name(t, p.span, p.name);

@@ -1,0 +1,1 @@
+# expect: usecase.empty 1:1 -
