@@ -4,6 +4,8 @@
 #include <functional>
 #include <optional>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 namespace optio::compiler {
 
@@ -11,6 +13,14 @@ namespace {
 
 using Tuple = std::vector<std::uint32_t>;
 constexpr std::uint32_t UNBOUND = 0xffffffffu;
+
+struct TupleHash {
+    std::size_t operator()(const Tuple& t) const noexcept {
+        std::size_t h = 1469598103934665603ull;
+        for (auto v : t) h = (h ^ v) * 1099511628211ull;
+        return h;
+    }
+};
 
 struct Pattern {
     pddl::PredicateId predicate;
@@ -47,6 +57,7 @@ public:
     Explorer(const pddl::Domain& d, const pddl::Problem& p) : d_(d), p_(p) {
         facts_.resize(d.predicates.size());
         sets_.resize(d.predicates.size());
+        index_.resize(d.predicates.size());
         for (const auto& a : d.actions) {
             RelaxedAction r;
             collect_pre(d.formulas, a.precondition, r.pre);
@@ -128,6 +139,11 @@ private:
 
     bool insert(std::size_t predicate, const Tuple& t) {
         if (!sets_[predicate].insert(t).second) return false;
+        auto& by_position = index_[predicate];
+        if (by_position.size() < t.size()) by_position.resize(t.size());
+        for (std::size_t i = 0; i < t.size(); ++i) {
+            by_position[i][t[i]].push_back(static_cast<std::uint32_t>(facts_[predicate].size()));
+        }
         facts_[predicate].push_back(t);
         return true;
     }
@@ -177,12 +193,50 @@ private:
             if (holds(pattern.predicate.index(), key)) join(a, pivot, i + 1, binding, out);
             return;
         }
-        const auto& facts = facts_[pattern.predicate.index()];
-        for (std::size_t k = 0; k < facts.size(); ++k) {
-            Tuple copy = binding;
-            if (!match(a, pattern, facts[k], copy)) continue;
-            join(a, pivot, i + 1, copy, out);
+        // Partly bound: walk only the facts sharing the first bound argument (index by position).
+        const std::size_t predicate = pattern.predicate.index();
+        const auto& facts = facts_[predicate];
+        for (std::size_t position = 0; position < pattern.args.size(); ++position) {
+            const auto& term = pattern.args[position];
+            const std::uint32_t v = term.is_variable() ? binding[term.index] : term.index;
+            if (v == UNBOUND) continue;
+            const auto& by_position = index_[predicate];
+            if (position >= by_position.size()) return;
+            auto it = by_position[position].find(v);
+            if (it == by_position[position].end()) return;
+            const std::vector<std::uint32_t> matches = it->second;  // copy: join may insert facts
+            for (auto k : matches) bind_and_join(a, pivot, i, pattern, facts[k], binding, out);
+            return;
         }
+        const std::size_t count = facts.size();
+        for (std::size_t k = 0; k < count; ++k) {
+            const Tuple fact = facts_[predicate][k];  // copy: joining may grow the vector
+            bind_and_join(a, pivot, i, pattern, fact, binding, out);
+        }
+    }
+
+    // Binds the pattern's free variables to `fact`, joins the rest, then unbinds them.
+    void bind_and_join(std::size_t a, std::size_t pivot, std::size_t i, const Pattern& pattern,
+                       const Tuple& fact, Tuple& binding, std::vector<std::pair<std::size_t, Tuple>>& out) {
+        std::uint32_t bound[8];
+        std::size_t count = 0;
+        bool ok = true;
+        for (std::size_t p = 0; p < pattern.args.size() && ok; ++p) {
+            const auto& term = pattern.args[p];
+            if (!term.is_variable()) {
+                ok = term.index == fact[p];
+            } else if (binding[term.index] == UNBOUND) {
+                ok = is_of(pddl::ObjectId(fact[p]), actions_[a].types[term.index]) && count < 8;
+                if (ok) {
+                    binding[term.index] = fact[p];
+                    bound[count++] = term.index;
+                }
+            } else {
+                ok = binding[term.index] == fact[p];
+            }
+        }
+        if (ok) join(a, pivot, i + 1, binding, out);
+        for (std::size_t k = 0; k < count; ++k) binding[bound[k]] = UNBOUND;
     }
 
     void complete(std::size_t a, Tuple& binding, std::size_t param,
@@ -211,7 +265,8 @@ private:
     const pddl::Problem& p_;
     std::vector<RelaxedAction> actions_;
     std::vector<std::vector<Tuple>> facts_;
-    std::vector<std::set<Tuple>> sets_;
+    std::vector<std::unordered_set<Tuple, TupleHash>> sets_;
+    std::vector<std::vector<std::unordered_map<std::uint32_t, std::vector<std::uint32_t>>>> index_;
     std::vector<std::vector<std::uint32_t>> by_type_;
     std::vector<bool> applicable_;
 };
