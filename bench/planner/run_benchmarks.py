@@ -61,6 +61,43 @@ def run_one(optio, domain, problem, args, peer=None):
     return row
 
 
+def print_summary(rows, domains, names, args):
+    peer = names[1] if len(names) > 1 else None
+
+    def cell(name, d):
+        rs = [r for r in rows if r["planner"] == name and r["domain"] == d]
+        solved = [float(r["seconds"]) for r in rs if int(r["solved"])]
+        cpu = [float(r["cpu_seconds"]) for r in rs if int(r["solved"]) and r.get("cpu_seconds") not in ("", None)]
+        med = f"{statistics.median(solved):.2f}" if solved else "-"
+        if cpu:
+            med += f" ({statistics.median(cpu):.2f} cpu)"
+        return len(solved), len(rs), med
+
+    print(f"\nper-problem time limit {args.time_limit:g} s (wall), memory {args.memory_limit} MB; "
+          "cell = solved/problems, median wall s (median cpu s)\n")
+    print("| domain | optio |" + (f" {peer} | median time ratio optio/{peer} (wall, cpu) |" if peer else ""))
+    print("|---|---|" + ("---|---|" if peer else ""))
+    totals = {name: 0 for name in names}
+    for d in domains:
+        line = f"| {d} |"
+        for name in names:
+            s, n, med = cell(name, d)
+            totals[name] += s
+            line += f" {s}/{n} {med} |"
+        if peer:
+            def times(name, key):
+                return {r["problem"]: float(r[key]) for r in rows
+                        if r["planner"] == name and r["domain"] == d and int(r["solved"]) and r.get(key) not in ("", None)}
+            ratios = []
+            for key in ("seconds", "cpu_seconds"):
+                ours, theirs = times("optio", key), times(peer, key)
+                common = [ours[p] / max(theirs[p], 1e-3) for p in ours if p in theirs]
+                ratios.append(f"{statistics.median(common):.2f}" if common else "-")
+            line += f" {ratios[0]}, {ratios[1]} |"
+        print(line)
+    print("| **total** |" + "".join(f" {totals[name]} |" for name in names) + (" |" if peer else ""))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--optio", default=os.path.join(ROOT, "build", "src", "cli", "optio"))
@@ -73,7 +110,18 @@ def main():
     ap.add_argument("--peer-name", default="peer")
     ap.add_argument("--stop-after", type=int, default=3)
     ap.add_argument("--csv", default="planner-benchmarks.csv")
+    ap.add_argument("--summarize", nargs="*", default=None, help="only print the table from these CSV files")
     args = ap.parse_args()
+
+    if args.summarize:
+        rows = []
+        for path in args.summarize:
+            with open(path) as f:
+                rows += list(csv.DictReader(f))
+        names = list(dict.fromkeys(r["planner"] for r in rows))
+        domains = sorted(set(r["domain"] for r in rows))
+        print_summary(rows, domains, names, args)
+        return
 
     domains = args.domains or sorted(
         d for d in os.listdir(args.benchmarks)
@@ -109,32 +157,7 @@ def main():
                           f"{row['seconds'] if row['seconds'] == '' else round(row['seconds'], 3)} "
                           f"len={row['plan_length']}", file=sys.stderr, flush=True)
 
-    def cell(name, d):
-        rs = [r for r in rows if r["planner"] == name and r["domain"] == d]
-        solved = [r["seconds"] for r in rs if r["solved"]]
-        cpu = [r["cpu_seconds"] for r in rs if r["solved"]]
-        med = f"{statistics.median(solved):.2f} ({statistics.median(cpu):.2f} cpu)" if solved else "-"
-        return len(solved), len(rs), med
-
-    header = "| domain | optio |" + (f" {args.peer_name} | median time ratio optio/{args.peer_name} |" if args.peer else "")
-    print(f"\nper-problem time limit {args.time_limit:g} s, memory {args.memory_limit} MB; cell = solved/problems, median wall s (median cpu s)\n")
-    print(header)
-    print("|---|---|" + ("---|---|" if args.peer else ""))
-    totals = {name: 0 for name, _ in planners}
-    for d in domains:
-        line = f"| {d} |"
-        for name, _ in planners:
-            s, n, med = cell(name, d)
-            totals[name] += s
-            line += f" {s}/{n} {med} |"
-        if args.peer:
-            ours = {r["problem"]: r["seconds"] for r in rows if r["planner"] == "optio" and r["domain"] == d and r["solved"]}
-            theirs = {r["problem"]: r["seconds"] for r in rows
-                      if r["planner"] == args.peer_name and r["domain"] == d and r["solved"]}
-            common = [ours[p] / max(theirs[p], 1e-3) for p in ours if p in theirs]
-            line += f" {statistics.median(common):.2f} |" if common else " - |"
-        print(line)
-    print("| **total** |" + "".join(f" {totals[name]} |" for name, _ in planners) + (" |" if args.peer else ""))
+    print_summary(rows, domains, [name for name, _ in planners], args)
     print(f"\nCSV: {args.csv}")
 
 
