@@ -1,0 +1,156 @@
+// The bundle: every example compiles, its written domain and problems pass the
+// PDDL reader's checks, the rule files round-trip, and the manifest maps PDDL
+// back to the drawing. Also the lifting rule, events, requirements and fixed objects.
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "compiled.h"
+#include "compiler/bundle.h"
+#include "core/text.h"
+#include "rules/reader.h"
+#include "rules/writer.h"
+#include "usecase/reader.h"
+
+namespace optio::compiler {
+namespace {
+
+std::string slurp(const std::filesystem::path& path) {
+    std::ifstream in(path);
+    std::ostringstream out;
+    out << in.rdbuf();
+    return out.str();
+}
+
+const char* const EXAMPLES[] = {"announcer.yaml", "videocall.yaml", "videocall-hospital.yaml",
+                                "videocall-checkpoint.yaml"};
+
+TEST(Bundle, EveryExampleWritesFilesThatReadBack) {
+    for (const char* name : EXAMPLES) {
+        SCOPED_TRACE(name);
+        auto result = compile_file(testing::example(name), testing::clarc());
+        ASSERT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
+        const auto dir = std::filesystem::path(OPTIO_BINARY_DIR) / "tests/compiler/bundles" / name;
+        std::filesystem::remove_all(dir);
+        auto written = write_bundle(result.value(), dir.string());
+        ASSERT_TRUE(written.ok()) << format_diagnostics(written.diagnostics());
+        auto domain = pddl::read_domain(slurp(dir / "domain.pddl"), "domain.pddl");
+        ASSERT_TRUE(domain.ok()) << format_diagnostics(domain.diagnostics());
+        EXPECT_FALSE(domain.diagnostics().has_errors());
+        for (const auto& p : result->problems) {
+            auto problem = pddl::read_problem(slurp(dir / p.file), domain.value(), p.file);
+            EXPECT_TRUE(problem.ok()) << p.file << "\n" << format_diagnostics(problem.diagnostics());
+        }
+        for (const char* rules_file : {"high_to_low.rules", "low_to_high.rules"}) {
+            const std::string text = slurp(dir / rules_file);
+            auto rules = rules::read_rules(text, rules_file);
+            ASSERT_TRUE(rules.ok()) << format_diagnostics(rules.diagnostics());
+            EXPECT_EQ(rules::write_rules(rules.value()), text);
+        }
+        EXPECT_TRUE(std::filesystem::exists(dir / "robot/LowActions.csv"));
+        EXPECT_TRUE(std::filesystem::exists(dir / "robot/robot.yaml"));
+        const auto manifest = nlohmann::json::parse(slurp(dir / "manifest.json"));
+        EXPECT_EQ(manifest["actions"].size(), result->domain.actions.size());
+        EXPECT_EQ(manifest["sources"][0]["role"], "use case");
+        EXPECT_EQ(manifest["sources"][0]["hash"].get<std::string>().rfind("fnv1a64:", 0), 0u);
+        // Plain PDDL: lower-case names only.
+        const std::string text = slurp(dir / "domain.pddl");
+        EXPECT_EQ(text, to_lower(text));
+    }
+}
+
+TEST(Bundle, ParametersFollowTheOrderOfAppearance) {
+    auto result = compile_file(testing::example("videocall.yaml"), testing::clarc());
+    ASSERT_TRUE(result.ok());
+    const Manifest& m = result->manifest;
+    const ActionOrigin* call = m.find_action("call_patient");
+    ASSERT_NE(call, nullptr);
+    ASSERT_EQ(call->parameters.size(), 2u);
+    EXPECT_EQ(call->parameters[0], (std::pair<std::string, std::string>{"?point1", "point"}));
+    EXPECT_EQ(call->parameters[1], (std::pair<std::string, std::string>{"?patient1", "patient"}));
+    const ActionOrigin* detect = m.find_action("detect_patient");
+    ASSERT_NE(detect, nullptr);
+    EXPECT_EQ(detect->parameters[0].first, "?patient1");
+    EXPECT_EQ(detect->parameters[1].first, "?point1");
+}
+
+TEST(Bundle, OneActionPerNameWithEachEdgeBinding) {
+    auto result = compile_file(testing::example("videocall.yaml"), testing::clarc());
+    ASSERT_TRUE(result.ok());
+    const ActionOrigin* move = result->manifest.find_action("move");
+    ASSERT_NE(move, nullptr);
+    ASSERT_EQ(move->edges.size(), 3u);
+    EXPECT_EQ(move->edges[1].edge.str(), "go_to_call_room");
+    EXPECT_EQ(move->edges[1].arguments, (std::vector<std::string>{"hall_announce", "hall_call"}));
+    const EdgeBinding* step = result->manifest.edge_for("MOVE", {"HALL_CALL", "CHARGING_BASE"});
+    ASSERT_NE(step, nullptr);
+    EXPECT_EQ(step->edge.str(), "go_back");
+    EXPECT_EQ(std::count_if(result->domain.actions.begin(), result->domain.actions.end(),
+                            [](const pddl::Action& a) { return a.name == "move"; }),
+              1);
+}
+
+TEST(Bundle, EventsBlockNominalActionsOnly) {
+    auto result = compile_file(testing::example("videocall.yaml"), testing::clarc());
+    ASSERT_TRUE(result.ok());
+    const std::string domain = pddl::write_domain(result->domain);
+    const std::string blocker = "(forall (?ev";
+    for (const auto& origin : result->manifest.actions) {
+        const bool blocked =
+            std::any_of(origin.preconditions.begin(), origin.preconditions.end(),
+                        [](const ElementOrigin& e) { return e.origin == "event:call_cancelled"; });
+        EXPECT_EQ(blocked, origin.kind == ActionKind::nominal) << origin.action;
+    }
+    EXPECT_EQ(result->manifest.find_action("cancel_call")->kind, ActionKind::handler);
+    EXPECT_NE(domain.find(blocker), std::string::npos);
+}
+
+TEST(Bundle, RequirementsFollowUse) {
+    auto announcer = compile_file(testing::example("announcer.yaml"), testing::clarc());
+    ASSERT_TRUE(announcer.ok());
+    EXPECT_NE(pddl::write_domain(announcer->domain).find("(:requirements :strips :typing)"),
+              std::string::npos);
+    auto checkpoint = compile_file(testing::example("videocall-checkpoint.yaml"), testing::clarc());
+    ASSERT_TRUE(checkpoint.ok());
+    const auto& r = checkpoint->domain.requirements;
+    EXPECT_TRUE(r.has(pddl::Requirement::negative_preconditions));
+    EXPECT_TRUE(r.has(pddl::Requirement::universal_preconditions));
+    EXPECT_TRUE(r.has(pddl::Requirement::conditional_effects));  // forall deletes of the recovery
+    EXPECT_FALSE(r.has(pddl::Requirement::fluents));
+}
+
+TEST(Bundle, FixedObjectsStayConstants) {
+    auto read = usecase::read_use_case_file(testing::example("announcer.yaml"));
+    ASSERT_TRUE(read.ok());
+    usecase::UseCase u = read.value();
+    for (auto& o : u.objects) {
+        if (o.name == "hall_announce") o.fixed = true;
+    }
+    // The two move edges now lift differently (the hall is a constant in both, on
+    // different sides): the compiler reports it instead of picking one.
+    auto conflict = compile(u, nullptr);
+    ASSERT_FALSE(conflict.ok());
+    EXPECT_EQ(conflict.diagnostics().items().front().code, "compiler.conflicting-schema");
+    // With distinct names, the hall stays a constant and the actions lose that parameter.
+    for (auto& e : u.edges) {
+        if (e.id.str() == "go_back") e.action = "go_home";
+    }
+    u.rules = {};
+    auto result = compile(u, nullptr);
+    ASSERT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
+    ASSERT_EQ(result->domain.constants.size(), 1u);
+    EXPECT_EQ(result->domain.constants[0].name, "hall_announce");
+    const pddl::Action& say = result->domain.action(*result->domain.find_action("say_menu"));
+    EXPECT_EQ(say.parameter_count, 0u);  // (say_menu) on the constant hall
+    auto reread = testing::reread(result.value(), "lunch");
+    EXPECT_EQ(reread.domain.constants.size(), 1u);
+    EXPECT_EQ(testing::plan_lines(reread),
+              (std::vector<std::string>{"0: (MOVE CHARGING_BASE)", "1: (PLAY_SOUND)", "2: (SAY_MENU)",
+                                        "3: (GO_HOME CHARGING_BASE)"}));
+}
+
+}  // namespace
+}  // namespace optio::compiler
