@@ -373,6 +373,22 @@ std::string Belief::explain(pddl::ConditionId id, const pddl::Formulas& formulas
             if (!text.empty()) return text;
         }
     }
+    if (node.kind == pddl::ConditionKind::forall && node.bound.size() == 1) {
+        // Name the instance that fails: (forall (?p) (not (call_cancelled ?p))) -> (not (call_cancelled
+        // patient01)).
+        const auto variable = node.bound.front();
+        for (std::size_t o = 0; o < problem_.objects.size(); ++o) {
+            bool fits = variable_types(variable).empty();
+            for (const auto type : problem_.objects[o].types) {
+                for (const auto want : variable_types(variable))
+                    fits = fits || domain_.is_subtype(type, want);
+            }
+            if (!fits) continue;
+            binding[variable.index()] = pddl::ObjectId(o);
+            auto text = explain(node.children[0], formulas, binding);
+            if (!text.empty()) return text;
+        }
+    }
     return condition_text(id, formulas, binding);
 }
 

@@ -1,0 +1,4 @@
+# Decision latency of the executor: from a variable update to the next command sent.
+add_executable(bench_executor_latency bench_decision_latency.cpp)
+target_link_libraries(bench_executor_latency PRIVATE optio_warnings optio_executor optio_robot optio_pddl optio_rules)
+target_compile_definitions(bench_executor_latency PRIVATE OPTIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,166 @@
+// The paper's use cases end to end: the example use cases compiled by the
+// compiler, planned by the embedded planner (grounded once, replanned from
+// the belief), run on the simulated robot in virtual time with the example
+// scenarios of examples/scenarios.
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "executor/executor.h"
+#include "executor/mission_loader.h"
+#include "executor/planner_source.h"
+#include "robot/sim/simulated_robot.h"
+#include "robot/sim_link.h"
+#include "support.h"
+
+using namespace optio;
+using namespace optio::executor;
+
+namespace {
+
+const std::string EXAMPLES = std::string(OPTIO_SOURCE_DIR) + "/examples/";
+
+struct UseCaseRun {
+    UseCaseRun(const std::string& use_case, const std::string& scenario_file,
+               const std::string& problem = {}) {
+        auto loaded = load_mission(EXAMPLES + "usecases/" + use_case + ".yaml", problem);
+        if (!loaded.ok()) throw std::runtime_error(format_diagnostics(loaded.diagnostics()));
+        mission = std::move(loaded->mission);
+        robot::sim::Scenario scenario;
+        if (!scenario_file.empty()) {
+            auto read = robot::sim::read_scenario_file(EXAMPLES + "scenarios/" + scenario_file);
+            if (!read.ok()) throw std::runtime_error(format_diagnostics(read.diagnostics()));
+            scenario = std::move(read).value();
+        }
+        robot = std::make_unique<robot::sim::SimulatedRobot>(clock, std::move(scenario), &robot_out);
+        link = std::make_unique<robot::SimLink>(*robot);
+        auto source = ReplannerSource::create(mission);
+        if (!source.ok()) throw std::runtime_error(format_diagnostics(source.diagnostics()));
+        planner = std::move(source).value();
+        execution = std::make_unique<Execution>(mission, *planner, *link, clock);
+        execution->subscribe([this](const RunEvent& event) {
+            events.push_back(event);
+            if (event.kind == EventKind::facts_changed) {
+                for (const auto& fact : event.added) robot->observe_fact(fact);
+            }
+        });
+    }
+    [[nodiscard]] std::vector<std::string> commands() const {
+        return optio::executor::testing::command_lines(events);
+    }
+    [[nodiscard]] const RunEvent* first(EventKind kind) const {
+        for (const auto& event : events) {
+            if (event.kind == kind) return &event;
+        }
+        return nullptr;
+    }
+    [[nodiscard]] bool holds(const std::string& predicate, const std::vector<std::string>& args) const {
+        pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
+        for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
+        return execution->belief().holds(atom);
+    }
+    Mission mission;
+    robot::VirtualClock clock;
+    std::ostringstream robot_out;
+    std::unique_ptr<robot::sim::SimulatedRobot> robot;
+    std::unique_ptr<robot::SimLink> link;
+    std::unique_ptr<PlanSource> planner;
+    std::unique_ptr<Execution> execution;
+    std::vector<RunEvent> events;
+};
+
+bool starts_with(const std::string& text, const std::string& prefix) {
+    return text.rfind(prefix, 0) == 0;
+}
+
+}  // namespace
+
+TEST(UseCases, AnnouncerEmitsExactlyTheCommandsOfFigure11) {
+    UseCaseRun run("announcer", "");
+    const auto result = run.execution->run();
+    ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
+    const auto commands = run.commands();
+    ASSERT_EQ(commands.size(), 9u);
+    EXPECT_EQ(commands[0], "print(\"MOVE TO hall_announce\")");
+    EXPECT_EQ(commands[1], "move(\"hall_announce\")");
+    EXPECT_EQ(commands[2], "print(\"PLAY_SOUND\")");
+    EXPECT_EQ(commands[3], "playSound()");
+    EXPECT_EQ(commands[4], "print(\"SAY_MENU hall_announce\")");
+    EXPECT_TRUE(starts_with(commands[5], "say(\"Today's lunch")) << commands[5];
+    EXPECT_EQ(commands[6], "print(\"MOVE TO charging_base\")");
+    // say("rest"): the rest speech, only when moving to the charging base.
+    EXPECT_EQ(commands[7], "say(\"I have finished for now, I am going back to my charging base.\")");
+    EXPECT_EQ(commands[8], "move(\"charging_base\")");
+    EXPECT_EQ(run.robot->history().size(), 9u);
+    EXPECT_TRUE(run.holds("robot_at", {"charging_base"}));
+}
+
+TEST(UseCases, VideocallCancelledDuringIdentificationReturnsToTheChargingBase) {
+    UseCaseRun run("videocall", "videocall-call-cancelled.yaml");
+    const auto result = run.execution->run();
+    ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
+    const auto* divergence = run.first(EventKind::divergence);
+    ASSERT_NE(divergence, nullptr);
+    EXPECT_EQ(divergence->added, std::vector<std::string>{"(call_cancelled patient01)"});
+    EXPECT_NE(divergence->reason.find("(not (call_cancelled patient01))"), std::string::npos)
+        << divergence->reason;
+    const auto* replan = run.first(EventKind::replan);
+    ASSERT_NE(replan, nullptr);
+    ASSERT_FALSE(replan->plan.empty());
+    EXPECT_EQ(replan->plan.back(), "(move hall_call charging_base)");
+    // The call never started, and the robot went home.
+    const auto commands = run.commands();
+    EXPECT_EQ(std::count(commands.begin(), commands.end(), "start_videocall(\"patient01\")"), 0);
+    EXPECT_EQ(commands.back(), "move(\"charging_base\")");
+    EXPECT_TRUE(run.holds("robot_at", {"charging_base"}));
+    EXPECT_EQ(result.replans, 1);
+}
+
+TEST(UseCases, HospitalVariantDisinfectsAfterTheCall) {
+    UseCaseRun run("videocall-hospital", "videocall-hospital-disinfection.yaml");
+    const auto result = run.execution->run();
+    ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
+    const auto commands = run.commands();
+    const auto finish = std::find(commands.begin(), commands.end(), "finish_videocall()");
+    ASSERT_NE(finish, commands.end());
+    const auto disinfection = std::find(finish, commands.end(), "request_disinfection()");
+    EXPECT_NE(disinfection, commands.end()) << "no disinfection after the call";
+    // Every call is followed by a disinfection before the next call or the end.
+    int open_calls = 0;
+    for (const auto& command : commands) {
+        if (command == "start_videocall(\"patient01\")") {
+            EXPECT_EQ(open_calls, 0) << "a call started before the robot was disinfected";
+            ++open_calls;
+        }
+        if (command == "request_disinfection()") open_calls = 0;
+    }
+    EXPECT_EQ(open_calls, 0);
+    EXPECT_TRUE(run.holds("robot_clean", {}));
+}
+
+TEST(UseCases, CheckpointExampleResumesFromItsCheckpoint) {
+    UseCaseRun run("videocall-checkpoint", "videocall-person-left.yaml");
+    const auto result = run.execution->run();
+    ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
+    const auto* divergence = run.first(EventKind::divergence);
+    ASSERT_NE(divergence, nullptr);
+    EXPECT_EQ(divergence->added, std::vector<std::string>{"(person_left patient01)"});
+    const auto* recovery = run.first(EventKind::checkpoint_recovery);
+    ASSERT_NE(recovery, nullptr);
+    EXPECT_TRUE(starts_with(recovery->action, "(recover_in_call_room")) << recovery->action;
+    const auto* replan = run.first(EventKind::replan);
+    ASSERT_NE(replan, nullptr);
+    EXPECT_EQ(replan->plan.front(), recovery->action);
+    EXPECT_FALSE(run.holds("person_left", {"patient01"}));
+    EXPECT_TRUE(run.holds("robot_at", {"charging_base"}));
+}
+
+TEST(UseCases, UnknownProblemIsAnInputErrorWithSuggestion) {
+    const auto loaded = load_mission(EXAMPLES + "usecases/videocall.yaml", "cal");
+    ASSERT_FALSE(loaded.ok());
+    const auto& first = loaded.diagnostics().items().front();
+    EXPECT_EQ(first.code, "executor.unknown-problem");
+    ASSERT_FALSE(first.notes.empty());
+    EXPECT_EQ(first.notes.front(), "did you mean 'call'?");
+    EXPECT_FALSE(load_mission(EXAMPLES + "usecases/no-such-file.yaml").ok());
+}
