@@ -16,8 +16,8 @@
 namespace {
 
 [[noreturn]] void violated(const char* what, const std::string& first, const std::string& second) {
-    std::fprintf(stderr, "round-trip property violated: %s\n--- first\n%s\n--- second\n%s\n", what, first.c_str(),
-                 second.c_str());
+    std::fprintf(stderr, "round-trip property violated: %s\n--- first\n%s\n--- second\n%s\n", what,
+                 first.c_str(), second.c_str());
     __builtin_trap();
 }
 
@@ -38,7 +38,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!domain.ok()) return 0;
     const std::string written = optio::pddl::write_domain(*domain);
     auto again = optio::pddl::read_domain(written, "fuzz-domain-written");
-    if (!again.ok()) violated("written domain does not read back", written, optio::format_diagnostics(again.diagnostics()));
+    if (!again.ok())
+        violated("written domain does not read back", written,
+                 optio::format_diagnostics(again.diagnostics()));
     const std::string rewritten = optio::pddl::write_domain(*again);
     if (rewritten != written) violated("domain written twice differs", written, rewritten);
     if (split == std::string_view::npos) return 0;
@@ -48,7 +50,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const std::string p_written = optio::pddl::write_problem(*problem, *domain);
     auto p_again = optio::pddl::read_problem(p_written, *again, "fuzz-problem-written");
     if (!p_again.ok())
-        violated("written problem does not read back", p_written, optio::format_diagnostics(p_again.diagnostics()));
+        violated("written problem does not read back", p_written,
+                 optio::format_diagnostics(p_again.diagnostics()));
     const std::string p_rewritten = optio::pddl::write_problem(*p_again, *again);
     if (p_rewritten != p_written) violated("problem written twice differs", p_written, p_rewritten);
     // The validator must cope with whatever the reader accepts (empty plan: goal check only).

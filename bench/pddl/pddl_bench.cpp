@@ -83,6 +83,19 @@ int main(int argc, char** argv) {
         std::cerr << optio::format_diagnostics(problem.diagnostics());
         return 2;
     }
+    // A second read in the same process reuses the freed memory: no page faults, the parser alone.
+    double warm_cpu = 0.0;
+    {
+        auto released = std::move(problem);
+        (void)released;
+    }
+    {
+        const double warm_start = cpu_seconds();
+        auto again = optio::pddl::read_problem(text, *domain, argv[2]);
+        warm_cpu = cpu_seconds() - warm_start;
+        if (!again) return 2;
+        problem = std::move(again);
+    }
     const double size_mb = static_cast<double>(text.size()) / 1e6;
     const double peak_mb = peak_rss_mb();
     // Peak memory of reading = peak RSS minus the baseline before the text was loaded, text excluded.
@@ -90,7 +103,7 @@ int main(int argc, char** argv) {
     std::printf(
         "%-44s %8.2f MB  wall %7.3f s %7.1f MB/s  cpu %7.3f s %7.1f MB/s  peak RSS %7.1f MB  reading %7.1f "
         "MB "
-        "(%.1fx file)  %zu objects %zu init\n",
+        "(%.1fx file)  warm cpu %7.1f MB/s  %zu objects %zu init\n",
         argv[2], size_mb, seconds, size_mb / seconds, cpu, size_mb / cpu, peak_mb, reading_mb,
         reading_mb / size_mb, problem->objects.size(), problem->init.size());
     return 0;

@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -211,7 +212,9 @@ ExitCode run_validate(const ValidateOptions& options) {
                   "cannot open file '" + options.plan + "'");
         return finish(ExitCode::input_error);
     }
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    const std::string text = buffer.str();
     auto plan = pddl::read_plan(text, *domain, *problem, options.plan);
     all.append(plan.diagnostics());
     if (!plan.ok()) return finish(ExitCode::input_error);

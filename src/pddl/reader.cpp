@@ -16,18 +16,6 @@ using reading::FormulaScope;
 using reading::Token;
 using reading::TokenKind;
 
-// Requirement flags of PDDL 2.1+/3 that name constructs Optio does not read.
-constexpr std::array<std::string_view, 10> UNSUPPORTED_REQUIREMENTS{":durative-actions",
-                                                                    ":duration-inequalities",
-                                                                    ":continuous-effects",
-                                                                    ":derived-predicates",
-                                                                    ":timed-initial-literals",
-                                                                    ":preferences",
-                                                                    ":constraints",
-                                                                    ":object-fluents",
-                                                                    ":domain-axioms",
-                                                                    ":time"};
-
 class DomainParser : public reading::Parser {
 public:
     DomainParser(std::string_view text, std::string file) : Parser(text, std::move(file)) {
@@ -109,21 +97,7 @@ public:
 
 private:
     void requirements() {
-        while (lexer_.peek().kind != TokenKind::close) {
-            const Token token = expect(TokenKind::name, "a requirement such as ':strips'");
-            const std::string name(folded(token.text));
-            if (auto r = requirement_from_name(name)) {
-                requirements_.add(*r);
-                result_.requirement_spans.push_back(span(token));
-                continue;
-            }
-            for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
-                if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
-            std::vector<std::string> known;
-            for (Requirement r : all_requirements()) known.emplace_back(requirement_name(r));
-            Diagnostic& d = error("pddl.unknown-requirement", token, "unknown requirement '" + name + "'");
-            suggest(d, name, known);
-        }
+        for (const auto& entry : requirement_list()) result_.requirement_spans.push_back(span(entry.first));
     }
 
     void types(const Token& section) {
@@ -427,21 +401,7 @@ public:
 
 private:
     void requirements() {
-        while (lexer_.peek().kind != TokenKind::close) {
-            const Token token = expect(TokenKind::name, "a requirement such as ':strips'");
-            const std::string name(folded(token.text));
-            if (auto r = requirement_from_name(name)) {
-                requirements_.add(*r);
-                own_requirements_.add(*r);
-                continue;
-            }
-            for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
-                if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
-            std::vector<std::string> known;
-            for (Requirement r : all_requirements()) known.emplace_back(requirement_name(r));
-            Diagnostic& d = error("pddl.unknown-requirement", token, "unknown requirement '" + name + "'");
-            suggest(d, name, known);
-        }
+        for (const auto& entry : requirement_list()) own_requirements_.add(entry.second);
     }
 
     void objects() {

@@ -1,6 +1,7 @@
 #include "pddl/reading/parser.h"
 
 #include <algorithm>
+#include <array>
 
 #include "core/text.h"
 
@@ -182,6 +183,40 @@ void Parser::unsupported(const Token& token, std::string_view construct) {
 }
 
 // ---------------------------------------------------------------- declarations
+
+namespace {
+// Requirement flags of PDDL 2.1+/3 that name constructs Optio does not read.
+constexpr std::array<std::string_view, 10> UNSUPPORTED_REQUIREMENTS{":durative-actions",
+                                                                    ":duration-inequalities",
+                                                                    ":continuous-effects",
+                                                                    ":derived-predicates",
+                                                                    ":timed-initial-literals",
+                                                                    ":preferences",
+                                                                    ":constraints",
+                                                                    ":object-fluents",
+                                                                    ":domain-axioms",
+                                                                    ":time"};
+}  // namespace
+
+std::vector<std::pair<Token, Requirement>> Parser::requirement_list() {
+    std::vector<std::pair<Token, Requirement>> out;
+    while (lexer_.peek().kind != TokenKind::close) {
+        const Token token = expect(TokenKind::name, "a requirement such as ':strips'");
+        const std::string name(folded(token.text));
+        if (auto r = requirement_from_name(name)) {
+            requirements_.add(*r);
+            out.emplace_back(token, *r);
+            continue;
+        }
+        for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
+            if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
+        std::vector<std::string> known;
+        for (Requirement r : all_requirements()) known.emplace_back(requirement_name(r));
+        Diagnostic& d = error("pddl.unknown-requirement", token, "unknown requirement '" + name + "'");
+        suggest(d, name, known);
+    }
+    return out;
+}
 
 void Parser::index_domain_tables() {
     type_index_.clear();

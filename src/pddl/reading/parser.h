@@ -73,6 +73,8 @@ protected:
     [[noreturn]] void unsupported(const Token& token, std::string_view construct);
 
     // --- declarations ---
+    // The flags of a :requirements section (adds them to requirements_); unknown flags are errors.
+    std::vector<std::pair<Token, Requirement>> requirement_list();
     std::vector<TypedName> typed_list(TokenKind item_kind, std::string_view what);
     std::vector<TypeId> type_after_dash(bool implicit_declare);
     std::optional<TypeId> resolve_type(const Token& token, bool implicit_declare);
