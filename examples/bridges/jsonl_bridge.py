@@ -1,4 +1,4 @@
-#!/usr/bin/env python3
+#!/usr/bin/python3
 """A minimal robot bridge for Optio's process link (docs/robot-protocol.md).
 
 Optio starts this program and talks to it in JSON lines: commands arrive on

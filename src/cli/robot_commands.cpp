@@ -1,7 +1,196 @@
+// `optio robot sim`: the simulated robot served over MQTT, so a deployment can
+// be tried without hardware; `optio robots`: the robots online on a broker.
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <signal.h>
+
 #include "cli/commands.h"
+#include "core/diagnostic.h"
+#include "robot/clock.h"
+#include "robot/mqtt/fleet.h"
+#include "robot/mqtt/mqtt_settings.h"
+#include "robot/mqtt/robot_endpoint.h"
+#include "robot/sim/scenario.h"
+#include "robot/sim/simulated_robot.h"
+#include "robot/sim_link.h"
+#include "robot/wire/protocol.h"
+#include "usecase/robot_profile.h"
 
 namespace optio::cli {
+namespace {
 
-void register_robot_commands(CLI::App& /*app*/, Context& /*context*/) {}
+struct SimOptions {
+    std::string mqtt_url;
+    std::string profile_dir;
+    std::string name;
+    std::string scenario_file;
+    std::string log_file;
+    int heartbeat_ms = 5000;
+    bool quiet = false;
+};
+
+struct RobotsOptions {
+    std::string mqtt_url = "mqtt://127.0.0.1:1883";
+    std::string profile_dir;
+    int wait_ms = 3000;
+    bool json = false;
+};
+
+void print_diagnostics(const DiagnosticList& diagnostics) {
+    std::cerr << format_diagnostics(diagnostics);
+}
+
+std::string command_text(const robot::LowCommand& command) {
+    std::string text = command.name + "(";
+    for (std::size_t i = 0; i < command.args.size(); ++i) text += (i ? ", " : "") + command.args[i];
+    return text + ")";
+}
+
+ExitCode run_sim(const SimOptions& options) {
+    auto profile = usecase::read_robot_profile(options.profile_dir);
+    if (!profile) {
+        print_diagnostics(profile.diagnostics());
+        return ExitCode::input_error;
+    }
+    auto settings = robot::mqtt::load_mqtt_settings(options.profile_dir, options.mqtt_url);
+    if (!settings) {
+        print_diagnostics(settings.diagnostics());
+        return ExitCode::input_error;
+    }
+    if (!options.name.empty()) settings->robot = options.name;
+    if (settings->robot.empty()) settings->robot = profile->name;
+    robot::sim::Scenario scenario;
+    if (!options.scenario_file.empty()) {
+        auto read = robot::sim::read_scenario_file(options.scenario_file);
+        if (!read) {
+            print_diagnostics(read.diagnostics());
+            return ExitCode::input_error;
+        }
+        scenario = std::move(read.value());
+    }
+
+    // Block the stop signals before any thread starts, then wait for them here.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+
+    robot::SystemClock clock;
+    robot::sim::SimulatedRobot simulated(clock, scenario, options.quiet ? nullptr : &std::cout);
+    robot::SimLink sim_link(simulated);
+    robot::mqtt::EndpointOptions endpoint_options;
+    endpoint_options.heartbeat = robot::mqtt::Millis(options.heartbeat_ms);
+    endpoint_options.log_file = options.log_file;
+    std::unique_ptr<robot::mqtt::RobotEndpoint> endpoint;
+    try {
+        endpoint = std::make_unique<robot::mqtt::RobotEndpoint>(settings.value(), sim_link, endpoint_options);
+        endpoint->set_log([](const std::string& line) { std::cerr << "optio robot sim: " << line << "\n"; });
+        endpoint->start();
+    } catch (const std::runtime_error& error) {
+        std::cerr << "optio: error: " << error.what() << "\n";
+        return ExitCode::run_failed;
+    }
+    int signal = 0;
+    sigwait(&stop_signals, &signal);
+    endpoint->stop();
+    std::cerr << "optio robot sim: stopped after " << endpoint->executed().size() << " commands\n";
+    return ExitCode::ok;
+}
+
+std::string age(std::int64_t timestamp_ms) {
+    if (timestamp_ms <= 0) return "-";
+    const std::int64_t seconds = (robot::wire::now_ms() - timestamp_ms) / 1000;
+    return std::to_string(std::max<std::int64_t>(seconds, 0)) + "s ago";
+}
+
+ExitCode run_robots(const RobotsOptions& options) {
+    auto settings = options.profile_dir.empty()
+                        ? robot::mqtt::parse_mqtt_url(options.mqtt_url)
+                        : robot::mqtt::load_mqtt_settings(options.profile_dir, options.mqtt_url);
+    if (!settings) {
+        print_diagnostics(settings.diagnostics());
+        return ExitCode::input_error;
+    }
+    std::vector<robot::mqtt::FleetEntry> fleet;
+    try {
+        fleet = robot::mqtt::list_robots(settings.value(), robot::mqtt::Millis(300),
+                                         robot::mqtt::Millis(options.wait_ms));
+    } catch (const std::runtime_error& error) {
+        std::cerr << "optio: error: " << error.what() << "\n";
+        return ExitCode::run_failed;
+    }
+    if (options.json) {
+        nlohmann::json out = nlohmann::json::array();
+        for (const auto& entry : fleet) {
+            nlohmann::json item{{"robot", entry.status.robot},
+                                {"state", robot::wire::to_string(entry.status.state)},
+                                {"detail", entry.status.detail},
+                                {"timestamp_ms", entry.status.timestamp_ms}};
+            item["current"] = entry.status.current ? nlohmann::json(command_text(*entry.status.current))
+                                                   : nlohmann::json(nullptr);
+            if (!entry.malformed.empty()) item["malformed"] = entry.malformed;
+            out.push_back(item);
+        }
+        std::cout << out.dump(2) << "\n";
+        return ExitCode::ok;
+    }
+    std::size_t online = 0;
+    for (const auto& entry : fleet) online += entry.status.state != robot::RobotState::offline;
+    std::cout << online << " of " << fleet.size() << " robots online on " << settings->broker() << "\n";
+    if (fleet.empty()) return ExitCode::ok;
+    std::cout << std::left << std::setw(20) << "ROBOT" << std::setw(9) << "STATE" << std::setw(32)
+              << "CURRENT ACTION" << std::setw(11) << "SEEN"
+              << "DETAIL\n";
+    for (const auto& entry : fleet) {
+        const auto& status = entry.status;
+        std::cout << std::left << std::setw(20) << status.robot << std::setw(9)
+                  << robot::wire::to_string(status.state) << std::setw(32)
+                  << (status.current ? command_text(*status.current) : "-") << std::setw(11)
+                  << age(status.timestamp_ms) << (entry.malformed.empty() ? status.detail : entry.malformed)
+                  << "\n";
+    }
+    return ExitCode::ok;
+}
+
+}  // namespace
+
+void register_robot_commands(CLI::App& app, Context& context) {
+    auto* robot = app.add_subcommand("robot", "Robots: serve the simulated robot over MQTT");
+    robot->require_subcommand(1);
+
+    auto sim_options = std::make_shared<SimOptions>();
+    auto* sim = robot->add_subcommand("sim", "Serve the simulated robot over MQTT until SIGINT/SIGTERM");
+    sim->add_option(
+        "--mqtt", sim_options->mqtt_url,
+        "Broker URL: mqtt://[user:pass@]host[:port][/robot] (default: the profile's link.mqtt_url)");
+    sim->add_option("--robot-profile", sim_options->profile_dir,
+                    "Robot profile folder (robot.yaml, catalogues)")
+        ->required();
+    sim->add_option("--name", sim_options->name,
+                    "Robot name on the broker (default: URL path or profile name)");
+    sim->add_option("--scenario", sim_options->scenario_file, "Scenario file scripting the simulated world");
+    sim->add_option("--log", sim_options->log_file, "Append every executed command to this JSON lines file");
+    sim->add_option("--heartbeat-ms", sim_options->heartbeat_ms, "Status heartbeat period")
+        ->check(CLI::Range(100, 3600000));
+    sim->add_flag("--quiet", sim_options->quiet, "Do not print what the robot does");
+    sim->callback([sim_options, &context] { context.set(run_sim(*sim_options)); });
+
+    auto robots_options = std::make_shared<RobotsOptions>();
+    auto* robots =
+        app.add_subcommand("robots", "List the robots on an MQTT broker with status and current action");
+    robots->add_option("--mqtt", robots_options->mqtt_url, "Broker URL")->capture_default_str();
+    robots->add_option("--robot-profile", robots_options->profile_dir,
+                       "Take credentials and TLS from this profile");
+    robots->add_option("--wait-ms", robots_options->wait_ms, "Longest time to collect statuses")
+        ->check(CLI::Range(100, 60000));
+    robots->add_flag("--json", robots_options->json, "Print JSON");
+    robots->callback([robots_options, &context] { context.set(run_robots(*robots_options)); });
+}
 
 }  // namespace optio::cli

@@ -36,10 +36,13 @@ MqttClient::MqttClient(MqttSettings settings, std::string client_id, std::vector
     if (!mosq_)
         throw std::runtime_error("cannot create an MQTT client: " + mosquitto_error_text(MOSQ_ERR_ERRNO));
     mosquitto_threaded_set(mosq_, true);
+    // Commands and results are tiny: without this, Nagle and delayed ACKs add ~40 ms per hop.
+    mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
     mosquitto_connect_callback_set(mosq_, &MqttClient::on_connect_cb);
     mosquitto_disconnect_callback_set(mosq_, &MqttClient::on_disconnect_cb);
     mosquitto_subscribe_callback_set(mosq_, &MqttClient::on_subscribe_cb);
     mosquitto_message_callback_set(mosq_, &MqttClient::on_message_cb);
+    mosquitto_publish_callback_set(mosq_, &MqttClient::on_publish_cb);
     if (!settings_.username.empty())
         mosquitto_username_pw_set(mosq_, settings_.username.c_str(), or_null(settings_.password));
     if (will) {
@@ -80,6 +83,15 @@ void MqttClient::on_disconnect_cb(mosquitto*, void* self, int) {
 
 void MqttClient::on_subscribe_cb(mosquitto*, void* self, int mid, int, const int*) {
     static_cast<MqttClient*>(self)->handle_subscribed(mid);
+}
+
+void MqttClient::on_publish_cb(mosquitto*, void* self, int mid) {
+    auto* client = static_cast<MqttClient*>(self);
+    {
+        std::lock_guard lock(client->mutex_);
+        client->unacknowledged_.erase(mid);
+    }
+    client->wake_.notify_all();
 }
 
 void MqttClient::on_message_cb(mosquitto*, void* self, const mosquitto_message* message) {
@@ -154,9 +166,23 @@ void MqttClient::run() {
             stopping = stopping_;
         }
         if (stopping) {
-            // Write what is queued (the final status, the DISCONNECT) before leaving.
+            // Let the broker acknowledge what is in flight, then say goodbye from this
+            // thread, which owns the socket. Closing with an acknowledgement still
+            // unread would reset the connection, and the broker would publish the
+            // last will although we left cleanly.
             const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
-            while (socket_up && std::chrono::steady_clock::now() < deadline)
+            auto in_flight = [this] {
+                std::lock_guard lock(mutex_);
+                return !unacknowledged_.empty();
+            };
+            while (socket_up && in_flight() && std::chrono::steady_clock::now() < deadline)
+                socket_up = mosquitto_loop(mosq_, 20, 1) == MOSQ_ERR_SUCCESS;
+            if (socket_up && mosquitto_disconnect(mosq_) == MOSQ_ERR_SUCCESS) {
+                // Write the DISCONNECT now: mosquitto_loop() may see the disconnected
+                // state first and close the socket without sending it.
+                mosquitto_loop_write(mosq_, 1);
+            }
+            while (socket_up && std::chrono::steady_clock::now() < deadline + std::chrono::seconds(1))
                 socket_up = mosquitto_loop(mosq_, 50, 1) == MOSQ_ERR_SUCCESS;
             return;
         }
@@ -173,7 +199,7 @@ void MqttClient::run() {
             socket_up = true;
             ++reconnections_;
         }
-        if (mosquitto_loop(mosq_, 100, 1) != MOSQ_ERR_SUCCESS) {
+        if (mosquitto_loop(mosq_, 50, 1) != MOSQ_ERR_SUCCESS) {
             socket_up = false;
             ready_ = false;
             continue;
@@ -183,11 +209,27 @@ void MqttClient::run() {
 }
 
 void MqttClient::publish(const std::string& topic, std::string_view payload, bool retain) {
-    const int rc = mosquitto_publish(mosq_, nullptr, topic.c_str(), static_cast<int>(payload.size()),
+    publish_mid(topic, payload, retain);
+}
+
+int MqttClient::publish_mid(const std::string& topic, std::string_view payload, bool retain) {
+    int mid = 0;
+    // Under our lock, so the acknowledgement cannot be handled before `mid` is recorded.
+    std::lock_guard lock(mutex_);
+    const int rc = mosquitto_publish(mosq_, &mid, topic.c_str(), static_cast<int>(payload.size()),
                                      payload.data(), 1, retain);
     // NO_CONN: the QoS 1 message stays queued and is sent after reconnecting.
     if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_NO_CONN && rc != MOSQ_ERR_CONN_LOST)
         throw std::runtime_error("cannot publish on " + topic + ": " + mosquitto_error_text(rc));
+    unacknowledged_.insert(mid);
+    return mid;
+}
+
+bool MqttClient::publish_confirmed(const std::string& topic, std::string_view payload, bool retain,
+                                   Millis timeout) {
+    const int mid = publish_mid(topic, payload, retain);
+    std::unique_lock lock(mutex_);
+    return wake_.wait_for(lock, timeout, [&] { return unacknowledged_.count(mid) == 0; });
 }
 
 void MqttClient::stop() {
@@ -197,8 +239,11 @@ void MqttClient::stop() {
         stopping_ = true;
     }
     wake_.notify_all();
-    if (mosq_) mosquitto_disconnect(mosq_);
-    if (thread_.joinable()) thread_.join();
+    if (thread_.joinable()) {
+        thread_.join();  // the network thread disconnects
+    } else if (mosq_) {
+        mosquitto_disconnect(mosq_);  // never started, or start() failed
+    }
     ready_ = false;
 }
 

@@ -51,6 +51,9 @@ public:
     void start();
     // QoS 1. Thread-safe; queued by libmosquitto while disconnected.
     void publish(const std::string& topic, std::string_view payload, bool retain);
+    // Publishes and waits (up to `timeout`) for the broker's acknowledgement;
+    // for last words before stop(). Returns false if none came.
+    bool publish_confirmed(const std::string& topic, std::string_view payload, bool retain, Millis timeout);
     // Disconnects cleanly (the broker does not publish the will) and joins.
     void stop();
 
@@ -62,7 +65,9 @@ private:
     static void on_connect_cb(mosquitto*, void* self, int rc);
     static void on_disconnect_cb(mosquitto*, void* self, int rc);
     static void on_subscribe_cb(mosquitto*, void* self, int mid, int count, const int* granted);
+    static void on_publish_cb(mosquitto*, void* self, int mid);
     static void on_message_cb(mosquitto*, void* self, const mosquitto_message* message);
+    int publish_mid(const std::string& topic, std::string_view payload, bool retain);
     void handle_connect(int rc);
     void handle_subscribed(int mid);
     void run();
@@ -77,6 +82,7 @@ private:
     std::mutex mutex_;
     std::condition_variable wake_;
     std::set<int> pending_subscriptions_;
+    std::set<int> unacknowledged_;  // QoS 1 publications the broker has not acknowledged yet
     bool stopping_ = false;
     bool connack_seen_ = false;
     int connack_rc_ = 0;

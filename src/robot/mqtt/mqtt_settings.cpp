@@ -103,7 +103,7 @@ public:
         if (!node || node.IsNull()) return std::nullopt;
         if (!node.IsScalar()) {
             diagnostics_.add(yaml_error(file_, node.Mark(), "robot.mqtt.wrong-type",
-                                        std::string("link.mqtt.") + key + " must be a single value"));
+                                        std::string("link.") + key + " must be a single value"));
             return std::nullopt;
         }
         return node.Scalar();
@@ -118,7 +118,7 @@ public:
         } catch (const YAML::Exception&) {
         }
         diagnostics_.add(yaml_error(file_, node.Mark(), "robot.mqtt.wrong-type",
-                                    std::string("link.mqtt.") + key + " must be a number between " +
+                                    std::string("link.") + key + " must be a number between " +
                                         std::to_string(min) + " and " + std::to_string(max)));
         return std::nullopt;
     }
@@ -129,7 +129,7 @@ public:
             return node.as<bool>();
         } catch (const YAML::Exception&) {
             diagnostics_.add(yaml_error(file_, node.Mark(), "robot.mqtt.wrong-type",
-                                        std::string("link.mqtt.") + key + " must be true or false"));
+                                        std::string("link.") + key + " must be true or false"));
             return std::nullopt;
         }
     }
@@ -215,61 +215,74 @@ Result<MqttSettings> load_mqtt_settings(const std::string& profile_dir, std::str
     if (const YAML::Node name = root["name"]; name && name.IsScalar()) settings.robot = name.Scalar();
 
     SectionReader read(file, diagnostics);
-    const YAML::Node mqtt = root["link"] && root["link"].IsMap() ? root["link"]["mqtt"] : YAML::Node();
-    std::string section_url;
-    if (mqtt && mqtt.IsMap()) {
-        read.unknown_keys(mqtt,
-                          {"url", "robot", "username", "password", "password_env", "keepalive_s",
-                           "reconnect_min_ms", "reconnect_max_ms", "connect_timeout_ms", "tls"},
-                          "link.mqtt");
-        section_url = read.text(mqtt, "url").value_or("");
-        if (!section_url.empty()) {
-            auto parsed = apply_mqtt_url(settings, section_url);
+    const YAML::Node link = root["link"];
+    if (link && link.IsMap()) {
+        // The link section is shared with the executor (timeouts); the MQTT keys
+        // are the flat `mqtt_*` ones, so the profile reader sees plain options.
+        static const std::initializer_list<const char*> KNOWN = {"mqtt_url",
+                                                                 "mqtt_robot",
+                                                                 "mqtt_username",
+                                                                 "mqtt_password",
+                                                                 "mqtt_password_env",
+                                                                 "mqtt_keepalive_s",
+                                                                 "mqtt_reconnect_min_ms",
+                                                                 "mqtt_reconnect_max_ms",
+                                                                 "mqtt_connect_timeout_ms",
+                                                                 "mqtt_tls_cafile",
+                                                                 "mqtt_tls_capath",
+                                                                 "mqtt_tls_certfile",
+                                                                 "mqtt_tls_keyfile",
+                                                                 "mqtt_tls_insecure"};
+        YAML::Node mqtt_keys(YAML::NodeType::Map);
+        for (const auto& entry : link) {
+            const std::string key = entry.first.Scalar();
+            if (key.rfind("mqtt_", 0) == 0) mqtt_keys.force_insert(entry.first, entry.second);
+        }
+        read.unknown_keys(mqtt_keys, KNOWN, "link");
+        if (auto section_url = read.text(link, "mqtt_url")) {
+            auto parsed = apply_mqtt_url(settings, *section_url);
             if (!parsed) {
                 for (Diagnostic diagnostic : parsed.diagnostics()) {
-                    diagnostic.span = yaml_error(file, mqtt["url"].Mark(), "", "").span;
+                    diagnostic.span = yaml_error(file, link["mqtt_url"].Mark(), "", "").span;
                     diagnostics.add(std::move(diagnostic));
                 }
             } else {
                 settings = std::move(parsed.value());
             }
         }
-        if (auto robot = read.text(mqtt, "robot")) settings.robot = *robot;
-        if (auto user = read.text(mqtt, "username")) settings.username = *user;
-        if (auto password = read.text(mqtt, "password")) settings.password = *password;
-        if (auto variable = read.text(mqtt, "password_env")) {
+        if (auto robot = read.text(link, "mqtt_robot")) settings.robot = *robot;
+        if (auto user = read.text(link, "mqtt_username")) settings.username = *user;
+        if (auto password = read.text(link, "mqtt_password")) settings.password = *password;
+        if (auto variable = read.text(link, "mqtt_password_env")) {
             if (const char* value = std::getenv(variable->c_str())) {
                 settings.password = value;
             } else {
                 diagnostics.add(yaml_error(
-                    file, mqtt["password_env"].Mark(), "robot.mqtt.missing-env",
-                    "environment variable '" + *variable + "' named by link.mqtt.password_env is not set"));
+                    file, link["mqtt_password_env"].Mark(), "robot.mqtt.missing-env",
+                    "environment variable '" + *variable + "' named by link.mqtt_password_env is not set"));
             }
         }
-        if (auto keepalive = read.number<int>(mqtt, "keepalive_s", 5, 3600))
+        if (auto keepalive = read.number<int>(link, "mqtt_keepalive_s", 5, 3600))
             settings.keepalive_s = *keepalive;
-        if (auto ms = read.number<int>(mqtt, "reconnect_min_ms", 10, 600000))
+        if (auto ms = read.number<int>(link, "mqtt_reconnect_min_ms", 10, 600000))
             settings.reconnect_min = Millis(*ms);
-        if (auto ms = read.number<int>(mqtt, "reconnect_max_ms", 10, 600000))
+        if (auto ms = read.number<int>(link, "mqtt_reconnect_max_ms", 10, 600000))
             settings.reconnect_max = Millis(*ms);
-        if (auto ms = read.number<int>(mqtt, "connect_timeout_ms", 100, 600000))
+        if (auto ms = read.number<int>(link, "mqtt_connect_timeout_ms", 100, 600000))
             settings.connect_timeout = Millis(*ms);
-        if (const YAML::Node tls = mqtt["tls"]; tls && tls.IsMap()) {
-            read.unknown_keys(tls, {"enabled", "cafile", "capath", "certfile", "keyfile", "insecure"},
-                              "link.mqtt.tls");
-            settings.tls.enabled = read.flag(tls, "enabled").value_or(true);
-            settings.tls.cafile = resolve(dir, read.text(tls, "cafile").value_or(""));
-            settings.tls.capath = resolve(dir, read.text(tls, "capath").value_or(""));
-            settings.tls.certfile = resolve(dir, read.text(tls, "certfile").value_or(""));
-            settings.tls.keyfile = resolve(dir, read.text(tls, "keyfile").value_or(""));
-            settings.tls.insecure = read.flag(tls, "insecure").value_or(false);
-            if (settings.tls.certfile.empty() != settings.tls.keyfile.empty())
-                diagnostics.add(yaml_error(file, tls.Mark(), "robot.mqtt.bad-tls",
-                                           "link.mqtt.tls needs both certfile and keyfile, or neither"));
-        }
+        TlsSettings& tls = settings.tls;
+        tls.cafile = resolve(dir, read.text(link, "mqtt_tls_cafile").value_or(""));
+        tls.capath = resolve(dir, read.text(link, "mqtt_tls_capath").value_or(""));
+        tls.certfile = resolve(dir, read.text(link, "mqtt_tls_certfile").value_or(""));
+        tls.keyfile = resolve(dir, read.text(link, "mqtt_tls_keyfile").value_or(""));
+        tls.insecure = read.flag(link, "mqtt_tls_insecure").value_or(false);
+        if (!tls.cafile.empty() || !tls.capath.empty() || !tls.certfile.empty()) tls.enabled = true;
+        if (tls.certfile.empty() != tls.keyfile.empty())
+            diagnostics.add(yaml_error(file, link.Mark(), "robot.mqtt.bad-tls",
+                                       "link needs both mqtt_tls_certfile and mqtt_tls_keyfile, or neither"));
         if (settings.reconnect_max < settings.reconnect_min)
-            diagnostics.add(yaml_error(file, mqtt.Mark(), "robot.mqtt.bad-backoff",
-                                       "link.mqtt.reconnect_max_ms is smaller than reconnect_min_ms"));
+            diagnostics.add(yaml_error(file, link.Mark(), "robot.mqtt.bad-backoff",
+                                       "link.mqtt_reconnect_max_ms is smaller than mqtt_reconnect_min_ms"));
     }
     if (diagnostics.has_errors()) return diagnostics;
     if (!url.empty()) {

@@ -54,8 +54,8 @@ inline constexpr const char* STATUS_WILDCARD = "optio/+/status";
 // Applies the URL's explicit parts over `base`.
 [[nodiscard]] Result<MqttSettings> apply_mqtt_url(MqttSettings base, std::string_view url);
 
-// Reads `profile_dir/robot.yaml` (its `name` and `link: mqtt:` section; a
-// missing section gives defaults), then applies `url` if not empty. Relative
+// Reads `profile_dir/robot.yaml` (its `name` and the `mqtt_*` keys of `link:`;
+// missing keys give defaults), then applies `url` if not empty. Relative
 // TLS file names are resolved against the profile folder. Diagnostics name
 // robot.yaml:line:col (codes robot.mqtt.*).
 [[nodiscard]] Result<MqttSettings> load_mqtt_settings(const std::string& profile_dir, std::string_view url);

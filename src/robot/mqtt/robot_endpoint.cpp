@@ -99,9 +99,11 @@ void RobotEndpoint::stop() {
     if (heartbeat_.joinable()) heartbeat_.join();
     robot_.disconnect();
     if (client_) {
-        client_->publish(
+        // Wait until the broker holds the retained "offline" before saying goodbye.
+        client_->publish_confirmed(
             topics_.status,
-            status_payload(settings_.robot, RobotState::offline, "stopped", std::nullopt, session_), true);
+            status_payload(settings_.robot, RobotState::offline, "stopped", std::nullopt, session_), true,
+            Millis(2000));
         client_->stop();
     }
     client_.reset();
@@ -226,7 +228,8 @@ void RobotEndpoint::handle_robot(const RobotEvent& event) {
     }
     if (const auto* update = std::get_if<VariableUpdate>(&event)) {
         VariableUpdate stamped = *update;
-        if (stamped.timestamp_ms == 0) stamped.timestamp_ms = wire::now_ms();
+        // The protocol speaks epoch milliseconds; a robot clock counting from its start is re-stamped.
+        if (stamped.timestamp_ms < 1000000000000) stamped.timestamp_ms = wire::now_ms();
         {
             std::lock_guard lock(mutex_);
             variables_[stamped.name] = stamped;

@@ -11,13 +11,16 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iterator>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <netinet/in.h>
+#include <pwd.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/socket.h>
@@ -78,8 +81,13 @@ class Broker {
 public:
     explicit Broker(bool persistence = true) : dir_(make_temp_dir("optio-mosquitto")), port_(free_port()) {
         std::ofstream config(dir_ / "mosquitto.conf");
-        config << "listener " << port_ << " 127.0.0.1\n"
+        // Run as whoever runs the test (as root, mosquitto would switch to user
+        // "mosquitto" and could not write its log and persistence file here).
+        const passwd* me = ::getpwuid(::getuid());
+        config << "user " << (me ? me->pw_name : "root") << "\n"
+               << "listener " << port_ << " 127.0.0.1\n"
                << "allow_anonymous true\n"
+               << "set_tcp_nodelay true\n"
                << "persistence " << (persistence ? "true" : "false") << "\n"
                << "persistence_location " << dir_.string() << "/\n"
                << "autosave_interval 1\n"
@@ -100,8 +108,14 @@ public:
         std::vector<char*> argv;
         for (auto& arg : args) argv.push_back(arg.data());
         argv.push_back(nullptr);
-        if (::posix_spawn(&pid_, argv[0], nullptr, nullptr, argv.data(), environ) != 0)
-            throw std::runtime_error("cannot start mosquitto");
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        const std::string console = (dir_ / "console.log").string();
+        posix_spawn_file_actions_addopen(&actions, 1, console.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+        const int rc = ::posix_spawn(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        if (rc != 0) throw std::runtime_error("cannot start mosquitto");
         if (!wait_until([this] { return accepts_connections(port_); }))
             throw std::runtime_error("mosquitto did not accept connections on port " + std::to_string(port_));
     }
@@ -126,6 +140,47 @@ public:
 private:
     fs::path dir_;
     int port_;
+    pid_t pid_ = -1;
+};
+
+// A child process with stdout and stderr in one file, for the CLI and the bridges.
+class Child {
+public:
+    Child(std::vector<std::string> args, fs::path output) : output_(std::move(output)) {
+        posix_spawn_file_actions_t actions;
+        posix_spawn_file_actions_init(&actions);
+        posix_spawn_file_actions_addopen(&actions, 1, output_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        posix_spawn_file_actions_adddup2(&actions, 1, 2);
+        std::vector<char*> argv;
+        for (auto& arg : args) argv.push_back(arg.data());
+        argv.push_back(nullptr);
+        const int rc = ::posix_spawnp(&pid_, argv[0], &actions, nullptr, argv.data(), environ);
+        posix_spawn_file_actions_destroy(&actions);
+        if (rc != 0) throw std::runtime_error("cannot start " + args[0]);
+    }
+    ~Child() {
+        if (pid_ > 0) {
+            ::kill(pid_, SIGKILL);
+            wait();
+        }
+    }
+    Child(const Child&) = delete;
+    Child& operator=(const Child&) = delete;
+    void signal(int number) { ::kill(pid_, number); }
+    // The exit code, or 128 + signal, like a shell.
+    int wait() {
+        int status = 0;
+        ::waitpid(pid_, &status, 0);
+        pid_ = -1;
+        return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    }
+    [[nodiscard]] std::string output() const {
+        std::ifstream in(output_);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    }
+
+private:
+    fs::path output_;
     pid_t pid_ = -1;
 };
 

@@ -20,6 +20,7 @@ mqtt::MqttSettings fast_reconnect(const Broker& broker) {
 }
 
 void run_sequence_with_restarts(bool persistence, const std::vector<int>& restart_at) {
+    EventLog events;  // outlives the link, which delivers into it
     Broker broker(persistence);
     EchoRobot robot(30ms);  // long enough for a restart to land while a command runs
     const auto log_file = broker.dir() / "executed.jsonl";
@@ -28,7 +29,6 @@ void run_sequence_with_restarts(bool persistence, const std::vector<int>& restar
     mqtt::RobotEndpoint endpoint(fast_reconnect(broker), robot, options);
     endpoint.start();
     mqtt::MqttLink link(fast_reconnect(broker));
-    EventLog events;
     link.set_event_handler(events.handler());
     link.connect();
 

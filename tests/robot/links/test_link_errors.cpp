@@ -61,13 +61,14 @@ TEST(LinkErrors, TheProfileLinkSectionGivesTheDefaultsAndTheCommandLineWins) {
     ProfileDir profile(
         "name: clarc\n"
         "link:\n"
-        "  mqtt:\n"
-        "    url: mqtt://broker.home:1884\n"
-        "    username: optio\n"
-        "    password: pw\n"
-        "    reconnect_min_ms: 50\n"
-        "    tls:\n"
-        "      cafile: certs/ca.pem\n");
+        "  default_timeout: 30s\n"
+        "  timeouts:\n"
+        "    move: 2m\n"
+        "  mqtt_url: mqtt://broker.home:1884\n"
+        "  mqtt_username: optio\n"
+        "  mqtt_password: pw\n"
+        "  mqtt_reconnect_min_ms: 50\n"
+        "  mqtt_tls_cafile: certs/ca.pem\n");
     auto from_profile = mqtt::load_mqtt_settings(profile.dir.string(), "");
     ASSERT_TRUE(from_profile.ok()) << format_diagnostics(from_profile.diagnostics());
     EXPECT_EQ(from_profile->host, "broker.home");
@@ -90,18 +91,18 @@ TEST(LinkErrors, AProfileLinkSectionErrorNamesFileLineAndColumn) {
     ProfileDir profile(
         "name: clarc\n"
         "link:\n"
-        "  mqtt:\n"
-        "    keepalive_s: often\n"
-        "    passwrd: x\n");
+        "  default_timeout: 30s\n"
+        "  mqtt_keepalive_s: often\n"
+        "  mqtt_passwrd: x\n");
     auto settings = mqtt::load_mqtt_settings(profile.dir.string(), "");
     ASSERT_FALSE(settings.ok());
     const auto& items = settings.diagnostics().items();
     ASSERT_EQ(items.size(), 2u);
     EXPECT_EQ(items[0].code, "robot.mqtt.unknown-key");
-    EXPECT_EQ(items[0].span.to_string(), (profile.dir / "robot.yaml").string() + ":5:5");
+    EXPECT_EQ(items[0].span.to_string(), (profile.dir / "robot.yaml").string() + ":5:3");
     EXPECT_EQ(items[1].code, "robot.mqtt.wrong-type");
     EXPECT_EQ(items[1].span.line, 4u);
-    EXPECT_EQ(items[1].message, "link.mqtt.keepalive_s must be a number between 5 and 3600");
+    EXPECT_EQ(items[1].message, "link.mqtt_keepalive_s must be a number between 5 and 3600");
 }
 
 TEST(LinkErrors, TheLinkFactoryExplainsWhatItNeeds) {

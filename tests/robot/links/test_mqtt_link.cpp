@@ -50,13 +50,14 @@ private:
 };
 
 struct OverTheBroker : ::testing::Test {
+    // Declared first, destroyed last: the links deliver into these until they stop.
+    EventLog events;
+    std::vector<std::string> endpoint_log;
+    std::mutex log_mutex;
     Broker broker{false};
     EchoRobot robot;
     RobotEndpoint endpoint{settings_for(broker, "clarc1"), robot};
     MqttLink link{settings_for(broker, "clarc1")};
-    EventLog events;
-    std::vector<std::string> endpoint_log;
-    std::mutex log_mutex;
 
     void SetUp() override {
         endpoint.set_log([this](const std::string& line) {

@@ -27,12 +27,12 @@ ProcessOptions shell(const std::string& script) {
 }
 
 TEST(ProcessLink, RoundTripWithTheExampleBridge) {
+    EventLog events;  // outlives the link, which delivers into it
     ProcessOptions options;
     options.argv = {"python3", EXAMPLE_BRIDGE, "clarc1"};
     std::ostringstream bridge_stderr;
     options.stderr_out = &bridge_stderr;
     ProcessLink link(options);
-    EventLog events;
     link.set_event_handler(events.handler());
     link.connect();
     ASSERT_TRUE(events.wait_for_count<VariableUpdate>(1));
@@ -59,9 +59,9 @@ TEST(ProcessLink, RoundTripWithTheExampleBridge) {
 }
 
 TEST(ProcessLink, ACrashingBridgeIsReportedAndItsPendingCommandsFail) {
+    EventLog events;  // outlives the link, which delivers into it
     ProcessLink link(
         shell("echo '" + HELLO + "'; read line; echo 'Traceback: robot SDK exploded' >&2; exit 3"));
-    EventLog events;
     link.set_event_handler(events.handler());
     link.connect();
     link.send(LowCommand{"c1", "move", {"hall01"}});
@@ -81,8 +81,8 @@ TEST(ProcessLink, ACrashingBridgeIsReportedAndItsPendingCommandsFail) {
 }
 
 TEST(ProcessLink, ABridgeKilledByASignalIsReported) {
+    EventLog events;  // outlives the link, which delivers into it
     ProcessLink link(shell("echo '" + HELLO + "'; exec sleep 30"));
-    EventLog events;
     link.set_event_handler(events.handler());
     link.connect();
     ::kill(link.pid(), SIGSEGV);
@@ -133,12 +133,12 @@ TEST(ProcessLink, ASilentBridgeTimesOut) {
 }
 
 TEST(ProcessLink, BadLinesFromTheBridgeAreRejectedWithAReason) {
+    EventLog events;  // outlives the link, which delivers into it
     ProcessLink link(
         shell("echo '" + HELLO +
               "'; echo 'hello there'; echo '{\"v\":1,\"type\":\"command\",\"id\":\"x\","
               "\"name\":\"n\"}'; echo '{\"v\":1,\"type\":\"result\",\"id\":\"ghost\",\"outcome\":"
               "\"done\"}'; exec sleep 30"));
-    EventLog events;
     link.set_event_handler(events.handler());
     link.connect();
     ASSERT_TRUE(events.wait_for_count<MalformedMessage>(3));

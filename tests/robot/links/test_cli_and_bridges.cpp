@@ -1,0 +1,148 @@
+// The programs a deployment runs, as real processes: `optio robot sim` serving
+// the simulated robot over MQTT, `optio robots` listing the fleet, and the
+// example Python MQTT bridge; the last will marks a killed robot offline.
+#include <gtest/gtest.h>
+
+#include "broker.h"
+#include "robot/mqtt/mqtt_link.h"
+
+namespace optio::robot::testing {
+namespace {
+
+using namespace std::chrono_literals;
+
+const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
+const std::string CLARC = std::string(OPTIO_SOURCE_DIR) + "/examples/robots/clarc";
+const std::string PY_BRIDGE = std::string(OPTIO_SOURCE_DIR) + "/examples/bridges/python_bridge.py";
+
+bool optio_built() {
+    return fs::exists(OPTIO);
+}
+
+struct Deployment : ::testing::Test {
+    Broker broker{false};
+    fs::path dir = make_temp_dir("optio-cli");
+    EventLog events;
+    std::unique_ptr<mqtt::MqttLink> link;
+
+    void TearDown() override {
+        if (link) link->disconnect();
+        fs::remove_all(dir);
+    }
+    void connect(const std::string& robot) {
+        auto settings = mqtt::parse_mqtt_url(broker.url(robot)).value();
+        link = std::make_unique<mqtt::MqttLink>(settings);
+        link->set_event_handler(events.handler());
+        link->connect();
+    }
+    bool robot_state_is(RobotState state, const std::string& detail = "") {
+        return wait_until([&] {
+            const auto statuses = events.all<RobotStatus>();
+            return !statuses.empty() && statuses.back().state == state &&
+                   (detail.empty() || statuses.back().detail == detail);
+        });
+    }
+    std::string describe_statuses() {
+        std::string out;
+        for (const auto& status : events.all<RobotStatus>())
+            out += std::to_string(static_cast<int>(status.state)) + " " + status.detail + "\n";
+        return out;
+    }
+    std::string run(std::vector<std::string> args, int& code) {
+        Child child(std::move(args), dir / "run.out");
+        code = child.wait();
+        return child.output();
+    }
+};
+
+TEST_F(Deployment, RobotSimWithAnUnreachableBrokerExitsNonZeroWithAClearError) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    const int closed = free_port();
+    int code = 0;
+    const std::string out = run({OPTIO, "robot", "sim", "--mqtt",
+                                 "mqtt://127.0.0.1:" + std::to_string(closed), "--robot-profile", CLARC},
+                                code);
+    EXPECT_EQ(code, 31) << out;
+    EXPECT_NE(out.find("optio: error: cannot reach MQTT broker 127.0.0.1:" + std::to_string(closed) +
+                       ": Connection refused"),
+              std::string::npos)
+        << out;
+}
+
+TEST_F(Deployment, RobotSimServesTheSimulatorOverMqttAndTheFleetListShowsIt) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    const fs::path log = dir / "executed.jsonl";
+    Child sim({OPTIO, "robot", "sim", "--mqtt", broker.url("clarc1"), "--robot-profile", CLARC, "--log",
+               log.string(), "--heartbeat-ms", "200"},
+              dir / "sim.out");
+    connect("clarc1");
+    ASSERT_TRUE(robot_state_is(RobotState::online)) << sim.output();
+    link->send(LowCommand{"c1", "move", {"hall01"}});
+    link->send(LowCommand{"c2", "print", {"MOVE TO hall01"}});
+    ASSERT_TRUE(wait_until([&] { return events.finals().size() == 2; })) << sim.output();
+    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::done);
+    EXPECT_EQ(events.finals()[1].outcome, CommandOutcome::done);
+
+    int code = 0;
+    const std::string listed =
+        run({OPTIO, "robots", "--mqtt", "mqtt://127.0.0.1:" + std::to_string(broker.port()), "--json",
+             "--wait-ms", "2000"},
+            code);
+    EXPECT_EQ(code, 0) << listed;
+    EXPECT_NE(listed.find("\"robot\": \"clarc1\""), std::string::npos) << listed;
+    EXPECT_NE(listed.find("\"state\": \"online\""), std::string::npos) << listed;
+
+    sim.signal(SIGTERM);
+    EXPECT_EQ(sim.wait(), 0) << sim.output();
+    EXPECT_TRUE(robot_state_is(RobotState::offline, "stopped")) << describe_statuses() << sim.output();
+    std::ifstream in(log);
+    std::string first, second, third;
+    std::getline(in, first);
+    std::getline(in, second);
+    EXPECT_NE(first.find("\"id\":\"c1\""), std::string::npos);
+    EXPECT_NE(second.find("\"id\":\"c2\""), std::string::npos);
+    EXPECT_FALSE(std::getline(in, third));
+}
+
+TEST_F(Deployment, AKilledRobotIsMarkedOfflineByItsLastWill) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    Child sim({OPTIO, "robot", "sim", "--mqtt", broker.url("clarc2"), "--robot-profile", CLARC, "--quiet"},
+              dir / "sim.out");
+    connect("clarc2");
+    ASSERT_TRUE(robot_state_is(RobotState::online)) << sim.output();
+    sim.signal(SIGKILL);
+    sim.wait();
+    EXPECT_TRUE(robot_state_is(RobotState::offline, "connection lost"));
+    int code = 0;
+    const std::string listed =
+        run({OPTIO, "robots", "--mqtt", "mqtt://127.0.0.1:" + std::to_string(broker.port())}, code);
+    EXPECT_EQ(code, 0);
+    EXPECT_NE(listed.find("0 of 1 robots online"), std::string::npos) << listed;
+    EXPECT_NE(listed.find("clarc2"), std::string::npos) << listed;
+}
+
+TEST_F(Deployment, ThePythonExampleBridgeSpeaksTheProtocol) {
+    Child bridge(
+        {"/usr/bin/python3", PY_BRIDGE, "--port", std::to_string(broker.port()), "--robot", "pyrobot"},
+        dir / "bridge.out");
+    connect("pyrobot");
+    ASSERT_TRUE(robot_state_is(RobotState::online)) << bridge.output();
+    link->send(LowCommand{"p1", "move", {"hall02"}});
+    link->send(LowCommand{"p2", "say", {"hello", "Maria"}});
+    link->send(LowCommand{"p3", "juggle", {}});
+    ASSERT_TRUE(wait_until([&] { return events.finals().size() == 3; })) << bridge.output();
+    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::done);
+    EXPECT_EQ(events.finals()[2].outcome, CommandOutcome::failed);
+    EXPECT_EQ(events.finals()[2].reason, "this robot has no low-level action juggle/0");
+    ASSERT_TRUE(wait_until([&] {
+        const auto updates = events.all<VariableUpdate>();
+        return !updates.empty() && updates.back().name == "battery_level" && updates.back().value == "99";
+    }));
+    bridge.signal(SIGKILL);
+    bridge.wait();
+    EXPECT_TRUE(robot_state_is(RobotState::offline, "connection lost"));
+    EXPECT_NE(bridge.output().find("[robot] saying: hello Maria"), std::string::npos) << bridge.output();
+}
+
+}  // namespace
+}  // namespace optio::robot::testing
