@@ -1,6 +1,9 @@
 // The programs a deployment runs, as real processes: `optio robot sim` serving
 // the simulated robot over MQTT, `optio robots` listing the fleet, and the
 // example Python MQTT bridge; the last will marks a killed robot offline.
+#include <set>
+#include <sstream>
+
 #include <gtest/gtest.h>
 
 #include "broker.h"
@@ -119,6 +122,53 @@ TEST_F(Deployment, AKilledRobotIsMarkedOfflineByItsLastWill) {
     EXPECT_EQ(code, 0);
     EXPECT_NE(listed.find("0 of 1 robots online"), std::string::npos) << listed;
     EXPECT_NE(listed.find("clarc2"), std::string::npos) << listed;
+}
+
+// The robot's lines ("robot: move(...)") without their timestamps.
+std::vector<std::string> robot_lines(const std::string& output) {
+    std::vector<std::string> lines;
+    std::istringstream in(output);
+    for (std::string line; std::getline(in, line);)
+        if (const auto at = line.find("] robot: "); at != std::string::npos)
+            lines.push_back(line.substr(at + 2));
+    return lines;
+}
+
+TEST_F(Deployment, TheAnnouncerRunsEndToEndOverMqttExactlyAsOnTheInProcessSimulator) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    const std::string announcer = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/announcer.yaml";
+    int code = 0;
+    const std::string local =
+        run({OPTIO, "run", announcer, "--robot", "sim", "--no-history", "--virtual-time"}, code);
+    ASSERT_EQ(code, 0) << local;
+
+    const fs::path log = dir / "executed.jsonl";
+    Child sim({OPTIO, "robot", "sim", "--mqtt", broker.url("clarc"), "--robot-profile", CLARC, "--log",
+               log.string()},
+              dir / "sim.out");
+    connect("clarc");
+    ASSERT_TRUE(robot_state_is(RobotState::online)) << sim.output();
+    const std::string remote =
+        run({OPTIO, "run", announcer, "--robot", broker.url("clarc"), "--no-history"}, code);
+    EXPECT_EQ(code, 0) << remote;
+    EXPECT_NE(remote.find("goals reached"), std::string::npos) << remote;
+    sim.signal(SIGTERM);
+    EXPECT_EQ(sim.wait(), 0);
+
+    // The robot behind the broker did exactly what the in-process simulator did.
+    const auto expected = robot_lines(local);
+    ASSERT_FALSE(expected.empty()) << local;
+    EXPECT_EQ(robot_lines(sim.output()), expected) << sim.output();
+    // And its own log shows each command once.
+    std::ifstream in(log);
+    std::set<std::string> ids;
+    std::size_t lines = 0;
+    for (std::string line; std::getline(in, line); ++lines) {
+        const auto at = line.find("\"id\":\"");
+        ids.insert(line.substr(at, line.find('"', at + 6) - at));
+    }
+    EXPECT_EQ(lines, expected.size());
+    EXPECT_EQ(ids.size(), lines);
 }
 
 TEST_F(Deployment, ThePythonExampleBridgeSpeaksTheProtocol) {
