@@ -101,10 +101,9 @@ int main(int argc, char** argv) {
     // Peak memory of reading = peak RSS minus the baseline before the text was loaded, text excluded.
     const double reading_mb = peak_mb - before_mb - static_cast<double>(text.size()) / (1024.0 * 1024.0);
     std::printf(
-        "%-44s %8.2f MB  wall %7.3f s %7.1f MB/s  cpu %7.3f s %7.1f MB/s  peak RSS %7.1f MB  reading %7.1f "
-        "MB "
-        "(%.1fx file)  warm cpu %7.1f MB/s  %zu objects %zu init\n",
-        argv[2], size_mb, seconds, size_mb / seconds, cpu, size_mb / cpu, peak_mb, reading_mb,
-        reading_mb / size_mb, problem->objects.size(), problem->init.size());
+        "%-44s %8.2f MB  wall %7.3f s %7.1f MB/s  cpu %7.3f s %7.1f MB/s  warm cpu %7.1f MB/s  "
+        "peak RSS %7.1f MB  reading %7.1f MB (%.1fx file)  %zu objects %zu init\n",
+        argv[2], size_mb, seconds, size_mb / seconds, cpu, size_mb / cpu, size_mb / warm_cpu, peak_mb,
+        reading_mb, reading_mb / size_mb, problem->objects.size(), problem->init.size());
     return 0;
 }
