@@ -98,6 +98,8 @@ Figures measure(const Mission& mission, PlanSource& planner, int updates, const 
         bool replanned = false;
         std::vector<int> after_replan;
         execution.subscribe([&](const RunEvent& event) {
+            if (std::getenv("OPTIO_BENCH_DEBUG") != nullptr)
+                std::cerr << to_string(event.kind) << " " << event.message << "\n";
             if (event.kind == EventKind::replan) replanned = true;
             if (event.kind == EventKind::command_sent) {
                 if (replanned) after_replan.push_back(commands);

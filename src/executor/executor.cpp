@@ -1,6 +1,7 @@
 #include "executor/executor.h"
 
 #include <algorithm>
+#include <set>
 #include <sstream>
 
 #include "core/text.h"
@@ -382,6 +383,23 @@ bool Execution::make_plan() {
         if (attempt.status == PlanStatus::found) {
             plan_ = attempt.plan;
             cursor_ = 0;
+            // `$patient` while the robot moves: the one patient the plan is about.
+            std::map<std::string, std::set<std::string>> used;
+            for (const auto& step : plan_.steps) {
+                const auto& action = mission_.domain->action(step.action);
+                for (std::size_t i = 0; i < step.args.size() && i < action.variables.size(); ++i) {
+                    for (const auto type : action.variables[i].types) {
+                        used[mission_.domain->type(type).name].insert(
+                            mission_.problem->object(step.args[i]).name);
+                    }
+                }
+            }
+            plan_bindings_.clear();
+            for (const auto& [type, objects] : used) {
+                if (objects.size() == 1) plan_bindings_[type] = *objects.begin();
+            }
+            bindings_ = base_bindings_;
+            for (const auto& [name, object] : plan_bindings_) bindings_[name] = object;
             observed_since_plan_.clear();
             goals_changed_ = false;
             const bool first = !planned_once_;
@@ -431,6 +449,7 @@ std::string Execution::check_rest_of_plan() {
 
 void Execution::bind(const pddl::PlanStep& step) {
     bindings_ = base_bindings_;
+    for (const auto& [name, object] : plan_bindings_) bindings_[name] = object;
     const auto& domain = *mission_.domain;
     const auto& action = domain.action(step.action);
     for (std::size_t i = 0; i < step.args.size() && i < action.variables.size(); ++i) {

@@ -121,6 +121,7 @@ private:
     rules::SpeechRotation rotation_;
     std::map<std::string, std::string> variables_;
     std::map<std::string, std::string> base_bindings_;
+    std::map<std::string, std::string> plan_bindings_;  // a type whose parameters name one object in the plan
     std::map<std::string, std::string> bindings_;
     std::vector<std::string> observed_since_plan_;
     std::vector<std::function<void(const RunEvent&)>> subscribers_;

@@ -164,3 +164,15 @@ TEST(UseCases, UnknownProblemIsAnInputErrorWithSuggestion) {
     EXPECT_EQ(first.notes.front(), "did you mean 'call'?");
     EXPECT_FALSE(load_mission(EXAMPLES + "usecases/no-such-file.yaml").ok());
 }
+
+TEST(UseCases, CallCancelledWhileMovingBindsThePatientOfThePlan) {
+    UseCaseRun run("videocall", "videocall-cancelled-on-the-way.yaml");
+    const auto result = run.execution->run();
+    ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
+    EXPECT_EQ(run.first(EventKind::malformed_message), nullptr)
+        << run.first(EventKind::malformed_message)->message;
+    const auto* divergence = run.first(EventKind::divergence);
+    ASSERT_NE(divergence, nullptr);
+    EXPECT_EQ(divergence->added, std::vector<std::string>{"(call_cancelled patient01)"});
+    EXPECT_TRUE(run.holds("robot_at", {"charging_base"}));
+}
