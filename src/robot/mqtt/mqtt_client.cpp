@@ -6,6 +6,9 @@
 #include <stdexcept>
 
 #include <mosquitto.h>
+#include <poll.h>
+#include <sys/eventfd.h>
+#include <unistd.h>
 
 namespace optio::robot::mqtt {
 namespace {
@@ -36,6 +39,7 @@ MqttClient::MqttClient(MqttSettings settings, std::string client_id, std::vector
     if (!mosq_)
         throw std::runtime_error("cannot create an MQTT client: " + mosquitto_error_text(MOSQ_ERR_ERRNO));
     mosquitto_threaded_set(mosq_, true);
+    wake_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
     // Commands and results are tiny: without this, Nagle and delayed ACKs add ~40 ms per hop.
     mosquitto_int_option(mosq_, MOSQ_OPT_TCP_NODELAY, 1);
     mosquitto_connect_callback_set(mosq_, &MqttClient::on_connect_cb);
@@ -71,6 +75,36 @@ MqttClient::MqttClient(MqttSettings settings, std::string client_id, std::vector
 MqttClient::~MqttClient() {
     stop();
     if (mosq_) mosquitto_destroy(mosq_);
+    if (wake_fd_ >= 0) ::close(wake_fd_);
+}
+
+void MqttClient::wake() {
+    const std::uint64_t one = 1;
+    if (wake_fd_ >= 0 && ::write(wake_fd_, &one, sizeof one) < 0) {
+        // Already signalled (counter saturated) or closing: the loop wakes anyway.
+    }
+}
+
+int MqttClient::step(int timeout_ms) {
+    const int sock = mosquitto_socket(mosq_);
+    if (sock < 0) return MOSQ_ERR_NO_CONN;
+    pollfd fds[2] = {{sock, static_cast<short>(POLLIN | (mosquitto_want_write(mosq_) ? POLLOUT : 0)), 0},
+                     {wake_fd_, POLLIN, 0}};
+    if (::poll(fds, 2, timeout_ms) < 0 && errno != EINTR) return MOSQ_ERR_ERRNO;
+    if (fds[1].revents & POLLIN) {
+        std::uint64_t count = 0;
+        if (::read(wake_fd_, &count, sizeof count) < 0) count = 0;
+    }
+    if (fds[0].revents & (POLLIN | POLLHUP | POLLERR)) {
+        const int rc = mosquitto_loop_read(mosq_, 1);
+        if (rc != MOSQ_ERR_SUCCESS) return rc;
+    }
+    if (mosquitto_socket(mosq_) >= 0 && mosquitto_want_write(mosq_)) {
+        const int rc = mosquitto_loop_write(mosq_, 1);
+        if (rc != MOSQ_ERR_SUCCESS) return rc;
+    }
+    if (mosquitto_socket(mosq_) < 0) return MOSQ_ERR_NO_CONN;
+    return mosquitto_loop_misc(mosq_);
 }
 
 void MqttClient::on_connect_cb(mosquitto*, void* self, int rc) {
@@ -143,7 +177,7 @@ void MqttClient::start() {
         if (std::chrono::steady_clock::now() > deadline)
             throw std::runtime_error(where + " accepted the connection but did not answer within " +
                                      std::to_string(settings_.connect_timeout.count()) + " ms");
-        rc = mosquitto_loop(mosq_, 50, 1);
+        rc = step(50);
         {
             std::lock_guard lock(mutex_);
             if (connack_seen_ && connack_rc_ != 0)
@@ -176,14 +210,14 @@ void MqttClient::run() {
                 return !unacknowledged_.empty();
             };
             while (socket_up && in_flight() && std::chrono::steady_clock::now() < deadline)
-                socket_up = mosquitto_loop(mosq_, 20, 1) == MOSQ_ERR_SUCCESS;
+                socket_up = step(20) == MOSQ_ERR_SUCCESS;
             if (socket_up && mosquitto_disconnect(mosq_) == MOSQ_ERR_SUCCESS) {
                 // Write the DISCONNECT now: mosquitto_loop() may see the disconnected
                 // state first and close the socket without sending it.
                 mosquitto_loop_write(mosq_, 1);
             }
             while (socket_up && std::chrono::steady_clock::now() < deadline + std::chrono::seconds(1))
-                socket_up = mosquitto_loop(mosq_, 50, 1) == MOSQ_ERR_SUCCESS;
+                socket_up = step(50) == MOSQ_ERR_SUCCESS;
             return;
         }
         if (!socket_up) {
@@ -199,7 +233,7 @@ void MqttClient::run() {
             socket_up = true;
             ++reconnections_;
         }
-        if (mosquitto_loop(mosq_, 50, 1) != MOSQ_ERR_SUCCESS) {
+        if (step(50) != MOSQ_ERR_SUCCESS) {
             socket_up = false;
             ready_ = false;
             continue;
@@ -222,6 +256,7 @@ int MqttClient::publish_mid(const std::string& topic, std::string_view payload, 
     if (rc != MOSQ_ERR_SUCCESS && rc != MOSQ_ERR_NO_CONN && rc != MOSQ_ERR_CONN_LOST)
         throw std::runtime_error("cannot publish on " + topic + ": " + mosquitto_error_text(rc));
     unacknowledged_.insert(mid);
+    wake();
     return mid;
 }
 
@@ -239,6 +274,7 @@ void MqttClient::stop() {
         stopping_ = true;
     }
     wake_.notify_all();
+    wake();
     if (thread_.joinable()) {
         thread_.join();  // the network thread disconnects
     } else if (mosq_) {

@@ -1,4 +1,5 @@
-// MqttClient: one libmosquitto connection with our own network thread, so
+// MqttClient: one libmosquitto connection with our own poll()-based network
+// thread, so
 // reconnection uses millisecond backoff (reconnect_min doubling up to
 // reconnect_max) and every (re)connection re-subscribes before the owner is
 // told it is ready. QoS 1 publications made while disconnected stay in
@@ -71,11 +72,17 @@ private:
     void handle_connect(int rc);
     void handle_subscribed(int mid);
     void run();
+    // One turn of the network loop: poll() on the socket and our wake-up descriptor
+    // (select(), which mosquitto_loop() uses, fails above descriptor 1024, so a
+    // process could not hold a few hundred links).
+    int step(int timeout_ms);
+    void wake();
 
     MqttSettings settings_;
     std::string client_id_;
     std::vector<std::string> subscriptions_;
     mosquitto* mosq_ = nullptr;
+    int wake_fd_ = -1;  // eventfd: publications and stop() interrupt poll()
     MessageHandler message_handler_;
     ReadyHandler ready_handler_;
 
