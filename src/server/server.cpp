@@ -149,6 +149,8 @@ Result<int> StudioServer::bind() {
         return new httplib::ThreadPool(static_cast<std::size_t>(threads));
     };
     impl_->http.set_payload_max_length(8 * 1024 * 1024);
+    // Headers and body go out in separate writes: without this, Nagle plus delayed ACK adds ~40 ms.
+    impl_->http.set_tcp_nodelay(true);
     impl_->http.set_keep_alive_max_count(1000);
     impl_->http.set_read_timeout(30, 0);
     auto handler = [this](const httplib::Request& request, httplib::Response& response) {

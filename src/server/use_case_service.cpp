@@ -93,7 +93,14 @@ Compiled compile_text(const Project& project, const std::string& text, const std
     auto bundle = compiler::compile(*out.use_case, out.robot ? &*out.robot : nullptr);
     out.diagnostics.append(bundle.diagnostics());
     if (bundle.ok()) {
-        out.diagnostics.append(bundle->diagnostics);
+        // The bundle repeats the warnings of its Result: keep each diagnostic once.
+        for (const auto& d : bundle->diagnostics) {
+            const bool seen =
+                std::any_of(out.diagnostics.begin(), out.diagnostics.end(), [&](const Diagnostic& o) {
+                    return o.code == d.code && o.message == d.message && o.element == d.element;
+                });
+            if (!seen) out.diagnostics.add(d);
+        }
         out.bundle = std::move(bundle).value();
     }
     return out;
@@ -137,11 +144,20 @@ json plan_of(const compiler::Bundle& bundle, const std::string& problem_name, Di
     missing.element = problem->name;
     return {{"problem", problem->name}, {"status", "planner-unavailable"}, {"steps", json::array()}};
 #else
-    planner::PlanOptions options;
-    options.time_limit_seconds = 10.0;
+    // A person reads the plan: prefer the shortest one (A*), and fall back to
+    // the default greedy search when A* cannot finish within a short budget.
     planner::EmbeddedPlanner planner;
     const auto start = Clock::now();
-    planner::PlanResult result = planner.plan(bundle.domain, problem->problem, options);
+    planner::PlanOptions shortest;
+    shortest.algorithm = planner::SearchAlgorithm::astar;
+    shortest.time_limit_seconds = 2.0;
+    planner::PlanResult result = planner.plan(bundle.domain, problem->problem, shortest);
+    if (result.status == planner::PlanStatus::time_limit ||
+        result.status == planner::PlanStatus::memory_limit) {
+        planner::PlanOptions greedy;
+        greedy.time_limit_seconds = 10.0;
+        result = planner.plan(bundle.domain, problem->problem, greedy);
+    }
     const double elapsed = milliseconds_since(start);
     diagnostics.append(result.diagnostics);
     json out = {
