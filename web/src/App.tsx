@@ -81,8 +81,9 @@ export function App() {
       setStaleNotice(false);
       setProblem(doc.model.problems?.[0]?.name ?? '');
       setMessage(null);
+      loadList();  // the file may have appeared outside the studio (copied in, git pull)
     }, (error) => { reportError(error); window.location.hash = ''; });
-  }, [hashId]);
+  }, [hashId, loadList]);
 
   // Other tabs' saves: warn that this copy is stale before the save is refused.
   useEffect(() => api.events((type, data) => {
