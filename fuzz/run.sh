@@ -27,7 +27,12 @@ fi
 
 targets=()
 for name in "${names[@]}"; do targets+=("${name}_fuzzer"); done
-cmake --build "${build}" --target "${targets[@]}" -j"${jobs}"
+echo "fuzz: building ${targets[*]} in ${build} (log: ${build}/build.log)"
+if ! cmake --build "${build}" --target "${targets[@]}" -j"${jobs}" >"${build}/build.log" 2>&1; then
+  grep -E "error|Error" -A3 "${build}/build.log" | head -n 60 >&2
+  echo "fuzz: build failed; see ${build}/build.log" >&2
+  exit 1
+fi
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
