@@ -124,6 +124,8 @@ private:
 
     // relaxed fixpoint
     void trigger(std::uint32_t atom);
+    bool unify(const CoreAtom& core, std::uint32_t atom, const pddl::Action& action, Binding& binding,
+               std::vector<std::size_t>& bound_here) const;
     void extend(const Schema& schema, std::vector<char>& used, Binding& binding, std::size_t left);
     void bind_free(const Schema& schema, Binding& binding, std::size_t parameter);
     void record(const Schema& schema, const Binding& binding);
@@ -357,6 +359,30 @@ std::vector<ObjectId> Grounder::resolve_all(const std::vector<Term>& terms, cons
 
 // ---------------------------------------------------------------- relaxed fixpoint
 
+// Binds the core atom's variables to `atom`'s objects (type-checked); records
+// the newly bound variables in `bound_here`. False if they do not match.
+bool Grounder::unify(const CoreAtom& core, std::uint32_t atom, const pddl::Action& action, Binding& binding,
+                     std::vector<std::size_t>& bound_here) const {
+    for (std::size_t i = 0; i < core.args.size(); ++i) {
+        const ObjectId value = atoms_[atom].args[i];
+        const Term& t = core.args[i];
+        if (!t.is_variable()) {
+            if (t.object_id() != value) return false;
+            continue;
+        }
+        ObjectId& slot = binding[t.variable_id().index()];
+        if (slot.valid()) {
+            if (slot != value) return false;
+        } else if (has_type(value, action.variable(t.variable_id()))) {
+            slot = value;
+            bound_here.push_back(t.variable_id().index());
+        } else {
+            return false;
+        }
+    }
+    return true;
+}
+
 void Grounder::extend(const Schema& schema, std::vector<char>& used, Binding& binding, std::size_t left) {
     check_time();
     if (left == 0) {
@@ -382,25 +408,8 @@ void Grounder::extend(const Schema& schema, std::vector<char>& used, Binding& bi
     // available only when popped from the queue, never during a join).
     for (std::size_t k = 0; k < best_list->size(); ++k) {
         const std::uint32_t atom = (*best_list)[k];
-        bool ok = true;
         bound_here.clear();
-        for (std::size_t i = 0; i < core.args.size() && ok; ++i) {
-            const ObjectId value = atoms_[atom].args[i];
-            const Term& t = core.args[i];
-            if (!t.is_variable()) {
-                ok = t.object_id() == value;
-            } else {
-                ObjectId& slot = binding[t.variable_id().index()];
-                if (slot.valid()) {
-                    ok = slot == value;
-                } else if (has_type(value, action.variable(t.variable_id()))) {
-                    slot = value;
-                    bound_here.push_back(t.variable_id().index());
-                } else {
-                    ok = false;
-                }
-            }
-        }
+        const bool ok = unify(core, atom, action, binding, bound_here);
         if (ok) extend(schema, used, binding, left - 1);
         for (std::size_t v : bound_here) binding[v] = ObjectId();
     }
@@ -504,23 +513,8 @@ void Grounder::trigger(std::uint32_t atom) {
         const Schema& schema = schemas_[s];
         const pddl::Action& action = domain_.action(schema.id);
         Binding binding(action.variables.size());
-        const CoreAtom& core = schema.atoms[i];
-        bool ok = true;
-        for (std::size_t k = 0; k < core.args.size() && ok; ++k) {
-            const ObjectId value = atoms_[atom].args[k];
-            const Term& t = core.args[k];
-            if (!t.is_variable()) {
-                ok = t.object_id() == value;
-            } else {
-                ObjectId& slot = binding[t.variable_id().index()];
-                if (slot.valid())
-                    ok = slot == value;
-                else if (has_type(value, action.variable(t.variable_id())))
-                    slot = value;
-                else
-                    ok = false;
-            }
-        }
+        std::vector<std::size_t> bound;
+        const bool ok = unify(schema.atoms[i], atom, action, binding, bound);
         if (!ok) continue;
         std::vector<char> used(schema.atoms.size(), 0);
         used[i] = 1;

@@ -12,12 +12,7 @@ SearchResult weighted_astar(const GroundTask& task, const State& initial, const 
                             const SearchOptions& options, bool admissible) {
     const auto start = std::chrono::steady_clock::now();
     SearchResult result;
-    auto finish = [&](SearchOutcome outcome) {
-        result.outcome = outcome;
-        result.statistics.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return result;
-    };
+    auto finish = [&](SearchOutcome outcome) { return finished(result, outcome, start); };
     const double weight = admissible ? 1.0 : options.weight;
     SearchSpace space(task, options);
     SuccessorGenerator generator(task);

@@ -14,12 +14,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
                                     const SearchOptions& options) {
     const auto start = std::chrono::steady_clock::now();
     SearchResult result;
-    auto finish = [&](SearchOutcome outcome) {
-        result.outcome = outcome;
-        result.statistics.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return result;
-    };
+    auto finish = [&](SearchOutcome outcome) { return finished(result, outcome, start); };
     SuccessorGenerator generator(task);
     auto heuristic = make_heuristic(HeuristicKind::ff, task, goal, false);
     std::vector<OperatorId> preferred;

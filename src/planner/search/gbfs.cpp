@@ -75,12 +75,7 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         return false;
     };
 
-    auto finish = [&](SearchOutcome outcome) {
-        result.outcome = outcome;
-        result.statistics.seconds =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        return result;
-    };
+    auto finish = [&](SearchOutcome outcome) { return finished(result, outcome, start); };
 
     space.insert(initial, SearchSpace::NONE, OperatorId());
     queues[1].push(0.0, Entry{SearchSpace::NONE, OperatorId()});

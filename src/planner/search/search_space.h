@@ -71,6 +71,15 @@ private:
     std::uint64_t ticks_ = 0;
 };
 
+// Stamps the outcome and the elapsed time on `result` and returns a copy.
+inline SearchResult finished(SearchResult& result, SearchOutcome outcome,
+                             std::chrono::steady_clock::time_point start) {
+    result.outcome = outcome;
+    result.statistics.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
 SearchResult greedy_best_first(const GroundTask& task, const State& initial, const Condition& goal,
                                const SearchOptions& options);
 SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial, const Condition& goal,
