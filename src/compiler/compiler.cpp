@@ -761,13 +761,17 @@ Result<Bundle> compile_file(const std::string& use_case_path, const std::string&
                                               "cannot read robot '" + use_case.robot + "' from " + folder);
             d.element = use_case.robot;
             d.notes.push_back("pass --robot-dir to name the robot's folder");
-            return Result<Bundle>(std::move(diagnostics));
+        } else {
+            robot = std::move(profile.value());
         }
-        robot = std::move(profile.value());
     }
+    // Without its robot the use case is still checked, so every error shows at once.
     auto result = compile(use_case, robot ? &*robot : nullptr, options);
-    diagnostics.append(result.diagnostics());
-    if (!result.ok()) return Result<Bundle>(std::move(diagnostics));
+    for (const auto& d : result.diagnostics()) {
+        if (d.code == "compiler.no-robot" && diagnostics.has_errors()) continue;
+        diagnostics.add(d);
+    }
+    if (!result.ok() || diagnostics.has_errors()) return Result<Bundle>(std::move(diagnostics));
     Bundle bundle = std::move(result.value());
     auto& sources = bundle.manifest.sources;
     sources.clear();

@@ -97,5 +97,17 @@ TEST(CompilerCorpus, UnreachableGoalFollowsTheChainBack) {
     EXPECT_EQ(d->notes[1], "no action adds (call_cancelled anna)");
 }
 
+TEST(CompilerCorpus, MissingRobotStillReportsTheUseCaseErrors) {
+    // Regression: a missing robot folder used to hide every other diagnostic.
+    auto result = compile_file(
+        std::string(OPTIO_SOURCE_DIR) + "/tests/usecase/usecases/usecase_error_unknown_object.yaml",
+        "/nonexistent/robot");
+    ASSERT_FALSE(result.ok());
+    std::vector<std::string> codes;
+    for (const auto& d : result.diagnostics()) codes.push_back(d.code);
+    EXPECT_NE(std::find(codes.begin(), codes.end(), "compiler.robot-unavailable"), codes.end());
+    EXPECT_NE(std::find(codes.begin(), codes.end(), "usecase.unknown-object"), codes.end());
+}
+
 }  // namespace
 }  // namespace optio::compiler
