@@ -171,6 +171,21 @@ TEST_F(Deployment, TheAnnouncerRunsEndToEndOverMqttExactlyAsOnTheInProcessSimula
     EXPECT_EQ(ids.size(), lines);
 }
 
+TEST_F(Deployment, TheAnnouncerRunsEndToEndThroughTheExampleProcessBridge) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    const std::string announcer = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/announcer.yaml";
+    const std::string bridge = "process:/usr/bin/python3 " + std::string(OPTIO_SOURCE_DIR) +
+                               "/examples/bridges/jsonl_bridge.py clarc";
+    int code = 0;
+    const std::string out = run({OPTIO, "run", announcer, "--robot", bridge, "--no-history"}, code);
+    EXPECT_EQ(code, 0) << out;
+    EXPECT_NE(out.find("goals reached"), std::string::npos) << out;
+    EXPECT_NE(out.find("[bridge] [jsonl_bridge] driving from hall_announce to charging_base"),
+              std::string::npos)
+        << out;
+    EXPECT_NE(out.find("[bridge] [jsonl_bridge] stdin closed, bye"), std::string::npos) << out;
+}
+
 TEST_F(Deployment, ThePythonExampleBridgeSpeaksTheProtocol) {
     Child bridge(
         {"/usr/bin/python3", PY_BRIDGE, "--port", std::to_string(broker.port()), "--robot", "pyrobot"},
