@@ -171,6 +171,35 @@ TEST_F(Deployment, TheAnnouncerRunsEndToEndOverMqttExactlyAsOnTheInProcessSimula
     EXPECT_EQ(ids.size(), lines);
 }
 
+TEST_F(Deployment, TheCancelledVideocallReplansOverMqttAndTheRobotReturnsToItsBase) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    const std::string videocall = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/videocall.yaml";
+    const std::string scenario =
+        std::string(OPTIO_SOURCE_DIR) + "/examples/scenarios/videocall-call-cancelled.yaml";
+    int code = 0;
+    const std::string local = run(
+        {OPTIO, "run", videocall, "--robot", "sim", "--scenario", scenario, "--no-history", "--virtual-time"},
+        code);
+    ASSERT_EQ(code, 0) << local;
+
+    Child sim({OPTIO, "robot", "sim", "--mqtt", broker.url("clarc"), "--robot-profile", CLARC, "--scenario",
+               scenario},
+              dir / "sim.out");
+    connect("clarc");
+    ASSERT_TRUE(robot_state_is(RobotState::online)) << sim.output();
+    const std::string remote =
+        run({OPTIO, "run", videocall, "--robot", broker.url("clarc"), "--no-history"}, code);
+    EXPECT_EQ(code, 0) << remote;
+    EXPECT_NE(remote.find("replan"), std::string::npos) << remote;
+    EXPECT_NE(remote.find("goals reached"), std::string::npos) << remote;
+    sim.signal(SIGTERM);
+    EXPECT_EQ(sim.wait(), 0);
+    const auto robot = robot_lines(sim.output());
+    EXPECT_EQ(robot, robot_lines(local)) << sim.output();
+    ASSERT_FALSE(robot.empty());
+    EXPECT_EQ(robot.back(), "robot: move(\"charging_base\")");
+}
+
 TEST_F(Deployment, TheAnnouncerRunsEndToEndThroughTheExampleProcessBridge) {
     if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
     const std::string announcer = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/announcer.yaml";
