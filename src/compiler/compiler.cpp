@@ -704,6 +704,15 @@ private:
         merged.low_to_high = u_.rules.low_to_high.low_to_high;
         rules::CheckOptions check;
         check.report_unused = options_.unused_catalogue;
+        // What the executor binds `$name` to in low-to-high effects: a type (the one object
+        // of that type the plan uses) or an action parameter.
+        std::vector<std::string> bindings;
+        for (const auto& t : dom().types) bindings.push_back(t.name);
+        for (const auto& a : dom().actions) {
+            for (std::size_t i = 0; i < a.parameter_count; ++i)
+                bindings.push_back(a.variables[i].name.substr(1));
+        }
+        check.bindings = std::move(bindings);
         for (auto diagnostic : rules::check_rules(merged, robot_->catalogue, check)) {
             if (diagnostic.element.empty()) diagnostic.element = "rules";
             d_.add(std::move(diagnostic));
