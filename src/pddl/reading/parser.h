@@ -29,7 +29,12 @@ inline constexpr std::size_t MAX_ERRORS = 100;
 
 struct StringHash {
     using is_transparent = void;
-    std::size_t operator()(std::string_view s) const noexcept { return std::hash<std::string_view>{}(s); }
+    // FNV-1a: names are short, so an inline byte loop beats a call to the library's hash.
+    std::size_t operator()(std::string_view s) const noexcept {
+        std::uint64_t h = 14695981039346656037ull;
+        for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+        return static_cast<std::size_t>(h ^ (h >> 29));
+    }
 };
 using NameIndex = std::unordered_map<std::string, std::uint32_t, StringHash, std::equal_to<>>;
 
