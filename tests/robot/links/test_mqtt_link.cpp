@@ -1,7 +1,9 @@
 // The MQTT link through a real mosquitto: command round trip, variables and
 // status, duplicates dropped on both sides, malformed and unknown messages
 // rejected with a logged reason, retained online/offline status.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include "broker.h"
 #include "robot/mqtt/mqtt_client.h"
@@ -200,6 +202,32 @@ TEST_F(OverTheBroker, StatusIsRetainedAndShowsTheCurrentCommandThenOfflineAfterS
     const std::string retained = later.received().back().second;
     EXPECT_NE(retained.find("\"state\":\"offline\""), std::string::npos);
     EXPECT_NE(retained.find("\"detail\":\"stopped\""), std::string::npos);
+}
+
+// Regression: the network loop used select(), which fails for descriptors above
+// 1024, so a process holding a few hundred links (a fleet controller) broke.
+TEST(ManyDescriptors, ALinkWorksWhenItsSocketIsAboveDescriptor1024) {
+    rlimit limit{};
+    ::getrlimit(RLIMIT_NOFILE, &limit);
+    if (limit.rlim_cur < 1300) GTEST_SKIP() << "needs ulimit -n of at least 1300";
+    std::vector<int> filler;
+    while (filler.empty() || filler.back() < 1100)
+        filler.push_back(::open("/dev/null", O_RDONLY | O_CLOEXEC));
+    {
+        Broker broker(false);
+        EchoRobot robot;
+        EventLog events;
+        RobotEndpoint endpoint(settings_for(broker, "high"), robot);
+        endpoint.start();
+        MqttLink link(settings_for(broker, "high"));
+        link.set_event_handler(events.handler());
+        link.connect();
+        link.send(LowCommand{"c1", "move", {"hall01"}});
+        EXPECT_TRUE(wait_until([&] { return events.finals().size() == 1; }));
+        link.disconnect();
+        endpoint.stop();
+    }
+    for (const int fd : filler) ::close(fd);
 }
 
 }  // namespace
