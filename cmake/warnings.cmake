@@ -4,8 +4,10 @@ add_library(optio_warnings INTERFACE)
 target_compile_options(optio_warnings INTERFACE
   -Wall -Wextra -Wpedantic
   -Wnon-virtual-dtor -Wfloat-conversion -Wmissing-declarations
-  -Wshadow=local -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
-  -Wimplicit-fallthrough)
+  $<$<CXX_COMPILER_ID:GNU>:-Wshadow=local> -Wcast-align -Wunused -Woverloaded-virtual -Wnull-dereference
+  -Wimplicit-fallthrough
+  # GCC 12's -Wrestrict misfires on libstdc++ string concatenation (GCC bug 105329).
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 if(OPTIO_WERROR)
   target_compile_options(optio_warnings INTERFACE -Werror)
 endif()
