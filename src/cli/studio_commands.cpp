@@ -111,13 +111,17 @@ void register_studio_commands(CLI::App& app, Context& context) {
     studio->add_option(
         "project", args->project_dir,
         "Project folder (use cases in usecases/, robot profiles in robots/); default: the examples");
-    studio->add_option("--port", args->port, "Port to listen on (0: any free port)")->capture_default_str();
+    studio->add_option("--port", args->port, "Port to listen on (0: any free port)")
+        ->check(CLI::Range(0, 65535))
+        ->capture_default_str();
     studio->add_option("--host", args->host, "Address to bind; anything but loopback requires a token")
         ->capture_default_str();
     studio->add_option("--token", args->token,
                        "Access token for the API (generated when bound beyond loopback)");
     studio->add_option("--web-dir", args->web_dir, "The built web app (default: web/dist beside the binary)");
-    studio->add_option("--threads", args->threads, "HTTP worker threads")->capture_default_str();
+    studio->add_option("--threads", args->threads, "HTTP worker threads")
+        ->check(CLI::Range(4, 512))
+        ->capture_default_str();
     studio->callback([args, &context] { context.set(static_cast<ExitCode>(run_studio(*args))); });
 }
 

@@ -177,6 +177,12 @@ Result<int> StudioServer::bind() {
         }
     });
     int port = 0;
+    if (o.port < 0 || o.port > 65535) {
+        Diagnostic d;
+        d.code = "studio.bad-port";
+        d.message = "port " + std::to_string(o.port) + " is not between 0 and 65535";
+        return d;
+    }
     if (o.port == 0) {
         port = impl_->http.bind_to_any_port(o.host);
     } else {

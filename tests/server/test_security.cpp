@@ -70,6 +70,19 @@ TEST_F(TokenStudio, TheWebAppItselfLoadsWithoutTheToken) {
     EXPECT_NE(page->body.find("Optio Studio"), std::string::npos);
 }
 
+TEST(StudioServerBind, APortOutOfRangeIsReported) {
+    auto root = make_temp_dir("optio-studio-port");
+    ServerOptions options;
+    options.project_dir = root;
+    options.port = 99999;
+    StudioServer server(options);
+    auto bound = server.bind();
+    EXPECT_FALSE(bound.ok());
+    ASSERT_FALSE(bound.diagnostics().empty());
+    EXPECT_EQ(bound.diagnostics().items()[0].code, "studio.bad-port");
+    std::filesystem::remove_all(root);
+}
+
 TEST(StudioServerBind, APortInUseIsReportedNotThrown) {
     auto root = make_temp_dir("optio-studio-bind");
     ServerOptions first_options;
