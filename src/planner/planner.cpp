@@ -114,6 +114,23 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
     if (best.outcome != SearchOutcome::solved) return;
     best.cost = plan_cost(task, best.plan);
 
+    if (options.shorten_small_tasks && options.algorithm != SearchAlgorithm::astar &&
+        task.actions.size() <= SHORTEN_MAX_ACTIONS) {
+        // Only strictly cheaper plans pass the bound; exhausting it proves the first plan optimal.
+        SearchOptions shorter = so;
+        shorter.algorithm = SearchAlgorithm::astar;
+        shorter.cost_bound = best.cost;
+        shorter.max_expansions = SHORTEN_MAX_EXPANSIONS;
+        SearchResult better = run_search(task, initial, goal, shorter);
+        result.statistics.expansions += better.statistics.expansions;
+        result.statistics.evaluations += better.statistics.evaluations;
+        result.statistics.generated += better.statistics.generated;
+        result.statistics.search_seconds += better.statistics.seconds;
+        if (better.outcome == SearchOutcome::solved) {
+            better.cost = plan_cost(task, better.plan);
+            if (better.cost < best.cost) best = std::move(better);
+        }
+    }
     if (options.anytime_seconds && *options.anytime_seconds > 0 &&
         options.algorithm != SearchAlgorithm::astar) {
         // LAMA-style restarts: weighted A* at falling weights, bounded by the best cost so far.

@@ -79,7 +79,17 @@ struct PlanOptions {
     std::size_t memory_limit_mb = 0;        // 0 = none
     std::optional<double> anytime_seconds;  // keep improving the first plan for this long
     bool validate = true;
+    // A person reads and a robot executes the plan, so on small tasks (the size
+    // of drawn use cases) a plan found by ehc/gbfs/wastar is shortened with a
+    // bounded A* (h_max) search: the result is then the shortest plan. The
+    // budget counts expansions, not seconds, so the outcome stays deterministic.
+    bool shorten_small_tasks = true;
 };
+
+// Tasks with at most this many ground actions are shortened (PlanOptions::shorten_small_tasks).
+inline constexpr std::size_t SHORTEN_MAX_ACTIONS = 2000;
+// A* expansions allowed for shortening; past that the first plan is kept.
+inline constexpr std::uint64_t SHORTEN_MAX_EXPANSIONS = 20000;
 
 struct PlanResult {
     PlanStatus status = PlanStatus::planner_error;

@@ -29,6 +29,8 @@ struct SearchOptions {
     std::size_t memory_limit_mb = 0;   // 0 = none; checked against the resident set size
     std::optional<double> cost_bound;  // prune states with g >= bound (anytime search)
     bool goal_count_queues = true;     // gbfs: add goal-count open lists beside FF's (LAMA-like alternation)
+    std::optional<std::uint64_t>
+        max_expansions;  // wastar/astar: give up after this many (deterministic budget)
 };
 
 enum class SearchOutcome { solved, unsolvable, gave_up, time_limit, memory_limit };

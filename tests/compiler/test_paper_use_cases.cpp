@@ -45,6 +45,8 @@ TEST(PaperUseCases, AnnouncerPlansAsFigure10) {
     };
     expect_valid(task, figure10);
     EXPECT_EQ(plan_lines(task), figure10);
+    EXPECT_EQ(plan_lines(task, planner::SearchAlgorithm::gbfs), figure10);
+    EXPECT_EQ(plan_lines(task, planner::SearchAlgorithm::ehc), figure10);
 }
 
 TEST(PaperUseCases, AnnouncerRulesPrintAsFigure11) {
@@ -83,8 +85,11 @@ TEST(PaperUseCases, VideocallPlansAsFigure12) {
     };
     expect_valid(task, figure12);
     EXPECT_EQ(plan_lines(task), figure12);
-    // A satisficing search finds some valid plan (the planner validates it), maybe longer.
-    EXPECT_GE(plan_lines(task, planner::SearchAlgorithm::gbfs).size(), figure12.size());
+    // Every search gives the figure: small tasks are shortened by the planner
+    // (regression: greedy search alone detoured through the charging base).
+    for (auto algorithm :
+         {planner::SearchAlgorithm::gbfs, planner::SearchAlgorithm::ehc, planner::SearchAlgorithm::wastar})
+        EXPECT_EQ(plan_lines(task, algorithm), figure12);
 }
 
 TEST(PaperUseCases, VideocallCancelledGoesBackToTheBase) {

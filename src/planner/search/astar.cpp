@@ -43,6 +43,8 @@ SearchResult weighted_astar(const GroundTask& task, const State& initial, const 
             result.cost = gv;
             return finish(SearchOutcome::solved);
         }
+        if (options.max_expansions && result.statistics.expansions >= *options.max_expansions)
+            return finish(SearchOutcome::gave_up);
         ++result.statistics.expansions;
         generator.applicable_operators(state, applicable);
         for (OperatorId op : applicable) {
