@@ -4,8 +4,5 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bash "$root/scripts/setup.sh"
 optio="$root/build/src/cli/optio"
-if "$optio" studio --help >/dev/null 2>&1; then
-  exec "$optio" studio "$root/examples" "$@"
-fi
-# Until the studio exists: check the examples' generated PDDL.
-exec "$optio" --help
+# The studio on the examples: http://127.0.0.1:8080 (extra arguments, e.g. --port 9000, pass through).
+exec "$optio" studio "$root/examples" --web-dir "$root/web/dist" "$@"
