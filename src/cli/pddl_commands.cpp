@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/diagnostics_output.h"
 #include "pddl/plan.h"
 #include "pddl/reader.h"
 #include "pddl/validator.h"
@@ -21,33 +22,6 @@ namespace optio::cli {
 namespace {
 
 using nlohmann::json;
-
-json to_json(const Diagnostic& d) {
-    json out{{"code", d.code},
-             {"severity", to_string(d.severity)},
-             {"file", d.span.file},
-             {"line", d.span.line},
-             {"column", d.span.column},
-             {"end_line", d.span.end_line},
-             {"end_column", d.span.end_column},
-             {"message", d.message},
-             {"element", d.element},
-             {"notes", d.notes},
-             {"source_line", d.source_line}};
-    return out;
-}
-
-json to_json(const DiagnosticList& list) {
-    json out = json::array();
-    for (const auto& d : list) out.push_back(to_json(d));
-    return out;
-}
-
-ExitCode exit_code_for(const DiagnosticList& diagnostics) {
-    if (diagnostics.has_errors()) return ExitCode::input_error;
-    if (diagnostics.has_warnings()) return ExitCode::warnings;
-    return ExitCode::ok;
-}
 
 void print_human(const DiagnosticList& diagnostics) {
     std::cerr << format_diagnostics(diagnostics);
@@ -106,7 +80,7 @@ ExitCode run_check(const CheckOptions& options) {
                           {"ok", !all.has_errors()},
                           {"exit_code", static_cast<int>(code)},
                           {"files", files},
-                          {"diagnostics", to_json(all)}}
+                          {"diagnostics", diagnostics_to_json(all)}}
                          .dump(2)
                   << "\n";
     } else {
@@ -133,7 +107,7 @@ ExitCode run_fmt(const FmtOptions& options) {
             std::cout << json{{"command", "pddl fmt"},
                               {"ok", !all.has_errors()},
                               {"exit_code", static_cast<int>(code)},
-                              {"diagnostics", to_json(all)}}
+                              {"diagnostics", diagnostics_to_json(all)}}
                              .dump(2)
                       << "\n";
         else
@@ -193,7 +167,7 @@ ExitCode run_validate(const ValidateOptions& options) {
     auto finish = [&](ExitCode code) {
         if (options.json) {
             result["exit_code"] = static_cast<int>(code);
-            result["diagnostics"] = to_json(all);
+            result["diagnostics"] = diagnostics_to_json(all);
             std::cout << result.dump(2) << "\n";
         } else {
             print_human(all);

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/diagnostics_output.h"
 #include "compiler/bundle.h"
 #include "compiler/compiler.h"
 
@@ -18,24 +19,6 @@ namespace optio::cli {
 namespace {
 
 using nlohmann::json;
-
-json diagnostic_json(const Diagnostic& d) {
-    return json{{"code", d.code},
-                {"severity", to_string(d.severity)},
-                {"file", d.span.file},
-                {"line", d.span.line},
-                {"column", d.span.column},
-                {"message", d.message},
-                {"element", d.element},
-                {"notes", d.notes},
-                {"source_line", d.source_line}};
-}
-
-ExitCode band(const DiagnosticList& diagnostics) {
-    if (diagnostics.has_errors()) return ExitCode::input_error;
-    if (diagnostics.has_warnings()) return ExitCode::warnings;
-    return ExitCode::ok;
-}
 
 struct UseCaseOptions {
     std::string use_case;
@@ -67,8 +50,7 @@ ExitCode run_check(const UseCaseOptions& options) {
     if (options.json) {
         json out{{"use_case", options.use_case},
                  {"ok", !diagnostics.has_errors()},
-                 {"diagnostics", json::array()}};
-        for (const auto& d : diagnostics) out["diagnostics"].push_back(diagnostic_json(d));
+                 {"diagnostics", diagnostics_to_json(diagnostics)}};
         std::cout << out.dump(2) << "\n";
     } else {
         print_human(diagnostics, options.infos);
@@ -77,7 +59,7 @@ ExitCode run_check(const UseCaseOptions& options) {
                       << result->problems.size() << " problem(s))\n";
         }
     }
-    return band(diagnostics);
+    return exit_code_for(diagnostics);
 }
 
 ExitCode run_compile(const UseCaseOptions& options) {
@@ -90,7 +72,7 @@ ExitCode run_compile(const UseCaseOptions& options) {
     std::cerr << format_diagnostics(written.diagnostics());
     if (!written.ok()) return ExitCode::input_error;
     for (const auto& file : written.value()) std::cout << file << "\n";
-    return band(result.diagnostics());
+    return exit_code_for(result.diagnostics());
 }
 
 }  // namespace
