@@ -1,10 +1,13 @@
 #include "compiler/bundle.h"
 
-#include <cstdio>
+#include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <nlohmann/json.hpp>
+#include <openssl/evp.h>
 
 #include "pddl/writer.h"
 #include "rules/writer.h"
@@ -37,24 +40,106 @@ bool write_file(const std::filesystem::path& path, const std::string& text, Diag
 }  // namespace
 
 std::string content_hash(std::string_view text) {
-    std::uint64_t hash = 1469598103934665603ull;
-    for (unsigned char c : text) {
-        hash ^= c;
-        hash *= 1099511628211ull;
+    unsigned char digest[EVP_MAX_MD_SIZE];
+    unsigned int length = 0;
+    // EVP_Digest is the one-shot form; it only fails on allocation failure.
+    if (EVP_Digest(text.data(), text.size(), digest, &length, EVP_sha256(), nullptr) != 1)
+        throw std::runtime_error("SHA-256 failed (OpenSSL EVP_Digest)");
+    static constexpr char HEX[] = "0123456789abcdef";
+    std::string out = "sha256:";
+    out.reserve(out.size() + 2 * length);
+    for (unsigned int i = 0; i < length; ++i) {
+        out.push_back(HEX[digest[i] >> 4]);
+        out.push_back(HEX[digest[i] & 0x0f]);
     }
-    char buffer[17];
-    std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(hash));
-    return std::string("fnv1a64:") + buffer;
+    return out;
+}
+
+namespace {
+
+// "sha256:<hex>" -> {"sha256", "<hex>"}; the manifest names the field after the algorithm.
+std::pair<std::string, std::string> split_hash(const std::string& hash) {
+    const auto colon = hash.find(':');
+    if (colon == std::string::npos) return {"sha256", hash};
+    return {hash.substr(0, colon), hash.substr(colon + 1)};
+}
+
+bool is_hex(const std::string& text, std::size_t length) {
+    return text.size() == length && std::all_of(text.begin(), text.end(), [](char c) {
+               return std::isxdigit(static_cast<unsigned char>(c));
+           });
+}
+
+}  // namespace
+
+Result<std::vector<SourceFile>> read_manifest_sources(std::string_view manifest_text,
+                                                      const std::string& file) {
+    DiagnosticList diagnostics;
+    auto fail = [&](const std::string& message, const std::string& element) {
+        Diagnostic& d = diagnostics.error("compiler.bundle-manifest", {}, message);
+        d.span.file = file;
+        d.element = element;
+        return Result<std::vector<SourceFile>>(std::move(diagnostics));
+    };
+    const nlohmann::json root = nlohmann::json::parse(manifest_text, nullptr, false);
+    if (root.is_discarded() || !root.is_object()) return fail("manifest.json is not a JSON object", "");
+    const auto version_field = root.find("manifest_version");
+    int version = 1;
+    if (version_field != root.end()) {
+        if (!version_field->is_number_integer())
+            return fail("manifest_version must be an integer", "manifest_version");
+        version = version_field->get<int>();
+    }
+    if (version < 1 || version > MANIFEST_VERSION) {
+        return fail("manifest_version " + std::to_string(version) +
+                        " is not supported (this Optio reads 1 to " + std::to_string(MANIFEST_VERSION) +
+                        "); recompile the use case with this version",
+                    "manifest_version");
+    }
+    const auto sources = root.find("sources");
+    if (sources == root.end() || !sources->is_array())
+        return fail("manifest.json has no \"sources\" list", "sources");
+    std::vector<SourceFile> out;
+    for (std::size_t i = 0; i < sources->size(); ++i) {
+        const auto& entry = (*sources)[i];
+        const std::string element = "sources[" + std::to_string(i) + "]";
+        if (!entry.is_object() || !entry.contains("role") || !entry["role"].is_string() ||
+            !entry.contains("path") || !entry["path"].is_string())
+            return fail("a source needs a \"role\" and a \"path\" (strings)", element);
+        SourceFile source{entry["role"].get<std::string>(), entry["path"].get<std::string>(), ""};
+        if (const auto sha = entry.find("sha256"); sha != entry.end() && sha->is_string()) {
+            if (!is_hex(sha->get<std::string>(), 64))
+                return fail("\"sha256\" must be 64 hex digits", element);
+            source.hash = "sha256:" + sha->get<std::string>();
+        } else if (const auto legacy = entry.find("hash");
+                   version == 1 && legacy != entry.end() && legacy->is_string()) {
+            const auto [algorithm, hex] = split_hash(legacy->get<std::string>());
+            if (algorithm != "fnv1a64" || !is_hex(hex, 16))
+                return fail("unknown source hash \"" + legacy->get<std::string>() +
+                                "\" (expected fnv1a64:<16 hex digits> in a version-1 manifest)",
+                            element);
+            source.hash = legacy->get<std::string>();
+        } else {
+            return fail(version == 1 ? "a source needs \"sha256\" or a version-1 \"hash\""
+                                     : "a source needs \"sha256\" (64 hex digits)",
+                        element);
+        }
+        out.push_back(std::move(source));
+    }
+    return Result<std::vector<SourceFile>>(std::move(out), std::move(diagnostics));
 }
 
 std::string manifest_json(const Manifest& m) {
     Json root;
+    root["manifest_version"] = MANIFEST_VERSION;
     root["optio_version"] = m.optio_version;
     root["use_case"] = m.use_case;
     root["robot"] = m.robot;
     Json sources = Json::array();
-    for (const auto& s : m.sources)
-        sources.push_back(Json{{"role", s.role}, {"path", s.path}, {"hash", s.hash}});
+    for (const auto& s : m.sources) {
+        const auto [algorithm, hex] = split_hash(s.hash);
+        sources.push_back(Json{{"role", s.role}, {"path", s.path}, {algorithm, hex}});
+    }
     root["sources"] = sources;
     Json problems = Json::array();
     for (const auto& [name, file] : m.problems) problems.push_back(Json{{"name", name}, {"file", file}});

@@ -55,10 +55,73 @@ TEST(Bundle, EveryExampleWritesFilesThatReadBack) {
         const auto manifest = nlohmann::json::parse(slurp(dir / "manifest.json"));
         EXPECT_EQ(manifest["actions"].size(), result->domain.actions.size());
         EXPECT_EQ(manifest["sources"][0]["role"], "use case");
-        EXPECT_EQ(manifest["sources"][0]["hash"].get<std::string>().rfind("fnv1a64:", 0), 0u);
+        EXPECT_EQ(manifest["manifest_version"], MANIFEST_VERSION);
+        EXPECT_EQ(manifest["sources"][0]["sha256"].get<std::string>(),
+                  content_hash(slurp(testing::example(name))).substr(7));
+        EXPECT_FALSE(manifest["sources"][0].contains("hash"));
         // Plain PDDL: lower-case names only.
         const std::string text = slurp(dir / "domain.pddl");
         EXPECT_EQ(text, to_lower(text));
+    }
+}
+
+TEST(Bundle, SourceHashesAreSha256) {
+    // FIPS 180-2 test vectors.
+    EXPECT_EQ(content_hash(""), "sha256:e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+    EXPECT_EQ(content_hash("abc"), "sha256:ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(content_hash("abcdbcdecdefdefgefghfghighijhijkijkljklmklmnlmnomnopnopq"),
+              "sha256:248d6a61d20638b8e5c026930c3e6039a33ce45964ff2167f6ecedd419db06c1");
+    // Binary content (a NUL byte) is hashed in full.
+    EXPECT_NE(content_hash(std::string_view("a\0b", 3)), content_hash("a"));
+}
+
+TEST(Bundle, ManifestSourcesReadBackWithTheirAlgorithm) {
+    auto result = compile_file(testing::example("announcer.yaml"), testing::clarc());
+    ASSERT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
+    auto sources = read_manifest_sources(manifest_json(result->manifest), "manifest.json");
+    ASSERT_TRUE(sources.ok()) << format_diagnostics(sources.diagnostics());
+    ASSERT_EQ(sources->size(), result->manifest.sources.size());
+    for (std::size_t i = 0; i < sources->size(); ++i) {
+        EXPECT_EQ((*sources)[i].hash, result->manifest.sources[i].hash);
+        EXPECT_EQ((*sources)[i].hash.rfind("sha256:", 0), 0u);
+    }
+}
+
+TEST(Bundle, VersionOneManifestsStayReadable) {
+    const std::string old_manifest =
+        R"({"optio_version":"0.1.0","use_case":"announcer","robot":"clarc",
+            "sources":[{"role":"use case","path":"announcer.yaml","hash":"fnv1a64:0123456789abcdef"}]})";
+    auto sources = read_manifest_sources(old_manifest, "old/manifest.json");
+    ASSERT_TRUE(sources.ok()) << format_diagnostics(sources.diagnostics());
+    ASSERT_EQ(sources->size(), 1u);
+    EXPECT_EQ((*sources)[0].hash, "fnv1a64:0123456789abcdef");
+}
+
+TEST(Bundle, UnreadableManifestSourcesGetALocatedError) {
+    struct Case {
+        const char* text;
+        const char* element;
+        const char* says;
+    };
+    const Case cases[] = {
+        {R"({"manifest_version":3,"sources":[]})", "manifest_version", "not supported"},
+        {R"({"manifest_version":2,"sources":[{"role":"use case","path":"a.yaml","hash":"fnv1a64:0123456789abcdef"}]})",
+         "sources[0]", "needs \"sha256\""},
+        {R"({"sources":[{"role":"use case","path":"a.yaml","hash":"md5:00"}]})", "sources[0]",
+         "unknown source hash"},
+        {R"({"manifest_version":2,"sources":[{"role":"use case","path":"a.yaml","sha256":"abc"}]})",
+         "sources[0]", "64 hex digits"},
+        {"[1, 2", "", "not a JSON object"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.text);
+        auto sources = read_manifest_sources(c.text, "b/manifest.json");
+        ASSERT_FALSE(sources.ok());
+        const Diagnostic& d = sources.diagnostics().items().front();
+        EXPECT_EQ(d.code, "compiler.bundle-manifest");
+        EXPECT_EQ(d.span.file, "b/manifest.json");
+        EXPECT_EQ(d.element, c.element);
+        EXPECT_NE(d.message.find(c.says), std::string::npos) << d.message;
     }
 }
 
