@@ -118,8 +118,8 @@ private:
                     error("pddl.cyclic-type", token, "the root type 'object' cannot have a supertype");
                 return;
             }
-            if (auto it = type_index_.find(name); it != type_index_.end()) {
-                const std::size_t index = it->second;
+            if (auto found = type_index_.find(name)) {
+                const std::size_t index = *found;
                 declared.resize(result_.types.size(), false);
                 if (declared[index]) {
                     Diagnostic& d =
@@ -189,7 +189,7 @@ private:
                 Diagnostic& d = error("pddl.duplicate-constant", item.token,
                                       "constant '" + item.name + "' is declared twice");
                 d.notes.push_back("first declared at " +
-                                  result_.constants[object_index_.find(item.name)->second].span.to_string());
+                                  result_.constants[*object_index_.find(item.name)].span.to_string());
                 continue;
             }
             result_.constants.push_back({std::move(item.name), std::move(item.types), span(item.token)});
@@ -212,7 +212,7 @@ private:
                                       "predicate '" + predicate.name + "' is declared twice");
                 d.notes.push_back(
                     "first declared at " +
-                    result_.predicates[predicate_index_.find(predicate.name)->second].span.to_string());
+                    result_.predicates[*predicate_index_.find(predicate.name)].span.to_string());
                 continue;
             }
             result_.predicates.push_back(std::move(predicate));
@@ -242,9 +242,8 @@ private:
             if (!function_index_.emplace(function.name, id).second) {
                 Diagnostic& d = error("pddl.duplicate-function", name_token,
                                       "function '" + function.name + "' is declared twice");
-                d.notes.push_back(
-                    "first declared at " +
-                    result_.functions[function_index_.find(function.name)->second].span.to_string());
+                d.notes.push_back("first declared at " +
+                                  result_.functions[*function_index_.find(function.name)].span.to_string());
                 continue;
             }
             result_.functions.push_back(std::move(function));
@@ -404,29 +403,69 @@ private:
         for (const auto& entry : requirement_list()) own_requirements_.add(entry.second);
     }
 
+    // Straight into the model (no intermediate typed list): problems can declare 10^5+ objects.
     void objects() {
         element_ = "problem " + result_.name + " :objects";
-        std::vector<reading::TypedName> items = typed_list(TokenKind::name, "an object name");
-        result_.objects.reserve(result_.objects.size() + items.size());
-        object_index_.reserve(result_.objects.size() + items.size());
-        for (auto& item : items) {
+        std::size_t untyped_from = result_.objects.size();
+        std::size_t declared_here = 0;  // names read, duplicates included (for "name before '-'")
+        std::size_t declared_at_dash = 0;
+        while (lexer_.peek().kind != TokenKind::close) {
+            const Token& next = lexer_.peek();
+            if (next.kind == TokenKind::name && next.text == "-") {
+                const Token dash = lexer_.next();
+                need(Requirement::typing, dash, "a typed list");
+                if (declared_here == declared_at_dash) syntax_error(dash, "an object name before '-'");
+                const std::vector<TypeId> types = type_after_dash(false);
+                for (std::size_t i = untyped_from; i < result_.objects.size(); ++i)
+                    result_.objects[i].types = types;
+                untyped_from = result_.objects.size();
+                declared_at_dash = declared_here;
+                continue;
+            }
+            const Token token = expect(TokenKind::name, "an object name");
+            ++declared_here;
+            if (declared_here == 1) {
+                // Room for every name up to the next ')' (the section, or its first '(either'): a
+                // cheap word count saves the regrowth of the table and the vector.
+                const std::size_t guess = count_words(token.offset);
+                result_.objects.reserve(result_.objects.size() + guess);
+                object_index_.reserve(result_.objects.size() + guess);
+            }
             const auto id = static_cast<std::uint32_t>(result_.objects.size());
-            auto [it, inserted] = object_index_.emplace(item.name, id);
+            const auto [found, inserted] = object_index_.emplace(token.text, id);
             if (!inserted) {
-                const Object& first = result_.objects[it->second];
-                if (it->second < result_.constant_count) {
-                    Diagnostic& d = error("pddl.duplicate-object", item.token,
-                                          "object '" + item.name + "' is already a constant of the domain");
+                const Object& first = result_.objects[found];
+                const std::string name(folded(token.text));
+                if (found < result_.constant_count) {
+                    Diagnostic& d = error("pddl.duplicate-object", token,
+                                          "object '" + name + "' is already a constant of the domain");
                     d.notes.push_back("constant declared at " + first.span.to_string());
                 } else {
-                    Diagnostic& d = error("pddl.duplicate-object", item.token,
-                                          "object '" + item.name + "' is declared twice");
+                    Diagnostic& d =
+                        error("pddl.duplicate-object", token, "object '" + name + "' is declared twice");
                     d.notes.push_back("first declared at " + first.span.to_string());
                 }
                 continue;
             }
-            result_.objects.push_back({std::move(item.name), std::move(item.types), span(item.token)});
+            result_.objects.push_back({std::string(folded(token.text)), {}, span(token)});
         }
+        for (std::size_t i = untyped_from; i < result_.objects.size(); ++i)
+            result_.objects[i].types = {TypeId(0)};
+    }
+
+    // Whitespace-separated words from `offset` to the next parenthesis.
+    std::size_t count_words(std::size_t offset) const {
+        const std::string_view text = lexer_.text();
+        std::size_t words = 0;
+        bool in_word = false;
+        for (std::size_t i = offset; i < text.size(); ++i) {
+            const char c = text[i];
+            if (c == '(' || c == ')' || c == ';') break;
+            const bool space = c == ' ' || c == '\n' || c == '\t' || c == '\r';
+            if (!space && !in_word) ++words;
+            in_word = !space;
+        }
+        return words;
     }
 
     // Arguments of a ground atom or fluent: objects only.
@@ -440,6 +479,7 @@ private:
             }
             if (token.kind != TokenKind::name) syntax_error(token, "an object name");
             tokens.push_back(token);
+            if (lexer_.peek().kind == TokenKind::name) object_index_.prefetch(lexer_.peek().text);
             if (auto id = resolve_object(token))
                 args.push_back(*id);
             else
@@ -494,6 +534,7 @@ private:
                 expect_open("'(' starting the function");
                 const Token name_token = expect(TokenKind::name, "a function name");
                 const auto function = resolve_function(name_token);
+                if (function) fluent.args.reserve(domain_->function(*function).parameters.size());
                 ground_args(fluent.args, tokens, ok);
                 expect_close("')'");
                 const Token value = expect(TokenKind::number, "a number (the initial value)");
@@ -518,6 +559,7 @@ private:
                 GroundAtom atom;
                 atom.span = fact_span(open);
                 const auto predicate = resolve_predicate(head);
+                if (predicate) atom.args.reserve(domain_->predicate(*predicate).parameters.size());
                 ground_args(atom.args, tokens, ok);
                 if (predicate) {
                     atom.predicate = *predicate;

@@ -232,8 +232,8 @@ void Parser::index_domain_tables() {
 
 std::optional<TypeId> Parser::resolve_type(const Token& token, bool implicit_declare) {
     if (token.kind != TokenKind::name) syntax_error(token, "a type name");
+    if (auto id = type_index_.find(token.text)) return TypeId(*id);
     const std::string_view name = folded(token.text);
-    if (auto it = type_index_.find(name); it != type_index_.end()) return TypeId(it->second);
     if (implicit_declare && building_ != nullptr) {
         // A supertype named only on the right of '-' in :types is declared implicitly under object.
         Type type;
@@ -291,7 +291,7 @@ std::vector<TypedName> Parser::typed_list(TokenKind item_kind, std::string_view 
 
 std::vector<Variable> Parser::variable_list(std::string_view what) {
     std::vector<Variable> variables;
-    NameIndex seen;
+    NameTable seen;
     for (auto& item : typed_list(TokenKind::variable, what)) {
         if (!seen.emplace(item.name, 0).second) {
             error("pddl.duplicate-variable", item.token, "variable '" + item.name + "' is declared twice");
@@ -305,27 +305,24 @@ std::vector<Variable> Parser::variable_list(std::string_view what) {
 // ---------------------------------------------------------------- name resolution
 
 std::optional<PredicateId> Parser::resolve_predicate(const Token& token) {
-    const std::string_view name = folded(token.text);
-    if (auto it = predicate_index_.find(name); it != predicate_index_.end()) return PredicateId(it->second);
-    const std::string owned(name);
+    if (auto id = predicate_index_.find(token.text)) return PredicateId(*id);
+    const std::string owned(folded(token.text));
     Diagnostic& d = error("pddl.undeclared-predicate", token, "undeclared predicate '" + owned + "'");
     suggest(d, owned, names_of(domain_->predicates));
     return std::nullopt;
 }
 
 std::optional<FunctionId> Parser::resolve_function(const Token& token) {
-    const std::string_view name = folded(token.text);
-    if (auto it = function_index_.find(name); it != function_index_.end()) return FunctionId(it->second);
-    const std::string owned(name);
+    if (auto id = function_index_.find(token.text)) return FunctionId(*id);
+    const std::string owned(folded(token.text));
     Diagnostic& d = error("pddl.undeclared-function", token, "undeclared function '" + owned + "'");
     suggest(d, owned, names_of(domain_->functions));
     return std::nullopt;
 }
 
 std::optional<ObjectId> Parser::resolve_object(const Token& token) {
-    const std::string_view name = folded(token.text);
-    if (auto it = object_index_.find(name); it != object_index_.end()) return ObjectId(it->second);
-    const std::string owned(name);
+    if (auto id = object_index_.find(token.text)) return ObjectId(*id);
+    const std::string owned(folded(token.text));
     Diagnostic& d = objects_are_constants_
                         ? error("pddl.undeclared-constant", token, "undeclared constant '" + owned + "'")
                         : error("pddl.undeclared-object", token, "undeclared object '" + owned + "'");
@@ -458,8 +455,8 @@ ConditionId Parser::condition(FormulaScope& scope) {
     } else if (is_comparator(keyword)) {
         const Token first = lexer_.peek();
         bool terms = keyword == "=" && (first.kind == TokenKind::variable || first.kind == TokenKind::name);
-        if (terms && first.kind == TokenKind::name && !object_index_.count(folded(first.text)) &&
-            function_index_.count(folded(first.text)))
+        if (terms && first.kind == TokenKind::name && !object_index_.contains(first.text) &&
+            function_index_.contains(first.text))
             terms = false;  // a bare 0-ary function: numeric comparison
         if (terms) {
             need(Requirement::equality, head, "'=' between terms");
@@ -513,10 +510,10 @@ ExpressionId Parser::expression(FormulaScope& scope, bool metric) {
             return scope.formulas->add(std::move(node));
         }
         // Lenient: a bare 0-ary function name, as some generators write it.
-        auto it = function_index_.find(name);
-        if (it == function_index_.end()) syntax_error(token, "a number or a numeric expression");
+        const auto id = function_index_.find(name);
+        if (!id) syntax_error(token, "a number or a numeric expression");
         node.kind = ExpressionKind::fluent;
-        node.function = FunctionId(it->second);
+        node.function = FunctionId(*id);
         need_function(node.function, token);
         const Function& f = domain_->function(node.function);
         check_arguments(scope, token, "function", f.name, f.parameters, node.args, {});

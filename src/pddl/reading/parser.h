@@ -12,13 +12,13 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/diagnostic.h"
 #include "pddl/ast.h"
 #include "pddl/reading/lexer.h"
+#include "pddl/reading/name_table.h"
 
 namespace optio::pddl::reading {
 
@@ -26,17 +26,6 @@ namespace optio::pddl::reading {
 inline constexpr std::size_t MAX_DEPTH = 512;
 // Reading stops after this many errors (a 100 MB file must not produce 10^6 diagnostics).
 inline constexpr std::size_t MAX_ERRORS = 100;
-
-struct StringHash {
-    using is_transparent = void;
-    // FNV-1a: names are short, so an inline byte loop beats a call to the library's hash.
-    std::size_t operator()(std::string_view s) const noexcept {
-        std::uint64_t h = 14695981039346656037ull;
-        for (const char c : s) h = (h ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-        return static_cast<std::size_t>(h ^ (h >> 29));
-    }
-};
-using NameIndex = std::unordered_map<std::string, std::uint32_t, StringHash, std::equal_to<>>;
 
 struct TypedName {
     Token token;
@@ -120,10 +109,10 @@ protected:
     const Domain* domain_ = nullptr;  // the domain (being built or given)
     const std::vector<Object>* objects_ = nullptr;
     bool objects_are_constants_ = true;
-    NameIndex type_index_;
-    NameIndex predicate_index_;
-    NameIndex function_index_;
-    NameIndex object_index_;
+    NameTable type_index_;
+    NameTable predicate_index_;
+    NameTable function_index_;
+    NameTable object_index_;
 };
 
 }  // namespace optio::pddl::reading
