@@ -318,6 +318,43 @@ async function main() {
       await screenshot(page, 'videocall-plan-figure-12');
     });
 
+    for (const example of ['videocall', 'videocall-hospital']) {
+      await step(`${example}: after Arrange no edge label overlaps another label or a box (DOM boxes)`, async () => {
+        cpSync(join(repo, 'examples', 'usecases', `${example}.yaml`), join(project, 'usecases', `${example}.yaml`));
+        await page.goto(`${base}#/usecase/${example}`);
+        await page.waitForSelector('.state-box');
+        await page.click(tid('layout'));
+        // The canvas refits after arranging: measure once two reads in a row agree.
+        const measure = () => page.$$eval('.react-flow__node, .edge-label', (elements) => elements.map((e) => {
+          const r = e.getBoundingClientRect();
+          return { id: e.getAttribute('data-testid') ?? e.getAttribute('data-id'), x: r.x, y: r.y, w: r.width, h: r.height,
+            // The action name (first row) must show whole: the computed label width fits it.
+            clipped: e.classList.contains('edge-label') && e.firstElementChild.scrollWidth > e.firstElementChild.clientWidth + 1 };
+        }));
+        let boxes = [];
+        await waitFor('the canvas to settle', async () => {
+          const previous = JSON.stringify(boxes);
+          boxes = await measure();
+          return boxes.length > 0 && JSON.stringify(boxes) === previous;
+        });
+        const labels = boxes.filter((b) => b.id?.startsWith('edge-label-'));
+        const expected = (await (await fetch(`${base}api/usecases/${example}`)).json()).model.actions.length;
+        assert(labels.length === expected, `${expected} edge labels drawn, found ${labels.length}`);
+        const overlapping = [];
+        for (let i = 0; i < boxes.length; i++) {
+          for (let j = i + 1; j < boxes.length; j++) {
+            const a = boxes[i];
+            const b = boxes[j];
+            if (a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h) overlapping.push(`${a.id} / ${b.id}`);
+          }
+        }
+        await screenshot(page, `${example}-arranged`);
+        assert(overlapping.length === 0, `overlapping rectangles: ${overlapping.join(', ')}`);
+        const clipped = labels.filter((l) => l.clipped).map((l) => l.id);
+        assert(clipped.length === 0, `action names cut off in: ${clipped.join(', ')}`);
+      });
+    }
+
     await step('two tabs save the same use case: the second gets the conflict', async () => {
       await page.goto(`${base}#/usecase/announcer`);
       await page.waitForSelector(tid('state-box-in_the_hall'));

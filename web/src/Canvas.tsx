@@ -7,7 +7,8 @@ import {
   applyNodeChanges, type Connection, type EdgeProps, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
   type ReactFlowInstance,
 } from '@xyflow/react';
-import { edgeChanges, optionColours, type UseCase } from './model';
+import { stateBoxSize, placeLabels, type Rect } from './geometry';
+import { edgeChanges, labelRequests, optionColours, type UseCase } from './model';
 
 export interface Selection { kind: 'state' | 'edge'; id: string }
 
@@ -28,7 +29,8 @@ function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
   const classes = ['state-box', selected ? 'selected' : '', data.error ? 'has-error' : '', data.planned ? 'in-plan' : '',
     data.focused ? 'focused' : ''].join(' ');
   return (
-    <div className={classes} data-testid={`state-box-${id}`} style={data.colour ? { borderTopColor: data.colour } : undefined}>
+    <div className={classes} data-testid={`state-box-${id}`}
+      style={{ ...stateBoxSize(data.facts), ...(data.colour ? { borderTopColor: data.colour } : {}) }}>
       <Handle type="target" position={Position.Left} />
       <div className="state-title" onDoubleClick={() => { setLabel(data.label); setEditing(true); }}>
         {editing ? (
@@ -47,7 +49,7 @@ function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
         {data.checkpoint && <span className="badge" title="Checkpoint: the plan restarts here after an interruption">⚑ checkpoint</span>}
       </div>
       {data.facts.length === 0 ? <div className="state-empty">no facts yet</div> : (
-        <ul>{data.facts.map((f, i) => <li key={i}>{f}</li>)}</ul>
+        <ul>{data.facts.map((f, i) => <li key={i} title={f}>{f}</li>)}</ul>
       )}
       <Handle type="source" position={Position.Right} />
     </div>
@@ -62,11 +64,27 @@ interface EdgeData extends Record<string, unknown> {
   error: boolean;
   steps: number[];
   focused: boolean;
+  // Where the label goes (flow coordinates, top-left), from placeLabels.
+  label?: Rect;
 }
 
 function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
   const { id, sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition, data, selected, markerEnd } = props;
-  const [path, labelX, labelY] = getBezierPath({ sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition });
+  const label = data?.label;
+  // The edge runs through its label: into its left side, out of its right side.
+  let path: string;
+  let box: { x: number; y: number; width?: number; height?: number };
+  if (label) {
+    const midY = label.y + label.height / 2;
+    const [into] = getBezierPath({ sourceX, sourceY, sourcePosition, targetX: label.x, targetY: midY, targetPosition: Position.Left });
+    const [out] = getBezierPath({ sourceX: label.x + label.width, sourceY: midY, sourcePosition: Position.Right, targetX, targetY, targetPosition });
+    path = `${into} ${out}`;
+    box = label;
+  } else {
+    const [whole, labelX, labelY] = getBezierPath({ sourceX, sourceY, targetX, targetY, sourcePosition, targetPosition });
+    path = whole;
+    box = { x: labelX, y: labelY };
+  }
   const planned = (data?.steps.length ?? 0) > 0;
   const stroke = data?.error ? '#d62728' : planned ? '#f5a400' : selected || data?.focused ? '#0b5cad' : data?.colour ?? '#777';
   return (
@@ -76,12 +94,16 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
         <div
           className={`edge-label ${planned ? 'in-plan' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
           data-testid={`edge-label-${id}`}
-          style={{ transform: `translate(-50%, -50%) translate(${labelX}px, ${labelY}px)` }}
+          style={label
+            ? { width: label.width, height: label.height, transform: `translate(${box.x}px, ${box.y}px)` }
+            : { transform: `translate(-50%, -50%) translate(${box.x}px, ${box.y}px)` }}
         >
-          {planned && <span className="step-numbers" data-testid={`edge-steps-${id}`}>{data!.steps.join(', ')}</span>}
-          <b>{data?.name}</b>
-          {data?.add.map((f) => <div key={`a${f}`} className="add">+ {f}</div>)}
-          {data?.del.map((f) => <div key={`d${f}`} className="del">− {f}</div>)}
+          <div className="edge-name">
+            {planned && <span className="step-numbers" data-testid={`edge-steps-${id}`}>{data!.steps.join(', ')}</span>}
+            <b>{data?.name}</b>
+          </div>
+          {data?.add.map((f) => <div key={`a${f}`} className="add" title={f}>+ {f}</div>)}
+          {data?.del.map((f) => <div key={`d${f}`} className="del" title={f}>− {f}</div>)}
         </div>
       </EdgeLabelRenderer>
     </>
@@ -127,6 +149,13 @@ export function Canvas({ model, selection, errorElements, planSteps, plannedStat
   const [nodes, setNodes] = useState(derivedNodes);
   useEffect(() => setNodes(derivedNodes), [derivedNodes]);
 
+  // Labels follow the boxes as they are dragged: placed from the current node positions.
+  const labels = useMemo(() => {
+    const facts = new Map((model.states ?? []).map((s) => [s.id, s.facts ?? []]));
+    const boxes = new Map<string, Rect>(nodes.map((n) => [n.id, { ...n.position, ...stateBoxSize(facts.get(n.id) ?? []) }]));
+    return placeLabels(boxes, labelRequests(model, planSteps));
+  }, [model, nodes, planSteps]);
+
   const edges = useMemo<FlowEdge<EdgeData>[]>(
     () => (model.actions ?? []).map((e) => {
       const changes = edgeChanges(model, e);
@@ -135,10 +164,10 @@ export function Canvas({ model, selection, errorElements, planSteps, plannedStat
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
         data: { name: e.name, add: changes.add, del: changes.del, colour: colours.get(e.id), error: errorElements.has(e.id),
-          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id },
+          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id) },
       };
     }),
-    [model, colours, errorElements, planSteps, selection],
+    [model, colours, errorElements, planSteps, selection, labels],
   );
 
   // Bring the element a diagnostic points at into view.

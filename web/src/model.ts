@@ -2,6 +2,7 @@
 // (docs/usecase-format.md), plus pure functions over it. No React, no fetch:
 // everything here is tested by Vitest (model.test.ts).
 import dagre from '@dagrejs/dagre';
+import { edgeLabelSize, placeLabels, stateBoxSize, type LabelRequest, type Rect } from './geometry';
 
 export interface TypeDecl { name: string; parent?: string }
 export interface ObjectDecl { name: string; type: string; fixed?: boolean; description?: string }
@@ -253,18 +254,19 @@ export function updateProblem(model: UseCase, name: string, change: Partial<Prob
 
 // Automatic layout (dagre, left to right); returns the model with new positions.
 export function autoLayout(model: UseCase): UseCase {
-  // Edge labels get their own room (dagre places them like small nodes), so
-  // the action names and changes do not sit on top of the boxes.
+  // Edge labels get their own room: dagre places each label like a small node
+  // in a rank of its own between the two boxes, with the label's real size
+  // (geometry.ts), so the column between two ranks is wide enough for the
+  // labels and the boxes are spread far enough apart vertically for them.
   const graph = new dagre.graphlib.Graph({ multigraph: true });
-  graph.setGraph({ rankdir: 'LR', nodesep: 60, ranksep: 70, edgesep: 30 });
+  graph.setGraph({ rankdir: 'LR', nodesep: 50, ranksep: 60, edgesep: 24, marginx: 20, marginy: 20 });
   graph.setDefaultEdgeLabel(() => ({}));
-  for (const s of model.states ?? []) {
-    graph.setNode(s.id, { width: 220, height: 60 + 18 * (s.facts?.length ?? 0) });
-  }
+  for (const s of model.states ?? []) graph.setNode(s.id, stateBoxSize(s.facts ?? []));
   for (const e of model.actions ?? []) {
     if (!graph.hasNode(e.source) || !graph.hasNode(e.target)) continue;
     const changes = edgeChanges(model, e);
-    graph.setEdge(e.source, e.target, { width: 170, height: 24 + 14 * (changes.add.length + changes.del.length), labelpos: 'c' }, e.id);
+    const size = edgeLabelSize(e.name, changes.add, changes.del);
+    graph.setEdge(e.source, e.target, { width: size.width + 12, height: size.height + 12, labelpos: 'c' }, e.id);
   }
   dagre.layout(graph);
   return {
@@ -274,6 +276,31 @@ export function autoLayout(model: UseCase): UseCase {
       return node ? { ...s, position: { x: Math.round(node.x - node.width / 2), y: Math.round(node.y - node.height / 2) } } : s;
     }),
   };
+}
+
+// Where the canvas draws each box, from the model's positions (a box without
+// one gets the default grid place the canvas also uses).
+export function stateRects(model: UseCase): Map<string, Rect> {
+  const rects = new Map<string, Rect>();
+  (model.states ?? []).forEach((s, i) => {
+    const position = s.position ?? { x: (i % 4) * 260, y: Math.floor(i / 4) * 200 };
+    rects.set(s.id, { ...position, ...stateBoxSize(s.facts ?? []) });
+  });
+  return rects;
+}
+
+// The label of each edge with its size, in model order (the placement order).
+export function labelRequests(model: UseCase, planSteps: ReadonlyMap<string, number[]> = new Map()): LabelRequest[] {
+  return (model.actions ?? []).map((e) => {
+    const changes = edgeChanges(model, e);
+    return { id: e.id, source: e.source, target: e.target, size: edgeLabelSize(e.name, changes.add, changes.del, planSteps.get(e.id) ?? []) };
+  });
+}
+
+// Boxes and labels as the canvas draws them for this model.
+export function canvasRects(model: UseCase, planSteps?: ReadonlyMap<string, number[]>): { boxes: Map<string, Rect>; labels: Map<string, Rect> } {
+  const boxes = stateRects(model);
+  return { boxes, labels: placeLabels(boxes, labelRequests(model, planSteps)) };
 }
 
 // --- undo / redo ---
