@@ -4,7 +4,25 @@ import react from '@vitejs/plugin-react';
 // The studio is served by `optio studio` from web/dist; `npm run dev` proxies the API to it.
 export default defineConfig({
   plugins: [react()],
-  build: { outDir: 'dist', emptyOutDir: true, chunkSizeWarningLimit: 2000 },
+  build: {
+    outDir: 'dist', emptyOutDir: true, chunkSizeWarningLimit: 400,
+    // One chunk per heavy library, so the first screen loads React and the
+    // studio only; the drawing, the PDDL viewers and the layout come when used
+    // (React.lazy / import() in App.tsx and BottomPanel.tsx). Vite 8 bundles
+    // with Rolldown, whose codeSplitting groups replace Rollup's manualChunks.
+    rolldownOptions: {
+      output: {
+        codeSplitting: {
+          groups: [
+            { name: 'react', test: /node_modules[\\/](react|react-dom|scheduler)[\\/]/ },
+            { name: 'xyflow', test: /node_modules[\\/](@xyflow|d3-[a-z]+|classcat|zustand|use-sync-external-store)[\\/]/ },
+            { name: 'codemirror', test: /node_modules[\\/](@codemirror|@lezer|style-mod|w3c-keyname|crelt|@marijn)[\\/]/ },
+            { name: 'dagre', test: /node_modules[\\/]@dagrejs[\\/]/ },
+          ],
+        },
+      },
+    },
+  },
   server: { proxy: { '/api': 'http://127.0.0.1:8080' } },
   test: { environment: 'node', include: ['src/**/*.test.ts', 'test/**/*.test.ts'] },
 });

@@ -63,15 +63,33 @@ async function main() {
       args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
     });
     const page = context.pages()[0] ?? (await context.newPage());
-    const renders = [];
-    for (let i = 0; i < 5; i++) {
-      await page.goto('about:blank');
-      const t0 = Date.now();
-      await page.goto(`${base}#/usecase/videocall`);
-      await page.waitForSelector('.state-box');
-      renders.push(Date.now() - t0);
+    // First render: the home page (list of use cases) and the videocall drawing,
+    // each from a blank page with a cold cache, and the scripts and styles
+    // the browser fetched to get there (code splitting shows here).
+    const loaded = () => page.evaluate(() => {
+      const files = performance.getEntriesByType('resource').filter((r) => /\.(js|css)$/.test(new URL(r.name).pathname));
+      return { files: files.length, bytes: files.reduce((n, r) => n + (r.decodedBodySize || 0), 0) };
+    });
+    const kB = (b) => `${(b / 1024).toFixed(0)} kB`;
+    for (const [what, hash, selector] of [['home page (use case list)', '#/', '[data-testid="usecase-list"]'],
+      ['videocall drawing', '#/usecase/videocall', '.state-box']]) {
+      const renders = [];
+      let files = null;
+      for (let i = 0; i < 7; i++) {
+        const cdp = await context.newCDPSession(page);
+        await cdp.send('Network.clearBrowserCache');
+        await page.goto('about:blank');
+        const t0 = Date.now();
+        await page.goto(`${base}${hash}`);
+        await page.waitForSelector(selector);
+        renders.push(Date.now() - t0);
+        files = await loaded();
+        await cdp.detach();
+      }
+      console.log(`browser: first render of the ${what}, cold cache: ${stats(renders)}; ${files.files} scripts/styles, ${kB(files.bytes)} loaded`);
     }
-    console.log(`browser: navigation to the videocall drawing on screen: ${stats(renders)}`);
+    await page.goto(`${base}#/usecase/videocall`);
+    await page.waitForSelector('.state-box');
     await page.click('[data-testid="plan-button"]');
     await page.waitForSelector('[data-testid="plan-list"] li');
     await page.click('[data-testid="state-box-at_base"]');

@@ -146,6 +146,12 @@ async function main() {
       await page.goto(base);
       await page.waitForSelector(tid('home-empty'));
       await screenshot(page, 'empty-project');
+      // Code splitting: the first screen loads neither React Flow, CodeMirror nor dagre.
+      const scripts = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => new URL(r.name).pathname)
+        .filter((p) => p.endsWith('.js')));
+      assert(scripts.length > 0, 'no script loaded?');
+      const heavy = scripts.filter((p) => /xyflow|codemirror|dagre|Canvas|CodeView/.test(p));
+      assert(heavy.length === 0, `the first screen loaded ${heavy.join(', ')}`);
     });
 
     await step('create the announcer and pick the robot', async () => {
@@ -267,6 +273,8 @@ async function main() {
       await page.click(tid('tab-domain'));
       await waitFor('domain text', async () => (await page.textContent(tid('code-domain'))).includes('(:action say_menu'));
       await screenshot(page, 'generated-domain');
+      const loaded = await page.evaluate(() => performance.getEntriesByType('resource').map((r) => r.name).join(' '));
+      assert(/codemirror/.test(loaded) && /xyflow/.test(loaded), 'the viewer and the drawing were loaded on demand');
       await page.click(tid('tab-plan'));
     });
 

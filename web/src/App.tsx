@@ -1,13 +1,17 @@
 // Optio Studio: pick or create a use case, draw it, see its diagnostics, its
 // PDDL and its plan update as you edit, and save it (with conflict detection).
-import { useCallback, useEffect, useMemo, useRef, useState } from 'react';
-import { ReactFlowProvider } from '@xyflow/react';
+import { lazy, Suspense, useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { api, ApiError, CLIENT_ID, type Diagnostic, type PlanInfo, type RefreshResult, type RobotEntry, type UseCaseEntry } from './api';
 import { BottomPanel, type Tab } from './BottomPanel';
-import { Canvas, type Selection } from './Canvas';
+import type { Selection } from './Canvas';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
-import { autoLayout, elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+
+// The heavy parts load on demand, so the first screen needs only React and the
+// studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
+const Canvas = lazy(() => import('./Canvas'));
+const loadLayout = () => import('./layout');
 
 interface Open { id: string; revision: string; saved: string }
 interface Conflict { yours: string; current: string }
@@ -228,7 +232,7 @@ export function App() {
           <>
             <button data-testid="undo" title="Undo (Ctrl+Z)" disabled={!history?.past.length} onClick={() => setHistory((h) => (h ? undo(h) : h))}>↶ Undo</button>
             <button data-testid="redo" title="Redo (Ctrl+Shift+Z)" disabled={!history?.future.length} onClick={() => setHistory((h) => (h ? redo(h) : h))}>↷ Redo</button>
-            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { change(autoLayout(model)); setLayoutSerial((n) => n + 1); }}>Arrange</button>
+            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { void loadLayout().then(({ autoLayout }) => { change(autoLayout(model)); setLayoutSerial((n) => n + 1); }); }}>Arrange</button>
             <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
@@ -272,10 +276,10 @@ export function App() {
         <div className="workspace">
           <Sidebar model={model} robots={robots} onChange={change} />
           <div className="center">
-            <ReactFlowProvider>
+            <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
               <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} plannedStates={plannedStates}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
-            </ReactFlowProvider>
+            </Suspense>
             <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />
           </div>

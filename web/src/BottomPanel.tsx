@@ -1,8 +1,10 @@
 // Under the canvas: diagnostics (updated while editing), the plan, and the
 // generated PDDL and rules in read-only views.
-import { useState } from 'react';
-import { CodeView } from './CodeView';
+import { lazy, Suspense, useState } from 'react';
 import type { Diagnostic, PlanInfo, RefreshResult } from './api';
+
+// CodeMirror loads when a PDDL or rules tab is first opened.
+const CodeView = lazy(() => import('./CodeView').then((m) => ({ default: m.CodeView })));
 
 export type Tab = 'diagnostics' | 'plan' | 'domain' | 'problem' | 'rules';
 
@@ -94,9 +96,11 @@ export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnos
             </div>
           )
         )}
+        <Suspense fallback={<p className="empty" data-testid="code-loading">Loading the viewer…</p>}>
         {tab === 'domain' && <CodeView testId="code-domain" text={domain || '; the domain appears here once the use case compiles'} />}
         {tab === 'problem' && <CodeView testId="code-problem" text={problemFile?.text || '; the problem appears here once the use case compiles'} />}
         {tab === 'rules' && <CodeView testId="code-rules" text={rules || '; no translation rules yet'} />}
+        </Suspense>
       </div>
     </section>
   );

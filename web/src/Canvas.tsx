@@ -5,8 +5,9 @@ import { useCallback, useEffect, useMemo, useState } from 'react';
 import {
   Background, BaseEdge, Controls, EdgeLabelRenderer, getBezierPath, Handle, MiniMap, Position, ReactFlow,
   applyNodeChanges, type Connection, type EdgeProps, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
-  type ReactFlowInstance,
+  type ReactFlowInstance, ReactFlowProvider,
 } from '@xyflow/react';
+import '@xyflow/react/dist/style.css';
 import { stateBoxSize, placeLabels, type Rect } from './geometry';
 import { edgeChanges, labelRequests, optionColours, type UseCase } from './model';
 
@@ -128,7 +129,12 @@ interface Props {
   layoutSerial: number;
 }
 
-export function Canvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+// The studio loads this module (React Flow and all) lazily: App.tsx imports it with React.lazy.
+export default function Canvas(props: Props) {
+  return <ReactFlowProvider><FlowCanvas {...props} /></ReactFlowProvider>;
+}
+
+function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(

@@ -1,9 +1,10 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addEdge, addState, autoLayout, declarePredicate, edgeChanges, emptyUseCase, factProblem, factSuggestions,
+  addEdge, addState, declarePredicate, edgeChanges, emptyUseCase, factProblem, factSuggestions,
   formatFact, historyOf, isSubtype, normaliseFact, parseFact, push, redo, removeState, typeTree, undo, UseCase,
   uniqueId, elementKind, optionColours,
 } from './model';
+import { autoLayout } from './layout';
 
 function announcer(): UseCase {
   return {

@@ -1,7 +1,6 @@
 // The use case as the editor holds it: the JSON form of the YAML use case file
 // (docs/usecase-format.md), plus pure functions over it. No React, no fetch:
 // everything here is tested by Vitest (model.test.ts).
-import dagre from '@dagrejs/dagre';
 import { edgeLabelSize, placeLabels, stateBoxSize, type LabelRequest, type Rect } from './geometry';
 
 export interface TypeDecl { name: string; parent?: string }
@@ -250,32 +249,6 @@ export function declarePredicate(model: UseCase, signature: Signature): UseCase 
 
 export function updateProblem(model: UseCase, name: string, change: Partial<Problem>): UseCase {
   return { ...model, problems: (model.problems ?? []).map((p) => (p.name === name ? { ...p, ...change } : p)) };
-}
-
-// Automatic layout (dagre, left to right); returns the model with new positions.
-export function autoLayout(model: UseCase): UseCase {
-  // Edge labels get their own room: dagre places each label like a small node
-  // in a rank of its own between the two boxes, with the label's real size
-  // (geometry.ts), so the column between two ranks is wide enough for the
-  // labels and the boxes are spread far enough apart vertically for them.
-  const graph = new dagre.graphlib.Graph({ multigraph: true });
-  graph.setGraph({ rankdir: 'LR', nodesep: 50, ranksep: 60, edgesep: 24, marginx: 20, marginy: 20 });
-  graph.setDefaultEdgeLabel(() => ({}));
-  for (const s of model.states ?? []) graph.setNode(s.id, stateBoxSize(s.facts ?? []));
-  for (const e of model.actions ?? []) {
-    if (!graph.hasNode(e.source) || !graph.hasNode(e.target)) continue;
-    const changes = edgeChanges(model, e);
-    const size = edgeLabelSize(e.name, changes.add, changes.del);
-    graph.setEdge(e.source, e.target, { width: size.width + 12, height: size.height + 12, labelpos: 'c' }, e.id);
-  }
-  dagre.layout(graph);
-  return {
-    ...model,
-    states: (model.states ?? []).map((s) => {
-      const node = graph.node(s.id);
-      return node ? { ...s, position: { x: Math.round(node.x - node.width / 2), y: Math.round(node.y - node.height / 2) } } : s;
-    }),
-  };
 }
 
 // Where the canvas draws each box, from the model's positions (a box without

@@ -6,7 +6,8 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parse } from 'yaml';
 import { overlappingPairs, placeLabels, stateBoxSize, type Rect } from '../src/geometry';
-import { autoLayout, canvasRects, type UseCase } from '../src/model';
+import { autoLayout } from '../src/layout';
+import { canvasRects, type UseCase } from '../src/model';
 
 const folder = new URL('../../examples/usecases/', import.meta.url);
 const examples = readdirSync(folder).filter((f) => f.endsWith('.yaml')).sort();
