@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <array>
-#include <fstream>
-#include <sstream>
 
+#include "core/file.h"
 #include "core/text.h"
 #include "pddl/reading/parser.h"
 
@@ -625,37 +624,6 @@ auto run(Args&&... args) -> Result<decltype(std::declval<Parser&>().parse())> {
     return diagnostics;
 }
 
-Result<std::string> read_text_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        Diagnostic d;
-        d.code = "pddl.file-not-readable";
-        d.span.file = path;
-        d.message = "cannot open file '" + path + "'";
-        return d;
-    }
-    std::string text;
-    in.seekg(0, std::ios::end);
-    const auto size = in.tellg();
-    if (size > 0) {
-        text.resize(static_cast<std::size_t>(size));
-        in.seekg(0);
-        in.read(text.data(), size);
-    } else {
-        std::ostringstream buffer;
-        buffer << in.rdbuf();
-        text = buffer.str();
-    }
-    if (in.bad()) {
-        Diagnostic d;
-        d.code = "pddl.file-not-readable";
-        d.span.file = path;
-        d.message = "error while reading file '" + path + "'";
-        return d;
-    }
-    return text;
-}
-
 }  // namespace
 
 Result<Domain> read_domain(std::string_view text, std::string file) {
@@ -667,13 +635,13 @@ Result<Problem> read_problem(std::string_view text, const Domain& domain, std::s
 }
 
 Result<Domain> read_domain_file(const std::string& path) {
-    auto text = read_text_file(path);
+    auto text = read_text_file(path, "pddl.file-not-readable", "PDDL file");
     if (!text) return text.diagnostics();
     return read_domain(*text, path);
 }
 
 Result<Problem> read_problem_file(const std::string& path, const Domain& domain) {
-    auto text = read_text_file(path);
+    auto text = read_text_file(path, "pddl.file-not-readable", "PDDL file");
     if (!text) return text.diagnostics();
     return read_problem(*text, domain, path);
 }

@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cctype>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 
+#include "core/file.h"
 #include "core/text.h"
 
 namespace optio::rules {
@@ -584,18 +582,9 @@ Result<RuleSet> read_rules(std::string_view text, std::string file) {
 }
 
 Result<RuleSet> read_rules_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    // A directory opens as a stream on Linux and reads as empty: refuse it explicitly.
-    if (!in || std::filesystem::is_directory(path)) {
-        Diagnostic d;
-        d.code = "rules.missing-file";
-        d.span.file = path;
-        d.message = "cannot read rules file '" + path + "'";
-        return Result<RuleSet>(std::move(d));
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return read_rules(buffer.str(), path);
+    auto text = read_text_file(path, "rules.missing-file", "rules file");  // refuses directories too
+    if (!text) return Result<RuleSet>(std::move(text.diagnostics()));
+    return read_rules(*text, path);
 }
 
 }  // namespace optio::rules

@@ -1,9 +1,8 @@
 #include "usecase/csv.h"
 
 #include <algorithm>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+
+#include "core/file.h"
 
 namespace optio::usecase {
 
@@ -210,18 +209,9 @@ Result<CsvTable> read_csv(std::string_view text, std::string file) {
 }
 
 Result<CsvTable> read_csv_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    // A directory opens as a stream on Linux and reads as empty: refuse it explicitly.
-    if (!in || std::filesystem::is_directory(path)) {
-        Diagnostic d;
-        d.code = "csv.missing-file";
-        d.span.file = path;
-        d.message = "cannot read CSV file '" + path + "'";
-        return Result<CsvTable>(std::move(d));
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return read_csv(buffer.str(), path);
+    auto text = read_text_file(path, "csv.missing-file", "CSV file");  // refuses directories too
+    if (!text) return Result<CsvTable>(std::move(text.diagnostics()));
+    return read_csv(*text, path);
 }
 
 std::string write_csv(const CsvTable& table) {

@@ -3,12 +3,11 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/file.h"
 #include "core/text.h"
 #include "rules/reader.h"
 
@@ -825,17 +824,9 @@ Result<UseCase> read_use_case(std::string_view text, std::string file) {
 }
 
 Result<UseCase> read_use_case_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        Diagnostic d;
-        d.code = "usecase.missing-file";
-        d.span.file = path;
-        d.message = "cannot read the use case file '" + path + "'";
-        return Result<UseCase>(std::move(d));
-    }
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return read_use_case(buffer.str(), path);
+    auto text = read_text_file(path, "usecase.missing-file", "the use case file");  // refuses directories too
+    if (!text) return Result<UseCase>(std::move(text.diagnostics()));
+    return read_use_case(*text, path);
 }
 
 Result<Fact> parse_fact(std::string_view text, const SourceSpan& at) {

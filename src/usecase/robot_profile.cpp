@@ -4,12 +4,11 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/file.h"
 #include "core/text.h"
 #include "rules/checker.h"
 #include "usecase/csv.h"
@@ -381,15 +380,6 @@ private:
     DiagnosticList& out_;
 };
 
-std::optional<std::string> read_text(const std::string& path) {
-    if (std::filesystem::is_directory(path)) return std::nullopt;
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    std::ostringstream buffer;
-    buffer << in.rdbuf();
-    return buffer.str();
-}
-
 Result<RobotProfile> read_profile(const ProfileTexts& texts, ProfileFiles files) {
     DiagnosticList out;
     RobotProfile profile;
@@ -467,19 +457,25 @@ Result<RobotProfile> read_robot_profile(const std::string& folder) {
     ProfileFiles files;
     auto required = [&](const char* name, std::string& text, std::string& path) {
         path = (fs::path(folder) / name).string();
-        if (auto content = read_text(path)) {
+        auto content = read_text_file(path, "profile.missing-file");  // refuses directories too
+        if (content) {
             text = std::move(*content);
-        } else {
+        } else if (content.diagnostics().items()[0].element == to_string(FileFailure::missing)) {
             out.error("profile.missing-file", {path, 0, 0, 0, 0},
                       std::string("robot profile '") + folder + "' has no " + name);
+        } else {
+            out.append(content.diagnostics());
         }
     };
     auto optional = [&](const char* name, std::optional<std::string>& text, std::string& path) {
         std::string candidate = (fs::path(folder) / name).string();
         if (!fs::exists(candidate)) return;
         path = candidate;
-        text = read_text(candidate);
-        if (!text) out.error("profile.missing-file", {candidate, 0, 0, 0, 0}, "cannot read " + candidate);
+        auto content = read_text_file(candidate, "profile.missing-file");
+        if (content)
+            text = std::move(*content);
+        else
+            out.append(content.diagnostics());
     };
     required("robot.yaml", texts.robot_yaml, files.robot_yaml);
     required("LowActions.csv", texts.low_actions, files.low_actions);
