@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Read+check speed and peak memory of the PDDL reader: the three largest
 # benchmark problems, then generated grid problems of about 50 MB (and 100 MB
-# with BIG=1). One process per file, so each peak RSS belongs to one file.
-# Usage: bench/pddl/run.sh [BUILD_DIR]   (default build-pddl, then build)
+# with BIG=1). One process per file, so each peak RSS belongs to one file, and
+# RUNS processes per file (default 3: the machine is shared; take the median).
+# Usage: [RUNS=N] [BIG=1] bench/pddl/run.sh [BUILD_DIR]   (default build-pddl, then build)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 build="${1:-}"
@@ -22,13 +23,15 @@ echo "# $(date -u +%Y-%m-%dT%H:%MZ) $(uname -m), $(nproc) cores, load $(cut -d' 
 if [[ -d "${benchmarks}" ]]; then
   # The largest problems of the shared benchmark set, by size.
   while read -r size file; do
-    "${driver}" "$(dirname "${file}")/domain.pddl" "${file}"
+    for ((run = 0; run < ${RUNS:-3}; ++run)); do "${driver}" "$(dirname "${file}")/domain.pddl" "${file}"; done
   done < <(find "${benchmarks}" -name 'instance-*.pddl' -printf '%s %p\n' | sort -rn | head -n 3)
 fi
 sizes=(560)                     # 560 x 560 grid: about 54 MB
 [[ "${BIG:-0}" == 1 ]] && sizes+=(790)  # about 108 MB
 for n in "${sizes[@]}"; do
   "${driver}" --generate "${n}" "${scratch}/grid-${n}.pddl"
-  "${driver}" "${root}/bench/pddl/grid_domain.pddl" "${scratch}/grid-${n}.pddl"
+  for ((run = 0; run < ${RUNS:-3}; ++run)); do
+    "${driver}" "${root}/bench/pddl/grid_domain.pddl" "${scratch}/grid-${n}.pddl"
+  done
   rm -f "${scratch}/grid-${n}.pddl"
 done

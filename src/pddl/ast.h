@@ -11,7 +11,8 @@
 //    Formulas arena (nodes in vectors, children as indices): cheap to copy,
 //    no pointer chasing, trivially serialisable. A Domain owns one arena for
 //    all of its actions; a Problem owns one for its goal and metric.
-//  - Spans of initial facts (GroundAtom, FluentValue) read from a file hold
+//  - Spans of initial facts (GroundAtom, FluentValue) and of the problem's own
+//    objects (Problem::objects after the constants) read from a file hold
 //    line and column but an empty file name: the file is Problem::file.
 //  - Variables are numbered per action: parameters first, then every variable
 //    bound by a quantifier inside the action (each quantifier binds fresh

@@ -5,6 +5,7 @@
 
 #include "core/file.h"
 #include "core/text.h"
+#include "pddl/reading/memory.h"
 #include "pddl/reading/parser.h"
 
 namespace optio::pddl {
@@ -428,6 +429,8 @@ private:
                 // cheap word count saves the regrowth of the table and the vector.
                 const std::size_t guess = count_words(token.offset);
                 result_.objects.reserve(result_.objects.size() + guess);
+                reading::prepare_for_writing(result_.objects.data() + result_.objects.size(),
+                                             guess * sizeof(Object));
                 object_index_.reserve(result_.objects.size() + guess);
             }
             const auto id = static_cast<std::uint32_t>(result_.objects.size());
@@ -442,11 +445,13 @@ private:
                 } else {
                     Diagnostic& d =
                         error("pddl.duplicate-object", token, "object '" + name + "' is declared twice");
-                    d.notes.push_back("first declared at " + first.span.to_string());
+                    SourceSpan where = first.span;  // objects' spans leave the file to Problem::file
+                    where.file = file_;
+                    d.notes.push_back("first declared at " + where.to_string());
                 }
                 continue;
             }
-            result_.objects.push_back({std::string(folded(token.text)), {}, span(token)});
+            result_.objects.push_back({std::string(folded(token.text)), {}, object_span(token)});
         }
         for (std::size_t i = untyped_from; i < result_.objects.size(); ++i)
             result_.objects[i].types = {TypeId(0)};
@@ -506,6 +511,16 @@ private:
         }
     }
 
+    // Like initial facts, objects of big problems are many: their span leaves the file to
+    // Problem::file (no copy of the path per object).
+    static SourceSpan object_span(const Token& token) {
+        SourceSpan s;
+        s.line = s.end_line = token.line;
+        s.column = token.column;
+        s.end_column = token.column + static_cast<std::uint32_t>(token.text.size() - 1);
+        return s;
+    }
+
     // Initial facts carry line and column only: their file is Problem::file. This saves
     // an allocation per fact on problems with millions of them.
     static SourceSpan fact_span(const Token& open) {
@@ -517,10 +532,12 @@ private:
 
     void init() {
         element_ = "problem " + result_.name + " :init";
-        // About one fact per 24 bytes of remaining text: no reallocation on big problems, and the
-        // unused tail of the reservation is never touched (no resident memory).
-        const std::size_t remaining = lexer_.text().size() - lexer_.peek().offset;
-        result_.init.reserve(std::max<std::size_t>(result_.init.size(), remaining / 24));
+        // At most one fact per '(' left in the text (the goal's few are the excess): one
+        // allocation, prepared in one call (see memory.h).
+        const std::string_view rest = lexer_.text().substr(lexer_.peek().offset);
+        const auto facts = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '('));
+        result_.init.reserve(result_.init.size() + facts);
+        reading::prepare_for_writing(result_.init.data() + result_.init.size(), facts * sizeof(GroundAtom));
         std::vector<Token> tokens;
         while (lexer_.peek().kind != TokenKind::close) {
             const Token open = expect_open("'(' starting an initial fact");

@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "pddl/reading/memory.h"
+
 namespace optio::pddl::reading {
 
 namespace {
@@ -136,8 +138,11 @@ void NameTable::clear() {
 }
 
 void NameTable::grow(std::size_t capacity) {
-    std::vector<Slot> old(capacity);
+    std::vector<Slot> old;
     old.swap(slots_);
+    slots_.reserve(capacity);
+    prepare_for_writing(slots_.data(), capacity * sizeof(Slot));
+    slots_.resize(capacity);
     const std::size_t mask = capacity - 1;
     for (const Slot& slot : old) {
         if (slot.id == EMPTY) continue;
