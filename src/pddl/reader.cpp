@@ -457,6 +457,27 @@ private:
             result_.objects[i].types = {TypeId(0)};
     }
 
+    // The '(' from `offset` to the ')' closing the section we are in (comments skipped): at least
+    // one per initial fact or goal node, so a cheap bound to reserve with.
+    std::size_t count_opens(std::size_t offset) const {
+        const std::string_view text = lexer_.text();
+        std::size_t opens = 0, depth = 1;
+        for (std::size_t i = offset; i < text.size(); ++i) {
+            const char c = text[i];
+            if (c == '(') {
+                ++opens;
+                ++depth;
+            } else if (c == ')') {
+                if (--depth == 0) break;
+            } else if (c == ';') {
+                const std::size_t newline = text.find('\n', i);
+                if (newline == std::string_view::npos) break;
+                i = newline;
+            }
+        }
+        return opens;
+    }
+
     // Whitespace-separated words from `offset` to the next parenthesis.
     std::size_t count_words(std::size_t offset) const {
         const std::string_view text = lexer_.text();
@@ -532,10 +553,9 @@ private:
 
     void init() {
         element_ = "problem " + result_.name + " :init";
-        // At most one fact per '(' left in the text (the goal's few are the excess): one
-        // allocation, prepared in one call (see memory.h).
-        const std::string_view rest = lexer_.text().substr(lexer_.peek().offset);
-        const auto facts = static_cast<std::size_t>(std::count(rest.begin(), rest.end(), '('));
+        // At most one fact per '(' of the section (fluents count twice): one allocation,
+        // prepared in one call (see memory.h).
+        const std::size_t facts = count_opens(lexer_.peek().offset);
         result_.init.reserve(result_.init.size() + facts);
         reading::prepare_for_writing(result_.init.data() + result_.init.size(), facts * sizeof(GroundAtom));
         std::vector<Token> tokens;
@@ -593,6 +613,11 @@ private:
         FormulaScope scope;
         scope.formulas = &result_.formulas;
         scope.variables = &result_.goal_variables;
+        // Goals of big problems have thousands of atoms: at most one node per '('.
+        auto& nodes = result_.formulas.conditions;
+        const std::size_t count = count_opens(lexer_.peek().offset);
+        nodes.reserve(nodes.size() + count);
+        reading::prepare_for_writing(nodes.data() + nodes.size(), count * sizeof(ConditionNode));
         result_.goal = condition(scope);
     }
 
