@@ -457,16 +457,29 @@ private:
             result_.objects[i].types = {TypeId(0)};
     }
 
-    // The '(' from `offset` to the ')' closing the section we are in (comments skipped): at least
-    // one per initial fact or goal node, so a cheap bound to reserve with.
-    std::size_t count_opens(std::size_t offset) const {
+    // What the rest of the current section holds (up to its closing ')', comments skipped),
+    // counted cheaply to reserve with: every '(', and the top-level lists split into atoms and
+    // '(= ...)' fluent values.
+    struct SectionCount {
+        std::size_t opens = 0;
+        std::size_t atoms = 0;
+        std::size_t fluents = 0;
+    };
+    SectionCount count_section(std::size_t offset) const {
         const std::string_view text = lexer_.text();
-        std::size_t opens = 0, depth = 1;
+        SectionCount count;
+        std::size_t depth = 1;
         for (std::size_t i = offset; i < text.size(); ++i) {
             const char c = text[i];
             if (c == '(') {
-                ++opens;
-                ++depth;
+                ++count.opens;
+                if (depth++ == 1) {
+                    std::size_t j = i + 1;
+                    while (j < text.size() && (text[j] == ' ' || text[j] == '\t')) ++j;
+                    const bool fluent = j + 1 < text.size() && text[j] == '=' &&
+                                        (text[j + 1] == ' ' || text[j + 1] == '(' || text[j + 1] == '\t');
+                    ++(fluent ? count.fluents : count.atoms);
+                }
             } else if (c == ')') {
                 if (--depth == 0) break;
             } else if (c == ';') {
@@ -475,7 +488,7 @@ private:
                 i = newline;
             }
         }
-        return opens;
+        return count;
     }
 
     // Whitespace-separated words from `offset` to the next parenthesis.
@@ -553,11 +566,14 @@ private:
 
     void init() {
         element_ = "problem " + result_.name + " :init";
-        // At most one fact per '(' of the section (fluents count twice): one allocation,
-        // prepared in one call (see memory.h).
-        const std::size_t facts = count_opens(lexer_.peek().offset);
-        result_.init.reserve(result_.init.size() + facts);
-        reading::prepare_for_writing(result_.init.data() + result_.init.size(), facts * sizeof(GroundAtom));
+        // One allocation per kind of fact, prepared in one call (see memory.h).
+        const SectionCount count = count_section(lexer_.peek().offset);
+        result_.init.reserve(result_.init.size() + count.atoms);
+        reading::prepare_for_writing(result_.init.data() + result_.init.size(),
+                                     count.atoms * sizeof(GroundAtom));
+        auto& fluents = result_.init_fluents;
+        fluents.reserve(fluents.size() + count.fluents);
+        reading::prepare_for_writing(fluents.data() + fluents.size(), count.fluents * sizeof(FluentValue));
         std::vector<Token> tokens;
         while (lexer_.peek().kind != TokenKind::close) {
             const Token open = expect_open("'(' starting an initial fact");
@@ -615,7 +631,7 @@ private:
         scope.variables = &result_.goal_variables;
         // Goals of big problems have thousands of atoms: at most one node per '('.
         auto& nodes = result_.formulas.conditions;
-        const std::size_t count = count_opens(lexer_.peek().offset);
+        const std::size_t count = count_section(lexer_.peek().offset).opens;
         nodes.reserve(nodes.size() + count);
         reading::prepare_for_writing(nodes.data() + nodes.size(), count * sizeof(ConditionNode));
         result_.goal = condition(scope);
