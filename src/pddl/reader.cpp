@@ -86,7 +86,7 @@ public:
                 d.element = element_;
                 throw DiagnosticError(std::move(d));
             }
-            expect_close("')' closing '" + key + "'");
+            close_of(key);
             element_ = "domain " + result_.name;
         }
         expect_close("')' closing the domain definition, or '(' starting a section");
@@ -387,7 +387,7 @@ public:
                 d.element = element_;
                 throw DiagnosticError(std::move(d));
             }
-            expect_close("')' closing '" + key + "'");
+            close_of(key);
             element_ = "problem " + result_.name;
         }
         const Token close = expect_close("')' closing the problem definition, or '(' starting a section");

@@ -89,6 +89,12 @@ Token Parser::expect_close(std::string_view what) {
     return token;
 }
 
+Token Parser::close_of(std::string_view keyword) {
+    if (lexer_.peek().kind != TokenKind::close)  // the message is built only when it is needed
+        syntax_error(lexer_.peek(), "')' closing '" + std::string(keyword) + "'");
+    return expect_close("')'");
+}
+
 Token Parser::expect_keyword(std::string_view keyword) {
     const Token& token = lexer_.peek();
     if (token.kind != TokenKind::name || !is_keyword(token, keyword))
@@ -361,8 +367,9 @@ Term Parser::term(FormulaScope& scope, const Token& token) {
     return Term{Term::Kind::object, StrongId<struct ObjectTag>::INVALID};
 }
 
-std::vector<TypeId> Parser::term_types(const FormulaScope& scope, const Term& t) const {
-    if (t.index == StrongId<struct ObjectTag>::INVALID) return {};
+const std::vector<TypeId>& Parser::term_types(const FormulaScope& scope, const Term& t) const {
+    static const std::vector<TypeId> NONE;
+    if (t.index == StrongId<struct ObjectTag>::INVALID) return NONE;
     if (t.is_variable()) return (*scope.variables)[t.index].types;
     return (*objects_)[t.index].types;
 }
@@ -393,7 +400,7 @@ void Parser::check_arguments(const FormulaScope& scope, const Token& head, std::
         return;
     }
     for (std::size_t i = 0; i < args.size(); ++i) {
-        const std::vector<TypeId> have = term_types(scope, args[i]);
+        const std::vector<TypeId>& have = term_types(scope, args[i]);
         if (fits(have, parameters[i].types, !args[i].is_variable())) continue;
         const std::string what(tokens[i].text);
         Diagnostic& d = error("pddl.type-mismatch", tokens[i],
@@ -476,7 +483,9 @@ ConditionId Parser::condition(FormulaScope& scope) {
     } else {
         node.kind = ConditionKind::atom;
         const auto predicate = resolve_predicate(head);
-        std::vector<Token> tokens;
+        if (predicate) node.args.reserve(domain_->predicate(*predicate).parameters.size());
+        std::vector<Token>& tokens = atom_tokens_;  // atoms do not nest: one buffer for all
+        tokens.clear();
         while (lexer_.peek().kind != TokenKind::close) {
             tokens.push_back(lexer_.next());
             node.args.push_back(term(scope, tokens.back()));
@@ -487,7 +496,7 @@ ConditionId Parser::condition(FormulaScope& scope) {
             check_arguments(scope, head, "predicate", p.name, p.parameters, node.args, tokens);
         }
     }
-    expect_close("')' closing '" + keyword + "'");
+    close_of(keyword);
     return scope.formulas->add(std::move(node));
 }
 
@@ -553,7 +562,7 @@ ExpressionId Parser::expression(FormulaScope& scope, bool metric) {
             check_arguments(scope, head, "function", f.name, f.parameters, node.args, tokens);
         }
     }
-    expect_close("')' closing '" + keyword + "'");
+    close_of(keyword);
     return scope.formulas->add(std::move(node));
 }
 
@@ -658,7 +667,7 @@ EffectId Parser::effect(FormulaScope& scope) {
         node.kind = EffectKind::add;
         atom(head);
     }
-    expect_close("')' closing '" + keyword + "'");
+    close_of(keyword);
     return scope.formulas->add(std::move(node));
 }
 

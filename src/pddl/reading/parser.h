@@ -51,6 +51,7 @@ protected:
     Token expect(TokenKind kind, std::string_view what);
     Token expect_open(std::string_view what);
     Token expect_close(std::string_view what);
+    Token close_of(std::string_view keyword);        // the ')' closing '(keyword ...'
     Token expect_keyword(std::string_view keyword);  // a name, compared case-insensitively
     [[noreturn]] void syntax_error(const Token& token, std::string_view expected);
     [[nodiscard]] static bool is_keyword(const Token& token, std::string_view lower_keyword);
@@ -79,7 +80,7 @@ protected:
     ExpressionId expression(FormulaScope& scope, bool metric);
     EffectId effect(FormulaScope& scope);
     Term term(FormulaScope& scope, const Token& token);
-    [[nodiscard]] std::vector<TypeId> term_types(const FormulaScope& scope, const Term& term) const;
+    [[nodiscard]] const std::vector<TypeId>& term_types(const FormulaScope& scope, const Term& term) const;
     void check_arguments(const FormulaScope& scope, const Token& head, std::string_view kind,
                          const std::string& name, const std::vector<Variable>& parameters,
                          const std::vector<Term>& args, const std::vector<Token>& tokens);
@@ -100,9 +101,10 @@ protected:
     Requirements requirements_;  // declared (domain, plus the problem's own)
     std::uint32_t warned_ = 0;
     std::string scratch_;
-    std::vector<Token> open_;    // unclosed '(' tokens, for "never closed" messages
-    std::string element_;        // declaration being read, for Diagnostic::element
-    bool cost_context_ = false;  // inside (increase (total-cost) ...) or :metric or :init values
+    std::vector<Token> open_;         // unclosed '(' tokens, for "never closed" messages
+    std::vector<Token> atom_tokens_;  // argument tokens of the atom being read
+    std::string element_;             // declaration being read, for Diagnostic::element
+    bool cost_context_ = false;       // inside (increase (total-cost) ...) or :metric or :init values
 
     // The tables names resolve against; set by the concrete parser.
     Domain* building_ = nullptr;      // the domain being built (domain parser only)
