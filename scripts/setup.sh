@@ -22,6 +22,7 @@ packages=(
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
   libcpp-httplib-dev libsqlite3-dev sqlite3 libssl-dev
   mosquitto mosquitto-clients libmosquitto-dev
+  libzeroc-ice-dev zeroc-ice-compilers
   clang libclang-rt-14-dev
   chromium
   python3 python3-paho-mqtt

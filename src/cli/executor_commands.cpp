@@ -177,7 +177,7 @@ ExitCode run_command(const RunArgs& args) {
         link = std::move(remote).value();
     } else {
         std::cerr << "optio run: unknown robot '" << args.robot
-                  << "' (sim, mqtt://host[:port]/robot, mqtts://..., process:COMMAND)\n";
+                  << "' (sim, mqtt://host[:port]/robot, mqtts://..., process:COMMAND, ice:HOST:PORT)\n";
         return ExitCode::input_error;
     }
 
@@ -331,7 +331,7 @@ void register_executor_commands(CLI::App& app, Context& context) {
         ->required();
     run->add_option("--problem", run_args->problem, "Problem to run (default: the first)");
     run->add_option("--robot", run_args->robot,
-                    "sim (default), mqtt://host[:port]/robot, mqtts://..., or process:COMMAND");
+                    "sim (default), mqtt://host[:port]/robot, mqtts://..., process:COMMAND, or ice:HOST:PORT");
     run->add_option("--robot-profile", run_args->robot_profile,
                     "Robot profile folder (default: the use case's)");
     run->add_option("--scenario", run_args->scenario,

@@ -1,5 +1,6 @@
-// `optio robot sim`: the simulated robot served over MQTT, so a deployment can
-// be tried without hardware; `optio robots`: the robots online on a broker.
+// `optio robot sim`: the simulated robot served over MQTT or Ice (RoboComp
+// style), so a deployment can be tried without hardware; `optio robots`: the
+// robots online on a broker.
 #include <ctime>
 #include <iomanip>
 #include <iostream>
@@ -12,6 +13,8 @@
 #include "cli/commands.h"
 #include "core/diagnostic.h"
 #include "robot/clock.h"
+#include "robot/ice/ice_agent.h"
+#include "robot/ice/ice_link.h"
 #include "robot/mqtt/fleet.h"
 #include "robot/mqtt/mqtt_settings.h"
 #include "robot/mqtt/robot_endpoint.h"
@@ -26,6 +29,7 @@ namespace {
 
 struct SimOptions {
     std::string mqtt_url;
+    std::string ice_endpoint;
     std::string profile_dir;
     std::string name;
     std::string scenario_file;
@@ -51,19 +55,74 @@ std::string command_text(const robot::LowCommand& command) {
     return text + ")";
 }
 
+// "" when the profile's LowActions catalogue has this action with this many
+// arguments, else the reason the robot refuses it (as the example bridges say).
+std::string check_against_catalogue(const rules::Catalogue& catalogue, const robot::LowCommand& command) {
+    const auto* spec = catalogue.find_low_action(command.name);
+    if (spec && spec->parameters.size() == command.args.size()) return "";
+    return "this robot has no low-level action " + command.name + "/" + std::to_string(command.args.size());
+}
+
+sigset_t block_stop_signals() {
+    // Block the stop signals before any thread starts, then wait for them with sigwait.
+    sigset_t stop_signals;
+    sigemptyset(&stop_signals);
+    sigaddset(&stop_signals, SIGINT);
+    sigaddset(&stop_signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    return stop_signals;
+}
+
+ExitCode run_sim_over_ice(const SimOptions& options, const usecase::RobotProfile& profile,
+                          robot::sim::Scenario scenario) {
+    auto endpoints = robot::ice::parse_ice_endpoint(options.ice_endpoint);
+    if (!endpoints) {
+        print_diagnostics(endpoints.diagnostics());
+        return ExitCode::input_error;
+    }
+    if (!robot::ice::ice_available()) {
+        std::cerr << "optio: error: this Optio was built without ZeroC Ice; install libzeroc-ice-dev and "
+                     "zeroc-ice-compilers, then rebuild\n";
+        return ExitCode::input_error;
+    }
+    sigset_t stop_signals = block_stop_signals();
+    robot::SystemClock clock;
+    robot::sim::SimulatedRobot simulated(clock, std::move(scenario), options.quiet ? nullptr : &std::cout);
+    robot::SimLink sim_link(simulated);
+    robot::ice::AgentOptions agent_options;
+    agent_options.endpoints = endpoints.value();
+    agent_options.robot = options.name.empty() ? profile.name : options.name;
+    agent_options.heartbeat = robot::Millis(options.heartbeat_ms);
+    agent_options.log_file = options.log_file;
+    agent_options.check = [catalogue = profile.catalogue](const robot::LowCommand& command) {
+        return check_against_catalogue(catalogue, command);
+    };
+    std::unique_ptr<robot::ice::IceAgent> agent;
+    try {
+        agent = std::make_unique<robot::ice::IceAgent>(agent_options, sim_link);
+        agent->set_log([](const std::string& line) { std::cerr << "optio robot sim: " << line << "\n"; });
+        agent->start();
+    } catch (const std::runtime_error& error) {
+        std::cerr << "optio: error: " << error.what() << "\n";
+        return ExitCode::run_failed;
+    }
+    int signal = 0;
+    sigwait(&stop_signals, &signal);
+    agent->stop();
+    std::cerr << "optio robot sim: stopped after " << agent->executed().size() << " commands\n";
+    return ExitCode::ok;
+}
+
 ExitCode run_sim(const SimOptions& options) {
+    if (!options.mqtt_url.empty() && !options.ice_endpoint.empty()) {
+        std::cerr << "optio robot sim: give --mqtt or --ice, not both\n";
+        return ExitCode::input_error;
+    }
     auto profile = usecase::read_robot_profile(options.profile_dir);
     if (!profile) {
         print_diagnostics(profile.diagnostics());
         return ExitCode::input_error;
     }
-    auto settings = robot::mqtt::load_mqtt_settings(options.profile_dir, options.mqtt_url);
-    if (!settings) {
-        print_diagnostics(settings.diagnostics());
-        return ExitCode::input_error;
-    }
-    if (!options.name.empty()) settings->robot = options.name;
-    if (settings->robot.empty()) settings->robot = profile->name;
     robot::sim::Scenario scenario;
     if (!options.scenario_file.empty()) {
         auto read = robot::sim::read_scenario_file(options.scenario_file);
@@ -73,13 +132,16 @@ ExitCode run_sim(const SimOptions& options) {
         }
         scenario = std::move(read.value());
     }
+    if (!options.ice_endpoint.empty()) return run_sim_over_ice(options, profile.value(), std::move(scenario));
+    auto settings = robot::mqtt::load_mqtt_settings(options.profile_dir, options.mqtt_url);
+    if (!settings) {
+        print_diagnostics(settings.diagnostics());
+        return ExitCode::input_error;
+    }
+    if (!options.name.empty()) settings->robot = options.name;
+    if (settings->robot.empty()) settings->robot = profile->name;
 
-    // Block the stop signals before any thread starts, then wait for them here.
-    sigset_t stop_signals;
-    sigemptyset(&stop_signals);
-    sigaddset(&stop_signals, SIGINT);
-    sigaddset(&stop_signals, SIGTERM);
-    pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
+    sigset_t stop_signals = block_stop_signals();
 
     robot::SystemClock clock;
     robot::sim::SimulatedRobot simulated(clock, scenario, options.quiet ? nullptr : &std::cout);
@@ -161,14 +223,18 @@ ExitCode run_robots(const RobotsOptions& options) {
 }  // namespace
 
 void register_robot_commands(CLI::App& app, Context& context) {
-    auto* robot = app.add_subcommand("robot", "Robots: serve the simulated robot over MQTT");
+    auto* robot = app.add_subcommand("robot", "Robots: serve the simulated robot over MQTT or Ice");
     robot->require_subcommand(1);
 
     auto sim_options = std::make_shared<SimOptions>();
-    auto* sim = robot->add_subcommand("sim", "Serve the simulated robot over MQTT until SIGINT/SIGTERM");
+    auto* sim =
+        robot->add_subcommand("sim", "Serve the simulated robot over MQTT or Ice until SIGINT/SIGTERM");
     sim->add_option(
         "--mqtt", sim_options->mqtt_url,
         "Broker URL: mqtt://[user:pass@]host[:port][/robot] (default: the profile's link.mqtt_url)");
+    sim->add_option("--ice", sim_options->ice_endpoint,
+                    "Serve it as a RoboComp-style Ice agent on HOST:PORT or Ice endpoints "
+                    "(\"tcp -h 0.0.0.0 -p 10000\"); docs/robot-ice.md");
     sim->add_option("--robot-profile", sim_options->profile_dir,
                     "Robot profile folder (robot.yaml, catalogues)")
         ->required();

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "robot/ice/ice_link.h"
 #include "robot/mqtt/mqtt_link.h"
 #include "robot/mqtt/mqtt_settings.h"
 #include "robot/process/process_link.h"
@@ -25,7 +26,7 @@ Diagnostic link_error(std::string code, std::string message) {
 }  // namespace
 
 bool is_remote_link(std::string_view spec) {
-    for (const char* scheme : {"mqtt://", "mqtts://", "tcp://", "ssl://", "process:"})
+    for (const char* scheme : {"mqtt://", "mqtts://", "tcp://", "ssl://", "process:", "ice:"})
         if (starts_with(spec, scheme)) return true;
     return false;
 }
@@ -40,10 +41,15 @@ Result<std::unique_ptr<RobotLink>> make_remote_link(std::string_view spec, const
         options.stderr_out = &std::cerr;
         return std::unique_ptr<RobotLink>(std::make_unique<process::ProcessLink>(std::move(options)));
     }
+    if (starts_with(spec, "ice:")) {
+        auto settings = ice::parse_ice_spec(spec);
+        if (!settings) return settings.diagnostics();
+        return std::unique_ptr<RobotLink>(std::make_unique<ice::IceLink>(std::move(settings.value())));
+    }
     if (!is_remote_link(spec))
         return link_error("robot.link.unknown",
                           "unknown robot link '" + std::string(spec) +
-                              "' (expected sim, mqtt://host:port/robot or process:COMMAND)");
+                              "' (expected sim, mqtt://host:port/robot, process:COMMAND or ice:HOST:PORT)");
     const bool has_profile =
         !profile_dir.empty() && std::filesystem::exists(std::filesystem::path(profile_dir) / "robot.yaml");
     auto settings = has_profile ? mqtt::load_mqtt_settings(profile_dir, spec) : mqtt::parse_mqtt_url(spec);

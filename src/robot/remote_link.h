@@ -3,9 +3,10 @@
 //   mqtt://[user[:password]@]host[:port][/robot]   MQTT through a broker
 //   mqtts://...                                     the same over TLS
 //   process:COMMAND [ARGS...]                       a bridge as a child process
+//   ice:HOST:PORT | ice:PROXY                       a RoboComp-style Ice agent
 // Settings missing from the URL (robot name, credentials, TLS files, backoff)
 // come from the robot profile's robot.yaml `link:` section when a profile
-// folder is given. Diagnostics use codes robot.link.* and robot.mqtt.*.
+// folder is given. Diagnostics use codes robot.link.*, robot.mqtt.* and robot.ice.*.
 #pragma once
 
 #include <memory>
