@@ -4,14 +4,19 @@ and median times; with --peer, runs a peer planner on the same problems in the
 same run (through `optio plan --planner external`, so both planners' plans go
 through the same validator and both times are whole-process wall clock).
 
-  bench/planner/run_benchmarks.py --time-limit 10 \
-      --peer "/work/peers/mff21/ff -s 0 -o {domain} -f {problem}"
+  bench/planner/run_benchmarks.py --time-limit 60 --jobs 2 \
+      --peer "/work/peers/mff21/ff -s 0 -o {domain} -f {problem}" --peer-name metricff21 \
+      --peer "fast-downward.py --alias lama-first --plan-file {plan} {domain} {problem}" --peer-name lama-first
+
+--peer and --peer-name may be given several times (names pair up in order).
+--jobs N runs N domains at once (each domain's problems stay in order).
 
 Within a domain, problems run in increasing order; a planner's series stops
 after --stop-after consecutive unsolved problems (the rest count as unsolved),
 as in ../shared/benchmarks/baseline.
 """
 import argparse
+import concurrent.futures
 import csv
 import json
 import os
@@ -19,6 +24,7 @@ import re
 import statistics
 import subprocess
 import sys
+import threading
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -39,15 +45,18 @@ def run_one(optio, domain, problem, args, peer=None):
     elif args.search:
         cmd += ["--search", args.search]
     start = time.monotonic()
-    before = os.times()
-    try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=args.time_limit + 10)
-        out = proc.stdout
-    except subprocess.TimeoutExpired:
-        out = ""
+    # wait4 gives this child's own CPU time (its waited-for descendants
+    # included), so it stays right when several domains run at once.
+    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    timer = threading.Timer(args.time_limit + 10, proc.kill)
+    timer.start()
+    out = proc.stdout.read()
+    timer.cancel()
+    _, _, usage = os.wait4(proc.pid, 0)
+    proc.returncode = 0
+    proc.stdout.close()
     seconds = time.monotonic() - start
-    after = os.times()
-    cpu = (after.children_user - before.children_user) + (after.children_system - before.children_system)
+    cpu = usage.ru_utime + usage.ru_stime
     row = {"status": "crashed", "seconds": seconds, "cpu_seconds": cpu, "plan_length": "", "expansions": "", "peak_memory_mb": ""}
     try:
         j = json.loads(out)
@@ -62,7 +71,7 @@ def run_one(optio, domain, problem, args, peer=None):
 
 
 def print_summary(rows, domains, names, args):
-    peer = names[1] if len(names) > 1 else None
+    peers = names[1:]
 
     def cell(name, d):
         rs = [r for r in rows if r["planner"] == name and r["domain"] == d]
@@ -73,10 +82,24 @@ def print_summary(rows, domains, names, args):
             med += f" ({statistics.median(cpu):.2f} cpu)"
         return len(solved), len(rs), med
 
-    print(f"\nper-problem time limit {args.time_limit:g} s (wall), memory {args.memory_limit} MB; "
+    def ratios(d, peer):
+        def times(name, key):
+            return {r["problem"]: float(r[key]) for r in rows
+                    if r["planner"] == name and r["domain"] == d and int(r["solved"]) and r.get(key) not in ("", None)}
+        out = []
+        for key in ("seconds", "cpu_seconds"):
+            ours, theirs = times("optio", key), times(peer, key)
+            common = [ours[p] / max(theirs[p], 1e-3) for p in ours if p in theirs]
+            out.append(f"{statistics.median(common):.2f}" if common else "-")
+        return f" {out[0]}, {out[1]} |"
+
+    limits = sorted(set(r.get("time_limit", "") for r in rows) - {""})
+    limit = ", ".join(limits) if limits else f"{args.time_limit:g}"
+    print(f"\nper-problem time limit {limit} s (wall), memory {args.memory_limit} MB; "
           "cell = solved/problems, median wall s (median cpu s)\n")
-    print("| domain | optio |" + (f" {peer} | median time ratio optio/{peer} (wall, cpu) |" if peer else ""))
-    print("|---|---|" + ("---|---|" if peer else ""))
+    print("| domain |" + "".join(f" {n} |" for n in names) +
+          "".join(f" optio/{p} (wall, cpu) |" for p in peers))
+    print("|---|" + "---|" * (len(names) + len(peers)))
     totals = {name: 0 for name in names}
     for d in domains:
         line = f"| {d} |"
@@ -84,18 +107,10 @@ def print_summary(rows, domains, names, args):
             s, n, med = cell(name, d)
             totals[name] += s
             line += f" {s}/{n} {med} |"
-        if peer:
-            def times(name, key):
-                return {r["problem"]: float(r[key]) for r in rows
-                        if r["planner"] == name and r["domain"] == d and int(r["solved"]) and r.get(key) not in ("", None)}
-            ratios = []
-            for key in ("seconds", "cpu_seconds"):
-                ours, theirs = times("optio", key), times(peer, key)
-                common = [ours[p] / max(theirs[p], 1e-3) for p in ours if p in theirs]
-                ratios.append(f"{statistics.median(common):.2f}" if common else "-")
-            line += f" {ratios[0]}, {ratios[1]} |"
+        for peer in peers:
+            line += ratios(d, peer)
         print(line)
-    print("| **total** |" + "".join(f" {totals[name]} |" for name in names) + (" |" if peer else ""))
+    print("| **total** |" + "".join(f" {totals[name]} |" for name in names) + " |" * len(peers))
 
 
 def main():
@@ -106,8 +121,10 @@ def main():
     ap.add_argument("--memory-limit", type=int, default=4096)
     ap.add_argument("--search", default="")
     ap.add_argument("--domains", nargs="*", default=None)
-    ap.add_argument("--peer", default=None, help='command template, e.g. "ff -o {domain} -f {problem}"')
-    ap.add_argument("--peer-name", default="peer")
+    ap.add_argument("--peer", action="append", default=[],
+                    help='command template, e.g. "ff -o {domain} -f {problem}" (repeatable)')
+    ap.add_argument("--peer-name", action="append", default=[], help="name of the peer at the same position")
+    ap.add_argument("--jobs", type=int, default=1, help="domains run at once")
     ap.add_argument("--stop-after", type=int, default=3)
     ap.add_argument("--csv", default="planner-benchmarks.csv")
     ap.add_argument("--summarize", nargs="*", default=None, help="only print the table from these CSV files")
@@ -126,13 +143,16 @@ def main():
     domains = args.domains or sorted(
         d for d in os.listdir(args.benchmarks)
         if os.path.isfile(os.path.join(args.benchmarks, d, "domain.pddl")))
-    planners = [("optio", None)] + ([(args.peer_name, args.peer)] if args.peer else [])
+    names = args.peer_name + [f"peer{i + 1}" for i in range(len(args.peer_name), len(args.peer))]
+    planners = [("optio", None)] + list(zip(names, args.peer))
     rows = []
+    lock = threading.Lock()
     with open(args.csv, "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["planner", "domain", "problem", "solved", "status", "seconds", "plan_length",
-                         "expansions", "peak_memory_mb", "cpu_seconds"])
-        for d in domains:
+                         "expansions", "peak_memory_mb", "cpu_seconds", "time_limit"])
+
+        def run_domain(d):
             folder = os.path.join(args.benchmarks, d)
             problems = sorted((p for p in os.listdir(folder) if p.startswith("instance-") and p.endswith(".pddl")),
                               key=instance_number)
@@ -146,16 +166,22 @@ def main():
                         row = run_one(args.optio, os.path.join(folder, "domain.pddl"), os.path.join(folder, p),
                                       args, peer)
                         misses[name] = 0 if row["solved"] else misses[name] + 1
-                    row.update(planner=name, domain=d, problem=p)
-                    rows.append(row)
-                    writer.writerow([name, d, p, row["solved"], row["status"],
-                                     f"{row['seconds']:.3f}" if row["seconds"] != "" else "",
-                                     row["plan_length"], row["expansions"], row["peak_memory_mb"],
-                                     f"{row['cpu_seconds']:.3f}" if row["cpu_seconds"] != "" else ""])
-                    f.flush()
-                    print(f"{name:8} {d:20} {p:18} {row['status']:14} "
-                          f"{row['seconds'] if row['seconds'] == '' else round(row['seconds'], 3)} "
-                          f"len={row['plan_length']}", file=sys.stderr, flush=True)
+                    row.update(planner=name, domain=d, problem=p, time_limit=f"{args.time_limit:g}")
+                    with lock:
+                        rows.append(row)
+                        writer.writerow([name, d, p, row["solved"], row["status"],
+                                         f"{row['seconds']:.3f}" if row["seconds"] != "" else "",
+                                         row["plan_length"], row["expansions"], row["peak_memory_mb"],
+                                         f"{row['cpu_seconds']:.3f}" if row["cpu_seconds"] != "" else "",
+                                         row["time_limit"]])
+                        f.flush()
+                        print(f"{name:10} {d:20} {p:18} {row['status']:14} "
+                              f"{row['seconds'] if row['seconds'] == '' else round(row['seconds'], 3)} "
+                              f"len={row['plan_length']}", file=sys.stderr, flush=True)
+
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            for future in [pool.submit(run_domain, d) for d in domains]:
+                future.result()
 
     print_summary(rows, domains, [name for name, _ in planners], args)
     print(f"\nCSV: {args.csv}")

@@ -3,7 +3,8 @@
 //   ehc     enforced hill-climbing with helpful actions and the FF heuristic;
 //           when it gets stuck, greedy best-first search takes over (Metric-FF)
 //   gbfs    greedy best-first search, lazy evaluation, FF heuristic, preferred
-//           operators in a second open list boosted on progress (LAMA-style)
+//           operators in a second open list boosted on progress, alternated
+//           with landmark-count open lists (LAMA's first iteration)
 //   wastar  weighted A* (f = g + w h), eager, FF heuristic with action costs
 //   astar   A* with h_max: optimal plans (by metric cost, else length)
 //
@@ -29,6 +30,8 @@ struct SearchOptions {
     std::size_t memory_limit_mb = 0;   // 0 = none; checked against the resident set size
     std::optional<double> cost_bound;  // prune states with g >= bound (anytime search)
     bool goal_count_queues = true;     // gbfs: add goal-count open lists beside FF's (LAMA-like alternation)
+    bool landmarks = true;  // gbfs: those lists count landmarks (LAMA's lm-count) where any are found
+    bool landmark_preferred = false;  // gbfs: operators reaching a required landmark are preferred too
     std::optional<std::uint64_t>
         max_expansions;  // wastar/astar: give up after this many (deterministic budget)
 };

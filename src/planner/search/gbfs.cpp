@@ -1,12 +1,16 @@
 // Lazy greedy best-first search with preferred operators (LAMA-style): a
 // successor is queued with its parent's h and only evaluated when popped; two
 // open lists (all successors / preferred successors) are served alternately,
-// the preferred one boosted by 1000 turns whenever h improves.
+// the preferred one boosted by 1000 turns whenever h improves. A second pair
+// of lists orders by landmark count (lama-first), or by goal count when the
+// task has no fact landmarks.
 #include <deque>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include "planner/heuristic.h"
+#include "planner/landmarks.h"
 #include "planner/search/search_space.h"
 
 namespace optio::planner::search {
@@ -49,10 +53,18 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
     SuccessorGenerator generator(task);
     auto heuristic = make_heuristic(HeuristicKind::ff, task, goal, false);
     std::vector<char> closed;
-    // Queues: FF preferred, FF all, goal-count preferred, goal-count all. The
-    // goal-count pair plays the part of LAMA's landmark-count queues (in many
-    // domains the goals are most of the landmarks) and breaks FF's plateaus.
+    // Queues: FF preferred, FF all, landmark-count preferred, landmark-count
+    // all. Without landmarks, goal count stands in (goals are landmarks too).
     const bool with_goal_count = options.goal_count_queues;
+    std::optional<LandmarkGraph> graph;
+    std::optional<LandmarkCount> lm_count;
+    if (with_goal_count && options.landmarks) {
+        graph = find_landmarks(task, initial, goal);
+        if (graph->size() > 0) lm_count.emplace(task, *graph);
+    }
+    const std::size_t lm_words = lm_count ? lm_count->words() : 0;
+    std::vector<std::uint64_t> accepted;  // lm_words per closed node, by state id
+    std::vector<OperatorId> lm_preferred;
     const std::size_t queue_count = with_goal_count ? 4 : 2;
     OpenList queues[4];
     int priority[4] = {0, 0, 0, 0};
@@ -62,9 +74,11 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
     std::vector<double> g_values;
     double best_h = Heuristic::DEAD_END;
     double best_goal_count = Heuristic::DEAD_END;
+    // Goal conditions that are not fact landmarks count one each.
     auto goal_count = [&](const State& state) {
         double count = 0;
-        for (FactId f : goal.positive) count += state.has(f) ? 0 : 1;
+        if (!lm_count)
+            for (FactId f : goal.positive) count += state.has(f) ? 0 : 1;
         for (FactId f : goal.negative) count += state.has(f) ? 1 : 0;
         for (const NumericCondition& c : goal.numeric) count += holds(c, state.values) ? 0 : 1;
         return count;
@@ -77,6 +91,7 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
 
     auto finish = [&](SearchOutcome outcome) { return finished(result, outcome, start); };
 
+    if (graph && graph->unsolvable) return finish(SearchOutcome::unsolvable);
     space.insert(initial, SearchSpace::NONE, OperatorId());
     queues[1].push(0.0, Entry{SearchSpace::NONE, OperatorId()});
     while (any_open()) {
@@ -105,6 +120,15 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         closed[id] = 1;
         if (g_values.size() <= id) g_values.resize(id + 1, 0.0);
         g_values[id] = g;
+        if (lm_count) {
+            // Path-dependent: the accepted set comes from the parent the node was first closed from.
+            if (accepted.size() < (id + 1) * lm_words) accepted.resize((id + 1) * lm_words, 0);
+            std::uint64_t* mine = &accepted[id * lm_words];
+            if (entry.parent == SearchSpace::NONE)
+                lm_count->initial_accepted(state, mine);
+            else
+                lm_count->progress(&accepted[entry.parent * lm_words], entry.op, state, mine);
+        }
         if (options.cost_bound && g >= *options.cost_bound) continue;
         if (holds(goal, state)) {
             result.plan = space.plan_to(id);
@@ -114,7 +138,8 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         const double h = heuristic->evaluate(state, &preferred);
         ++result.statistics.evaluations;
         if (h == Heuristic::DEAD_END) continue;
-        const double gc = with_goal_count ? goal_count(state) : 0.0;
+        double gc = with_goal_count ? goal_count(state) : 0.0;
+        if (lm_count) gc += lm_count->value(&accepted[id * lm_words], state);
         bool progress = false;
         if (h < best_h) best_h = h, progress = true;
         if (with_goal_count && gc < best_goal_count) best_goal_count = gc, progress = true;
@@ -124,6 +149,10 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         }
         ++result.statistics.expansions;
         generator.applicable_operators(state, applicable);
+        if (lm_count && options.landmark_preferred) {
+            lm_count->preferred(&accepted[id * lm_words], state, applicable, lm_preferred);
+            preferred.insert(preferred.end(), lm_preferred.begin(), lm_preferred.end());
+        }
         for (OperatorId op : preferred) is_preferred[op.index()] = 1;
         for (OperatorId op : applicable) {
             const bool pref = is_preferred[op.index()] != 0;
