@@ -17,7 +17,7 @@
 #include "robot/ice/ice_link.h"
 
 using namespace optio::robot;
-using Clock = std::chrono::steady_clock;
+using WallClock = std::chrono::steady_clock;
 
 namespace {
 
@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
     micros.reserve(static_cast<std::size_t>(commands));
     for (int i = 0; i < warmup + commands; ++i) {
         const std::string id = "b" + std::to_string(i);
-        const auto start = Clock::now();
+        const auto start = WallClock::now();
         link.send(LowCommand{id, "move", {"hall01"}});
         std::unique_lock lock(mutex);
         if (!answered.wait_for(lock, std::chrono::seconds(5), [&] { return last_done == id; })) {
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
             return 1;
         }
         if (i >= warmup)
-            micros.push_back(std::chrono::duration<double, std::micro>(Clock::now() - start).count());
+            micros.push_back(std::chrono::duration<double, std::micro>(WallClock::now() - start).count());
     }
     link.disconnect();
     agent.stop();
