@@ -6,6 +6,8 @@ description: |
   the checkpoint "in the call room with the patient": the robot forgets that
   the patient was detected and identified and that the call was running,
   waits to detect the patient again, identifies them and restarts the call.
+  The recovery action itself only ends the dropped call on the robot
+  (finish_videocall()); the detection that follows is the flow resuming.
 types:
   - name: point
   - name: patient

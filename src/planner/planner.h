@@ -146,6 +146,9 @@ struct GoalSpec {
     std::vector<NumericGoal> numeric;
 };
 
+// Internal to replanner.cpp: the grounded universe as hashed lookup tables.
+struct ReplanState;
+
 class Replanner {
 public:
     [[nodiscard]] static Result<Replanner> create(const pddl::Domain& domain, const pddl::Problem& problem,
@@ -165,6 +168,7 @@ private:
     pddl::Problem problem_;
     PlanOptions options_;
     std::unique_ptr<GroundTask> task_;
+    std::shared_ptr<ReplanState> state_;  // rebuilt with task_
     std::size_t regroundings_ = 0;
 };
 

@@ -2,6 +2,7 @@
 // compiler, planned by the embedded planner (grounded once, replanned from
 // the belief), run on the simulated robot in virtual time with the example
 // scenarios of examples/scenarios.
+#include <algorithm>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -153,6 +154,37 @@ TEST(UseCases, CheckpointExampleResumesFromItsCheckpoint) {
     EXPECT_EQ(replan->plan.front(), recovery->action);
     EXPECT_FALSE(run.holds("person_left", {"patient01"}));
     EXPECT_TRUE(run.holds("robot_at", {"charging_base"}));
+
+    // The flow resumes at the checkpoint: the patient is detected and identified
+    // again and the call restarts, it does not jump to the end of the call.
+    std::vector<std::string> after_recovery;
+    bool recovered = false;
+    for (const auto& event : run.events) {
+        if (event.kind == EventKind::checkpoint_recovery) recovered = true;
+        if (recovered && event.kind == EventKind::action_done) after_recovery.push_back(event.action);
+    }
+    const std::vector<std::string> resumed = {
+        "(recover_in_call_room_after_person_left patient01)",
+        "(detect_patient patient01 hall_call)",
+        "(identify_patient patient01)",
+        "(start_videocall patient01)",
+        "(finish_videocall patient01)",
+        "(say_bye patient01)",
+        "(move hall_call charging_base)",
+    };
+    EXPECT_EQ(after_recovery, resumed);
+    // On the robot: the dropped call is ended, then detection, identification and a new call.
+    const auto commands = run.commands();
+    auto count = [&](const std::string& command) {
+        return std::count(commands.begin(), commands.end(), command);
+    };
+    EXPECT_EQ(count("detect_person()"), 2);
+    EXPECT_EQ(count("identify_person(\"patient01\")"), 2);
+    EXPECT_EQ(count("start_videocall(\"patient01\")"), 2);
+    const auto hang_up = std::find(commands.begin(), commands.end(), "finish_videocall()");
+    ASSERT_NE(hang_up, commands.end());
+    EXPECT_EQ(std::find(hang_up, commands.end(), "detect_person()") - hang_up, 2)
+        << "after the call is ended the robot prints the step and detects the patient again";
 }
 
 TEST(UseCases, UnknownProblemIsAnInputErrorWithSuggestion) {
