@@ -6,6 +6,9 @@
 #include "robot/ice/ice_agent.h"
 #include "robot/ice/ice_link.h"
 #include "robot/remote_link.h"
+#include "robot/sim/scenario.h"
+#include "robot/sim/simulated_robot.h"
+#include "robot/sim_link.h"
 
 namespace optio::robot::testing {
 namespace {
@@ -151,7 +154,90 @@ TEST_F(IceRoundTrip, AnAgentThatShutsDownIsReportedAndPendingCommandsFail) {
     ASSERT_TRUE(wait_until([&] { return slow_events.finals().size() == 2; }));
     EXPECT_NE(slow_events.finals()[1].reason.find("cannot reach Ice agent"), std::string::npos)
         << slow_events.finals()[1].reason;
+    // The agent comes back on the same port: the next command reaches it again.
+    EchoRobot again;
+    ice::IceAgent restarted(options, again);
+    restarted.start();
+    slow_link.send(LowCommand{"s3", "move", {"hall03"}});
+    ASSERT_TRUE(wait_until([&] { return slow_events.finals().size() == 3; }));
+    EXPECT_EQ(slow_events.finals()[2].id, "s3");
+    EXPECT_EQ(slow_events.finals()[2].outcome, CommandOutcome::done);
+    EXPECT_TRUE(slow_link.connected());
+    EXPECT_EQ(slow_events.all<RobotStatus>().back().state, RobotState::online);
     slow_link.disconnect();
+}
+
+TEST(IceSimulatedRobot, ScenarioVariablesAndMessagesTheRobotCannotExpressReachThePlanner) {
+    auto scenario = sim::read_scenario(
+        "variables:\n"
+        "  battery_level: 90\n"
+        "events:\n"
+        "  - when: {after: move}\n"
+        "    malformed: [\"{not json\"]\n");
+    ASSERT_TRUE(scenario.ok()) << format_diagnostics(scenario.diagnostics());
+    SystemClock clock;
+    sim::SimulatedRobot simulated(clock, scenario.value());
+    SimLink sim_link(simulated);
+    const int port = free_port();
+    ice::AgentOptions options;
+    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    ice::IceAgent agent(options, sim_link);
+    agent.start();
+    EventLog events;
+    ice::IceLink link(ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value());
+    link.set_event_handler(events.handler());
+    link.connect();
+    // subscribe replays the latest values: the planner starts from the robot's view.
+    ASSERT_TRUE(wait_until([&] {
+        const auto updates = events.all<VariableUpdate>();
+        return !updates.empty() && updates.front().name == "battery_level" && updates.front().value == "90";
+    }));
+    link.send(LowCommand{"m1", "move", {"hall01"}});
+    ASSERT_TRUE(wait_until([&] { return events.finals().size() == 1; }));
+    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::done);
+    // What the robot could not express as a result, variable or status arrives as notUnderstood.
+    ASSERT_TRUE(wait_until([&] { return !events.all<MalformedMessage>().empty(); }));
+    EXPECT_EQ(events.all<MalformedMessage>().front().raw, "{not json");
+    link.disconnect();
+    agent.stop();
+    simulated.shutdown();
+}
+
+TEST(IceLinkErrors, AnAgentThatNeverAnswersTheHandshakeTimesOut) {
+    EchoRobot robot;
+    const int port = free_port();
+    ice::AgentOptions options;
+    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    auto agent = std::make_unique<ice::IceAgent>(options, robot);
+    agent->start();
+    auto settings = ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value();
+    settings.connect_timeout = std::chrono::milliseconds(300);
+    EventLog events;
+    ice::IceLink link(settings);
+    link.set_event_handler(events.handler());
+    link.connect();
+    // The agent goes away and a listener that accepts but never speaks Ice takes its port.
+    agent->stop();
+    agent.reset();
+    const int silent = ::socket(AF_INET, SOCK_STREAM, 0);
+    int yes = 1;
+    ::setsockopt(silent, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = htons(static_cast<std::uint16_t>(port));
+    ASSERT_EQ(::bind(silent, reinterpret_cast<sockaddr*>(&address), sizeof address), 0);
+    ASSERT_EQ(::listen(silent, 4), 0);
+    ASSERT_TRUE(wait_until([&] { return !link.connected(); }));
+    const auto start = std::chrono::steady_clock::now();
+    link.send(LowCommand{"f1", "move", {"hall01"}});
+    const auto took = std::chrono::steady_clock::now() - start;
+    ::close(silent);
+    ASSERT_EQ(events.finals().size(), 1U);
+    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::failed);
+    EXPECT_EQ(events.finals()[0].reason, "cannot reach Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
+                                             std::to_string(port) + ": connection timed out");
+    EXPECT_LT(took, std::chrono::seconds(3));
 }
 
 TEST(IceLinkErrors, AnUnreachableAgentGivesAClearError) {
