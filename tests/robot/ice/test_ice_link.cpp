@@ -13,6 +13,16 @@
 namespace optio::robot::testing {
 namespace {
 
+ice::AgentOptions agent_on(int port) {
+    ice::AgentOptions options;
+    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    return options;
+}
+
+ice::IceSettings link_to(int port) {
+    return ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value();
+}
+
 struct IceRoundTrip : ::testing::Test {
     int port = free_port();
     EchoRobot robot{std::chrono::milliseconds(5)};
@@ -21,8 +31,7 @@ struct IceRoundTrip : ::testing::Test {
     std::unique_ptr<ice::IceLink> link;
 
     void SetUp() override {
-        ice::AgentOptions options;
-        options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+        ice::AgentOptions options = agent_on(port);
         options.robot = "clarc";
         options.heartbeat = std::chrono::milliseconds(200);
         options.check = [](const LowCommand& command) -> std::string {
@@ -31,8 +40,7 @@ struct IceRoundTrip : ::testing::Test {
         };
         agent = std::make_unique<ice::IceAgent>(options, robot);
         agent->start();
-        link = std::make_unique<ice::IceLink>(
-            ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value());
+        link = std::make_unique<ice::IceLink>(link_to(port));
         link->set_event_handler(events.handler());
         link->connect();
     }
@@ -128,12 +136,11 @@ TEST_F(IceRoundTrip, CommandsWithoutIdOrNameFailWithTheProtocolsCodes) {
 TEST_F(IceRoundTrip, AnAgentThatShutsDownIsReportedAndPendingCommandsFail) {
     EchoRobot slow(std::chrono::milliseconds(60000));
     const int other = free_port();
-    ice::AgentOptions options;
-    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(other);
+    ice::AgentOptions options = agent_on(other);
     auto slow_agent = std::make_unique<ice::IceAgent>(options, slow);
     slow_agent->start();
     EventLog slow_events;
-    ice::IceLink slow_link(ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(other)).value());
+    ice::IceLink slow_link(link_to(other));
     slow_link.set_event_handler(slow_events.handler());
     slow_link.connect();
     slow_link.send(LowCommand{"s1", "move", {"hall01"}});
@@ -179,12 +186,11 @@ TEST(IceSimulatedRobot, ScenarioVariablesAndMessagesTheRobotCannotExpressReachTh
     sim::SimulatedRobot simulated(clock, scenario.value());
     SimLink sim_link(simulated);
     const int port = free_port();
-    ice::AgentOptions options;
-    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    ice::AgentOptions options = agent_on(port);
     ice::IceAgent agent(options, sim_link);
     agent.start();
     EventLog events;
-    ice::IceLink link(ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value());
+    ice::IceLink link(link_to(port));
     link.set_event_handler(events.handler());
     link.connect();
     // subscribe replays the latest values: the planner starts from the robot's view.
@@ -206,11 +212,10 @@ TEST(IceSimulatedRobot, ScenarioVariablesAndMessagesTheRobotCannotExpressReachTh
 TEST(IceLinkErrors, AnAgentThatNeverAnswersTheHandshakeTimesOut) {
     EchoRobot robot;
     const int port = free_port();
-    ice::AgentOptions options;
-    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    ice::AgentOptions options = agent_on(port);
     auto agent = std::make_unique<ice::IceAgent>(options, robot);
     agent->start();
-    auto settings = ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value();
+    auto settings = link_to(port);
     settings.connect_timeout = std::chrono::milliseconds(300);
     EventLog events;
     ice::IceLink link(settings);
@@ -242,7 +247,7 @@ TEST(IceLinkErrors, AnAgentThatNeverAnswersTheHandshakeTimesOut) {
 
 TEST(IceLinkErrors, AnUnreachableAgentGivesAClearError) {
     const int port = free_port();  // nobody listens here
-    ice::IceLink link(ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value());
+    ice::IceLink link(link_to(port));
     try {
         link.connect();
         FAIL() << "connect() to a closed port succeeded";
@@ -255,8 +260,7 @@ TEST(IceLinkErrors, AnUnreachableAgentGivesAClearError) {
 TEST(IceLinkErrors, AWrongIdentityIsNamed) {
     EchoRobot robot;
     const int port = free_port();
-    ice::AgentOptions options;
-    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    ice::AgentOptions options = agent_on(port);
     ice::IceAgent agent(options, robot);
     agent.start();
     ice::IceLink link(ice::parse_ice_spec("ice:laser:tcp -h 127.0.0.1 -p " + std::to_string(port)).value());
@@ -301,8 +305,7 @@ TEST(IceLinkErrors, SpecsAndEndpointsAreParsedOrExplained) {
 TEST(IceLinkErrors, APortInUseIsAClearErrorForTheAgent) {
     EchoRobot robot;
     const int port = free_port();
-    ice::AgentOptions options;
-    options.endpoints = "tcp -h 127.0.0.1 -p " + std::to_string(port);
+    ice::AgentOptions options = agent_on(port);
     ice::IceAgent first(options, robot);
     first.start();
     EchoRobot other_robot;
