@@ -67,12 +67,13 @@ void RobotEndpoint::start() {
     client_->on_message(
         [this](const std::string& topic, std::string_view payload) { handle(topic, payload); });
     // Every (re)connection is a new session: the controller resends what is pending.
-    client_->on_ready([this](bool) {
+    client_->on_ready([this](bool first) {
         {
             std::lock_guard lock(mutex_);
             session_ = std::max(wire::now_ms(), session_ + 1);
         }
         publish_status();
+        if (!first) log("reconnected to MQTT broker " + settings_.broker());
     });
     try {
         client_->start();
@@ -85,6 +86,21 @@ void RobotEndpoint::start() {
         running_ = true;
     }
     robot_.connect();
+    // Commands that came in before the robot was connected run now, in arrival order.
+    while (true) {
+        std::optional<LowCommand> next;
+        {
+            std::lock_guard lock(mutex_);
+            if (waiting_.empty()) {
+                phase_ = Phase::serving;
+                break;
+            }
+            next = std::move(waiting_.front());
+            waiting_.pop_front();
+        }
+        publish_status();
+        robot_.send(*next);
+    }
     heartbeat_ = std::thread([this] { heartbeat_loop(); });
     log("serving robot '" + settings_.robot + "' on " + settings_.describe());
 }
@@ -94,6 +110,7 @@ void RobotEndpoint::stop() {
         std::lock_guard lock(mutex_);
         if (!running_) return;
         running_ = false;
+        phase_ = Phase::stopping;
     }
     heartbeat_wake_.notify_all();
     if (heartbeat_.joinable()) heartbeat_.join();
@@ -187,9 +204,12 @@ void RobotEndpoint::handle(const std::string& topic, std::string_view payload) {
     }
     std::optional<CommandResult> again;
     bool duplicate = false;
+    bool wait = false;
     {
         std::lock_guard lock(mutex_);
-        if (const auto it = seen_.find(command->id); it != seen_.end()) {
+        if (phase_ == Phase::stopping) {
+            again = CommandResult{command->id, CommandOutcome::failed, "the robot is shutting down"};
+        } else if (const auto it = seen_.find(command->id); it != seen_.end()) {
             duplicate = true;
             ++duplicates_;
             again = it->second;
@@ -203,11 +223,24 @@ void RobotEndpoint::handle(const std::string& topic, std::string_view payload) {
             executed_.push_back(*command);
             current_ = *command;
             if (log_file_) log_file_ << wire::encode(*command) << '\n' << std::flush;
+            if (phase_ == Phase::starting) {
+                waiting_.push_back(*command);
+                wait = true;
+            }
         }
+    }
+    if (wait) return;  // start() sends it once the robot is connected
+    if (again && !duplicate) {
+        // Not run (and not remembered): a later endpoint for this robot may run it.
+        client_->publish(topics_.result, wire::encode(*again), false);
+        log("command '" + command->id + "' refused: " + again->reason);
+        return;
     }
     if (duplicate) {
         // The controller missed the answer (or the broker redelivered): answer again, run nothing.
         if (again) client_->publish(topics_.result, wire::encode(*again), false);
+        log("duplicate command '" + command->id + "' not run again (" +
+            (again ? "result sent again" : "still running") + ")");
         return;
     }
     publish_status();

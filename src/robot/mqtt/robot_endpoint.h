@@ -84,6 +84,11 @@ private:
     std::string detail_;
     std::int64_t session_ = 0;
     bool running_ = false;
+    // Commands arrive as soon as we subscribe, before the robot is connected
+    // (they wait in `waiting_`), and may still arrive while stopping (refused).
+    enum class Phase { starting, serving, stopping };
+    Phase phase_ = Phase::starting;
+    std::deque<LowCommand> waiting_;
 
     std::condition_variable heartbeat_wake_;
     std::thread heartbeat_;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <iterator>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -77,21 +78,67 @@ inline bool accepts_connections(int port) {
     return ok;
 }
 
+// Runs a program to completion (stdout and stderr dropped); returns its exit code.
+inline int run_program(std::vector<std::string> args) {
+    std::vector<char*> argv;
+    for (auto& arg : args) argv.push_back(arg.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, 1, 2);
+    pid_t pid = -1;
+    const int rc = ::posix_spawnp(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (rc != 0) return 127;
+    int status = 0;
+    ::waitpid(pid, &status, 0);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+// A broker account (the broker then refuses anonymous clients).
+struct BrokerUser {
+    std::string name;
+    std::string password;
+};
+
+// A TLS listener's certificate, its key, and the CA file the broker trusts.
+struct BrokerTls {
+    fs::path certfile;
+    fs::path keyfile;
+    fs::path cafile;
+};
+
 class Broker {
 public:
-    explicit Broker(bool persistence = true) : dir_(make_temp_dir("optio-mosquitto")), port_(free_port()) {
+    explicit Broker(bool persistence = true, const std::vector<BrokerUser>& users = {},
+                    const std::optional<BrokerTls>& tls = std::nullopt)
+        : dir_(make_temp_dir("optio-mosquitto")), port_(free_port()) {
+        const fs::path password_file = dir_ / "passwords";
+        for (std::size_t i = 0; i < users.size(); ++i) {
+            std::vector<std::string> args{"mosquitto_passwd", "-b"};
+            if (i == 0) args.emplace_back("-c");  // create the file with the first user
+            args.insert(args.end(), {password_file.string(), users[i].name, users[i].password});
+            if (run_program(args) != 0) throw std::runtime_error("mosquitto_passwd failed");
+        }
         std::ofstream config(dir_ / "mosquitto.conf");
         // Run as whoever runs the test (as root, mosquitto would switch to user
         // "mosquitto" and could not write its log and persistence file here).
         const passwd* me = ::getpwuid(::getuid());
         config << "user " << (me ? me->pw_name : "root") << "\n"
-               << "listener " << port_ << " 127.0.0.1\n"
-               << "allow_anonymous true\n"
+               << "listener " << port_ << " 127.0.0.1\n";
+        if (tls) {
+            config << "certfile " << tls->certfile.string() << "\n"
+                   << "keyfile " << tls->keyfile.string() << "\n"
+                   << "cafile " << tls->cafile.string() << "\n";
+        }
+        config << "allow_anonymous " << (users.empty() ? "true" : "false") << "\n"
                << "set_tcp_nodelay true\n"
                << "persistence " << (persistence ? "true" : "false") << "\n"
                << "persistence_location " << dir_.string() << "/\n"
                << "autosave_interval 1\n"
                << "log_dest file " << (dir_ / "mosquitto.log").string() << "\n";
+        if (!users.empty()) config << "password_file " << password_file.string() << "\n";
         config.close();
         start();
     }
@@ -132,6 +179,7 @@ public:
         start();
     }
     [[nodiscard]] int port() const { return port_; }
+    [[nodiscard]] pid_t pid() const { return pid_; }  // for CPU and memory figures
     [[nodiscard]] std::string url(const std::string& robot) const {
         return "mqtt://127.0.0.1:" + std::to_string(port_) + "/" + robot;
     }

@@ -6,16 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "broker.h"
-#include "robot/mqtt/mqtt_link.h"
+#include "link_checks.h"
 
 namespace optio::robot::testing {
 namespace {
 
 using namespace std::chrono_literals;
 
-const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
-const std::string CLARC = std::string(OPTIO_SOURCE_DIR) + "/examples/robots/clarc";
 const std::string PY_BRIDGE = std::string(OPTIO_SOURCE_DIR) + "/examples/bridges/python_bridge.py";
 
 bool optio_built() {
