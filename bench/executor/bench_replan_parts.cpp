@@ -16,6 +16,7 @@
 #include "pddl/reader.h"
 #include "planner/heuristic.h"
 #include "planner/planner.h"
+#include "planner/task.h"
 
 using namespace optio;
 using namespace optio::bench;
@@ -111,6 +112,16 @@ int main(int argc, char** argv) {
     time_step("Replanner::plan_from (whole replan)", repeat, [&] {
         auto r = replanner->plan_from(state, {});
         if (r.plan->steps.size() != first.plan->steps.size()) std::exit(1);
+    });
+    // What plan_from did per replan before the hashed tables and the scratch problem.
+    time_step("  (before) copy of the pddl::Problem", repeat, [&] {
+        pddl::Problem copy = p;
+        if (copy.objects.empty()) std::exit(1);
+    });
+    time_step("  (before) string keys of the state's atoms", repeat, [&] {
+        std::size_t bytes = 0;
+        for (const auto& a : state) bytes += planner::symbol_key(a.predicate.value(), a.args).size();
+        if (bytes == 0) std::exit(1);
     });
     const planner::GroundTask& task = replanner->task();
     time_step("  SuccessorGenerator construction", repeat, [&] { planner::SuccessorGenerator g(task); });
