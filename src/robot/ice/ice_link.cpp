@@ -5,11 +5,13 @@
 
 #if OPTIO_HAVE_ICE
 #include <algorithm>
+#include <condition_variable>
 #include <deque>
 #include <map>
 #include <mutex>
 #include <optional>
 #include <set>
+#include <thread>
 
 #include "robot/ice/ice_support.h"
 #endif
@@ -75,6 +77,8 @@ bool ice_available() {
 namespace {
 
 constexpr std::size_t REMEMBERED_RESULTS = 10000;
+constexpr Millis RECONNECT_MIN{100};
+constexpr Millis RECONNECT_MAX{2000};
 
 }  // namespace
 
@@ -113,6 +117,7 @@ public:
 private:
     void open_session();  // throws std::runtime_error
     void connection_lost(const std::string& reason);
+    void reconnect_loop();  // while the link is open: reach the agent again after a loss
     void emit(const RobotEvent& event);
     void forget(const std::string& id);  // under mutex_
     [[nodiscard]] std::shared_ptr<RoboCompOptio::LowLevelAgentPrx> agent() const {
@@ -124,8 +129,11 @@ private:
     std::shared_ptr<Ice::Communicator> communicator_;
     std::shared_ptr<Ice::ObjectAdapter> adapter_;
     std::shared_ptr<RoboCompOptio::PlannerCallbackPrx> callback_;
+    std::mutex session_mutex_;  // one open_session at a time (send and the reconnector)
+    std::thread reconnector_;
 
     mutable std::mutex mutex_;
+    std::condition_variable wake_;  // connection lost, or closing
     std::function<void(const RobotEvent&)> handler_;
     std::shared_ptr<RoboCompOptio::LowLevelAgentPrx> agent_;
     std::shared_ptr<Ice::Connection> connection_;
@@ -189,6 +197,7 @@ void IceLink::Impl::connect() {
             adapter_->addWithUUID(std::make_shared<CallbackServant>(weak_from_this())));
         adapter_->activate();
         open_session();
+        reconnector_ = std::thread([this] { reconnect_loop(); });
     } catch (...) {
         communicator_->destroy();
         communicator_.reset();
@@ -199,10 +208,18 @@ void IceLink::Impl::connect() {
 }
 
 void IceLink::Impl::open_session() {
+    std::lock_guard session(session_mutex_);
+    std::shared_ptr<Ice::Communicator> communicator;
+    {
+        std::lock_guard lock(mutex_);
+        if (connected_ || closing_) return;
+        communicator = communicator_;
+    }
+    if (!communicator) throw std::runtime_error("the Ice link is closed");
     std::shared_ptr<RoboCompOptio::LowLevelAgentPrx> agent;
     std::shared_ptr<Ice::Connection> connection;
     try {
-        auto base = communicator_->stringToProxy(settings_.proxy);
+        auto base = communicator->stringToProxy(settings_.proxy);
         base = base->ice_invocationTimeout(static_cast<int>(settings_.invocation_timeout.count()));
         agent = Ice::checkedCast<RoboCompOptio::LowLevelAgentPrx>(base);
         if (!agent)
@@ -248,9 +265,34 @@ void IceLink::Impl::connection_lost(const std::string& reason) {
         for (const auto& [id, command] : pending_) failed.push_back(id);
         for (const auto& id : failed) forget(id);
     }
+    wake_.notify_all();  // the reconnector starts trying
     const std::string why = "connection to the Ice agent lost (" + reason + ")";
     emit(RobotStatus{RobotState::offline, why});
     for (const auto& id : failed) emit(CommandResult{id, CommandOutcome::failed, why});
+}
+
+void IceLink::Impl::reconnect_loop() {
+    std::unique_lock lock(mutex_);
+    Millis backoff = RECONNECT_MIN;
+    while (!closing_) {
+        wake_.wait(lock, [this] { return closing_ || !connected_; });
+        if (closing_) break;
+        wake_.wait_for(lock, backoff, [this] { return closing_ || connected_; });
+        if (closing_) break;
+        if (connected_) {
+            backoff = RECONNECT_MIN;
+            continue;
+        }
+        lock.unlock();
+        bool reached = true;
+        try {
+            open_session();  // on success the agent's status (online) reaches the executor
+        } catch (const std::runtime_error&) {
+            reached = false;
+        }
+        lock.lock();
+        backoff = reached ? RECONNECT_MIN : std::min(backoff * 2, RECONNECT_MAX);
+    }
 }
 
 void IceLink::Impl::send(const LowCommand& command) {
@@ -320,6 +362,7 @@ void IceLink::Impl::disconnect() {
         connection_.reset();
         connected_ = false;
     }
+    wake_.notify_all();
     if (!communicator) return;
     if (current) {
         try {
@@ -328,7 +371,8 @@ void IceLink::Impl::disconnect() {
             // Leaving anyway; the agent also drops subscribers whose connection closes.
         }
     }
-    communicator->destroy();
+    communicator->destroy();  // also ends a reconnection attempt in progress
+    if (reconnector_.joinable()) reconnector_.join();
     std::lock_guard lock(mutex_);
     communicator_.reset();
     adapter_.reset();

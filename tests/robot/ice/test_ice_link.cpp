@@ -161,10 +161,14 @@ TEST_F(IceRoundTrip, AnAgentThatShutsDownIsReportedAndPendingCommandsFail) {
     ASSERT_TRUE(wait_until([&] { return slow_events.finals().size() == 2; }));
     EXPECT_NE(slow_events.finals()[1].reason.find("cannot reach Ice agent"), std::string::npos)
         << slow_events.finals()[1].reason;
-    // The agent comes back on the same port: the next command reaches it again.
+    // The agent comes back on the same port: the link reaches it again by itself
+    // (backoff up to 2 s) and reports the robot online, so a waiting run resumes.
     EchoRobot again;
     ice::IceAgent restarted(options, again);
     restarted.start();
+    ASSERT_TRUE(wait_until([&] {
+        return slow_link.connected() && slow_events.all<RobotStatus>().back().state == RobotState::online;
+    }));
     slow_link.send(LowCommand{"s3", "move", {"hall03"}});
     ASSERT_TRUE(wait_until([&] { return slow_events.finals().size() == 3; }));
     EXPECT_EQ(slow_events.finals()[2].id, "s3");
