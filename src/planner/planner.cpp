@@ -12,7 +12,6 @@
 
 namespace optio::planner {
 
-
 const char* to_string(PlanStatus status) {
     switch (status) {
         case PlanStatus::solved: return "solved";
@@ -43,6 +42,18 @@ std::optional<Clock::time_point> deadline_of(const PlanOptions& options, Clock::
 }
 
 namespace {
+
+// h_max costs one pass over the actions per evaluation, so the shortening
+// budget shrinks with the task: full on use-case sized tasks (up to 50
+// actions), about 500 expansions at 2000 actions. Counted in expansions, so
+// the outcome stays deterministic. (Without this, a 2000-action benchmark task
+// spent seconds proving its first plan optimal: docs/benchmarks-planner.md.)
+constexpr std::uint64_t SHORTEN_WORK = 1'000'000;  // expansions x ground actions
+
+std::uint64_t shortening_budget(const GroundTask& task) {
+    const std::uint64_t actions = std::max<std::uint64_t>(1, task.actions.size());
+    return std::min<std::uint64_t>(SHORTEN_MAX_EXPANSIONS, SHORTEN_WORK / actions);
+}
 
 PlanStatus status_of(SearchOutcome outcome) {
     switch (outcome) {
@@ -122,7 +133,7 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
         SearchOptions shorter = so;
         shorter.algorithm = SearchAlgorithm::astar;
         shorter.cost_bound = best.cost;
-        shorter.max_expansions = SHORTEN_MAX_EXPANSIONS;
+        shorter.max_expansions = shortening_budget(task);
         SearchResult better = run_search(task, initial, goal, shorter);
         result.statistics.expansions += better.statistics.expansions;
         result.statistics.evaluations += better.statistics.evaluations;
