@@ -167,6 +167,36 @@ TEST_F(IceDeployment, AnAgentKilledDuringACommandIsReportedAndThePendingCommandF
     link.disconnect();
 }
 
+TEST_F(IceDeployment, AnAgentRestartedDuringARunIsReachedAgainAndTheRunFinishes) {
+    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    const fs::path first_log = dir / "first.jsonl";
+    auto sim = serve({"--scenario", std::string(OPTIO_SOURCE_DIR) + "/tests/robot/ice/never-answer-move.yaml",
+                      "--log", first_log.string()});
+    Child run({OPTIO, "run", USECASES + "announcer.yaml", "--robot", spec(), "--no-history"},
+              dir / "run.out");
+    // The first move never finishes on this robot; kill it while the run waits for it.
+    ASSERT_TRUE(wait_until([&] {
+        std::ifstream in(first_log);
+        return std::string(std::istreambuf_iterator<char>(in), {}).find("\"name\":\"move\"") !=
+               std::string::npos;
+    }));
+    sim->signal(SIGKILL);
+    sim->wait();
+    auto again = serve({"--quiet"});
+    EXPECT_EQ(run.wait(), 0) << run.output();
+    const std::string out = run.output();
+    EXPECT_NE(out.find("robot offline: connection to the Ice agent lost (connection lost)"),
+              std::string::npos)
+        << out;
+    // Online at the start, offline when killed, online again when the new agent is reached.
+    const auto first_online = out.find("robot online");
+    ASSERT_NE(first_online, std::string::npos) << out;
+    EXPECT_GT(out.rfind("robot online"), out.find("robot offline")) << out;
+    EXPECT_NE(out.find("goals reached"), std::string::npos) << out;
+    again->signal(SIGTERM);
+    EXPECT_EQ(again->wait(), 0);
+}
+
 TEST_F(IceDeployment, AFrozenAgentTimesOutAndTheCommandFailsWithTheReason) {
     if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
     auto sim = serve({"--quiet"});
