@@ -197,25 +197,6 @@ TEST_F(IceDeployment, AnAgentRestartedDuringARunIsReachedAgainAndTheRunFinishes)
     EXPECT_EQ(again->wait(), 0);
 }
 
-TEST_F(IceDeployment, AFrozenAgentTimesOutAndTheCommandFailsWithTheReason) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
-    auto sim = serve({"--quiet"});
-    auto settings = ice::parse_ice_spec(spec()).value();
-    settings.invocation_timeout = std::chrono::milliseconds(300);
-    EventLog events;
-    ice::IceLink link(settings);
-    link.set_event_handler(events.handler());
-    link.connect();
-    sim->signal(SIGSTOP);  // alive, connected, silent
-    link.send(LowCommand{"t1", "move", {"hall01"}});
-    sim->signal(SIGCONT);
-    ASSERT_EQ(events.finals().size(), 1U);
-    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::failed);
-    EXPECT_EQ(events.finals()[0].reason, "cannot send to Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
-                                             std::to_string(port) + ": no answer in time");
-    link.disconnect();
-}
-
 TEST_F(IceDeployment, TwoAgentsCannotShareAPort) {
     if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
     auto sim = serve({"--quiet"});

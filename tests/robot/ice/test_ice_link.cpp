@@ -249,6 +249,52 @@ TEST(IceLinkErrors, AnAgentThatNeverAnswersTheHandshakeTimesOut) {
     EXPECT_LT(took, std::chrono::seconds(3));
 }
 
+// A robot driver that hangs inside send() until released: the agent's one
+// dispatch thread is stuck, as in a frozen component.
+class HangingRobot final : public RobotLink {
+public:
+    void set_event_handler(std::function<void(const RobotEvent&)>) override {}
+    void connect() override {}
+    void send(const LowCommand&) override {
+        std::unique_lock lock(mutex_);
+        released_.wait(lock, [this] { return released; });
+    }
+    void stop() override {}
+    void disconnect() override { release(); }
+    [[nodiscard]] std::string describe() const override { return "hanging robot"; }
+    void release() {
+        std::lock_guard lock(mutex_);
+        released = true;
+        released_.notify_all();
+    }
+
+private:
+    std::mutex mutex_;
+    std::condition_variable released_;
+    bool released = false;
+};
+
+TEST(IceLinkErrors, AFrozenAgentTimesOutAndTheCommandFailsWithTheReason) {
+    HangingRobot robot;
+    const int port = free_port();
+    ice::IceAgent agent(agent_on(port), robot);
+    agent.start();
+    auto settings = link_to(port);
+    settings.invocation_timeout = std::chrono::milliseconds(300);
+    EventLog events;
+    ice::IceLink link(settings);
+    link.set_event_handler(events.handler());
+    link.connect();
+    link.send(LowCommand{"t1", "move", {"hall01"}});  // returns after the invocation timeout
+    ASSERT_EQ(events.finals().size(), 1U);
+    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::failed);
+    EXPECT_EQ(events.finals()[0].reason, "cannot send to Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
+                                             std::to_string(port) + ": no answer in time");
+    robot.release();
+    link.disconnect();
+    agent.stop();
+}
+
 TEST(IceLinkErrors, AnUnreachableAgentGivesAClearError) {
     const int port = free_port();  // nobody listens here
     ice::IceLink link(link_to(port));
