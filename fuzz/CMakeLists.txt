@@ -18,3 +18,12 @@ foreach(source ${fuzzer_sources})
 endforeach()
 # `cmake --build build-fuzz --target fuzz_all` builds every fuzzer and nothing else.
 add_custom_target(fuzz_all DEPENDS ${OPTIO_FUZZ_TARGETS})
+
+# The studio's HTTP handler (fuzz/server_handler.cpp, not *_fuzzer.cpp: it needs
+# the server and the examples, so it is declared on its own).
+add_executable(server_handler_fuzzer server_handler.cpp)
+target_compile_options(server_handler_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
+target_link_options(server_handler_fuzzer PRIVATE -fsanitize=fuzzer,address,undefined)
+target_compile_definitions(server_handler_fuzzer PRIVATE OPTIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(server_handler_fuzzer PRIVATE optio_server nlohmann_json::nlohmann_json)
+add_dependencies(fuzz_all server_handler_fuzzer)

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# Builds every fuzz/<name>_fuzzer.cpp with clang (ASan+UBSan+libFuzzer) in
-# build-fuzz/, replays the saved crash files fuzz/regressions/<name>/*, then
-# fuzzes each target from its seed corpus fuzz/corpus/<name>/ (pddl_reader
-# 60 s, the others 30 s). Exits non-zero on the first crash.
+# Builds every fuzz/<name>_fuzzer.cpp (and fuzz/server_handler.cpp, the studio's
+# HTTP handler) with clang (ASan+UBSan+libFuzzer) in build-fuzz/, replays the
+# saved crash files fuzz/regressions/<name>/*, then fuzzes each target from its
+# seed corpus fuzz/corpus/<name>/ (pddl_reader 60 s, server_handler 20 s, the
+# others 30 s). Exits non-zero on the first crash.
 # Override the durations with FUZZ_SECONDS=N (all targets).
 set -euo pipefail
 
@@ -20,6 +21,7 @@ for source in "${root}"/fuzz/*_fuzzer.cpp; do
   base="$(basename "${source}" .cpp)"
   names+=("${base%_fuzzer}")
 done
+[[ -e "${root}/fuzz/server_handler.cpp" ]] && names+=("server_handler")
 if [[ ${#names[@]} -eq 0 ]]; then
   echo "fuzz: no *_fuzzer.cpp targets" >&2
   exit 0
@@ -55,7 +57,11 @@ for name in "${names[@]}"; do
   fi
   seconds="${FUZZ_SECONDS:-}"
   if [[ -z "${seconds}" ]]; then
-    if [[ "${name}" == "pddl_reader" ]]; then seconds=60; else seconds=30; fi
+    case "${name}" in
+      pddl_reader) seconds=60 ;;
+      server_handler) seconds=20 ;;
+      *) seconds=30 ;;
+    esac
   fi
   seeds="${root}/fuzz/corpus/${name}"
   work="${build}/corpus/${name}"          # new inputs go here, never into the committed seeds

@@ -1,1 +1,4 @@
 optio_test(server DEPS optio_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json Threads::Threads)
+# The fuzz target's property checks replay its seeds and saved crashes in CTest
+# (test_fuzz_regressions.cpp); its LLVMFuzzerTestOneInput is simply unused here.
+target_sources(test_server PRIVATE "${PROJECT_SOURCE_DIR}/fuzz/server_handler.cpp")
