@@ -1,7 +1,8 @@
 // Where an MQTT robot link connects and how: broker address, robot name (the
 // topic segment), credentials, TLS, keep-alive and reconnection backoff. Read
 // from a URL (mqtt://user:pass@host:1883/clarc1, mqtts:// for TLS) and/or the
-// `link: mqtt:` section of a robot profile's robot.yaml; the URL wins.
+// flat `mqtt_*` keys of a robot profile's `link:` section (docs/robot-profile.md);
+// the URL wins for the parts it states.
 #pragma once
 
 #include <chrono>
@@ -16,7 +17,7 @@ using Millis = std::chrono::milliseconds;
 
 struct TlsSettings {
     bool enabled = false;
-    std::string cafile;  // CA bundle; empty with capath empty: system defaults are not loaded
+    std::string cafile;  // CA bundle; with capath also empty, the system's certificates are used
     std::string capath;
     std::string certfile;  // client certificate and key, both or neither
     std::string keyfile;
