@@ -2,8 +2,7 @@
 // before it connects the robot, so a controller can send a command in
 // between. It used to hand that command to a robot not yet connected (the
 // simulator threw on the network thread and `optio robot sim` died). Now it
-// waits and runs once the robot is connected; a command that arrives while
-// the endpoint is stopping is answered failed instead of being dropped.
+// waits and runs once the robot is connected.
 #include <gtest/gtest.h>
 
 #include "broker.h"
