@@ -1,11 +1,11 @@
 #include "executor/mission_loader.h"
 
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
+#include "core/file.h"
 #include "core/text.h"
 #include "pddl/reader.h"
 #include "rules/reader.h"
@@ -72,11 +72,13 @@ void merge_rules(Mission& mission, const rules::RuleSet& high_to_low, const rule
 Result<LoadedMission> load_bundle_folder(const std::string& folder, const std::string& problem_name,
                                          const std::string& robot_override) {
     const auto manifest_path = (fs::path(folder) / "manifest.json").string();
-    std::ifstream in(manifest_path);
-    if (!in) return error_at("executor.bundle-incomplete", manifest_path, "the bundle has no manifest.json");
+    // A missing manifest, or a folder in its place, means the folder is no bundle.
+    auto manifest_text =
+        read_text_file(manifest_path, "executor.bundle-incomplete", "the bundle's manifest.json");
+    if (!manifest_text.ok()) return manifest_text.diagnostics();
     nlohmann::json manifest;
     try {
-        in >> manifest;
+        manifest = nlohmann::json::parse(manifest_text.value());
     } catch (const nlohmann::json::exception& failure) {
         return error_at("executor.bundle-manifest", manifest_path,
                         std::string("malformed manifest: ") + failure.what());
