@@ -186,7 +186,8 @@ std::string check_request(std::string_view input) {
             return describe("bad header", request, response);
     }
     if (has_line_break(response.content_type)) return describe("bad content type", request, response);
-    if (response.body.find(CANARY) != std::string::npos)
+    // An error message may echo the request: only a canary the request did not carry counts.
+    if (response.body.find(CANARY) != std::string::npos && input.find(CANARY) == std::string_view::npos)
         return describe("file outside the project served", request, response);
     if (!response.event_stream && response.content_type.rfind("application/json", 0) == 0) {
         const auto body = nlohmann::json::parse(response.body, nullptr, false);
