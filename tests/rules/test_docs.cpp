@@ -73,26 +73,33 @@ TEST(Docs, RuleExamplesReadAndFitClarc) {
 TEST(Docs, RobotProfileExamplesRead) {
     std::string path = std::string(OPTIO_SOURCE_DIR) + "/docs/robot-profile.md";
     int csv = 0;
-    std::string yaml;
+    std::vector<std::string> yamls;
     for (const Block& block : blocks(testing::slurp(path))) {
         if (block.language == "csv") {
             ++csv;
             auto table = usecase::read_csv(block.text, path);
             EXPECT_TRUE(table.ok()) << format_diagnostics(table.diagnostics());
         } else if (block.language == "yaml") {
-            yaml = block.text;
+            yamls.push_back(block.text);
         }
     }
     EXPECT_GE(csv, 4);
-    ASSERT_FALSE(yaml.empty());
-    usecase::ProfileTexts texts;
-    texts.folder = "docs";
-    texts.robot_yaml = yaml;
-    texts.low_actions = "name,parameters\nmove,point\nsay,speech\n";
-    texts.variables = "name,type\n";
-    auto profile = usecase::read_robot_profile(texts);
-    ASSERT_TRUE(profile.ok()) << format_diagnostics(profile.diagnostics());
-    EXPECT_EQ(profile->link.options.at("mqtt_topic"), "robots/clarc1");
+    // Every robot.yaml example of the page reads as a profile; the first is the
+    // annotated reference, the last the MQTT deployment example.
+    ASSERT_GE(yamls.size(), 2U);
+    std::vector<usecase::RobotProfile> profiles;
+    for (const std::string& yaml : yamls) {
+        usecase::ProfileTexts texts;
+        texts.folder = "docs";
+        texts.robot_yaml = yaml;
+        texts.low_actions = "name,parameters\nmove,point\nsay,speech\n";
+        texts.variables = "name,type\n";
+        auto profile = usecase::read_robot_profile(texts);
+        ASSERT_TRUE(profile.ok()) << yaml << "\n" << format_diagnostics(profile.diagnostics());
+        profiles.push_back(std::move(profile).value());
+    }
+    EXPECT_EQ(profiles.front().link.options.at("mqtt_url"), "mqtt://broker.residence.local:1883");
+    EXPECT_EQ(profiles.back().link.options.at("mqtt_username"), "optio");
 }
 
 }  // namespace
