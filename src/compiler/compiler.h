@@ -79,7 +79,7 @@ struct PredicateOrigin {
 struct SourceFile {
     std::string role;  // "use case", "LowActions.csv", ...
     std::string path;
-    std::string hash;  // "fnv1a64:0123456789abcdef"
+    std::string hash;  // "sha256:<64 hex digits>" (see bundle.h)
 };
 
 struct Manifest {
