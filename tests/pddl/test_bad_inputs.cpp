@@ -85,9 +85,11 @@ TEST(BadInputs, EachFileGivesItsExpectedDiagnostic) {
         EXPECT_EQ(position(first), where) << format_diagnostic(first);
         std::string all_text = first.message;
         for (const auto& note : first.notes) all_text += "\n" + note;
-        while (std::getline(in, line))
-            if (!line.empty())
+        while (std::getline(in, line)) {
+            if (!line.empty()) {
                 EXPECT_NE(all_text.find(line), std::string::npos) << "missing '" << line << "' in\n"
                                                                   << format_diagnostic(first);
+            }
+        }
     }
 }

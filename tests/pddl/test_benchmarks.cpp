@@ -38,8 +38,6 @@ std::vector<BenchmarkSet> benchmark_sets() {
     return sets;
 }
 
-}  // namespace
-
 // Only miconic declares :strips yet uses types; its warning is real and expected.
 bool warning_expected(const fs::path& path) {
     return path.string().find("/miconic/") != std::string::npos;
@@ -51,6 +49,8 @@ void expect_clean(const DiagnosticList& diagnostics, const fs::path& path) {
         EXPECT_EQ(d.code, "pddl.requirement-not-declared") << format_diagnostic(d);
     }
 }
+
+}  // namespace
 
 TEST(Benchmarks, EveryDomainAndProblemReadsAndChecksClean) {
     const auto sets = benchmark_sets();

@@ -60,7 +60,9 @@ TEST(Validator, AcceptsEveryReferencePlan) {
         ASSERT_FALSE(l.plan.steps.empty()) << c.plan;
         const ValidationReport report = validate_plan(l.domain, l.problem, l.plan);
         EXPECT_TRUE(report.valid) << c.plan << ": " << format_diagnostics(report.diagnostics);
-        if (!l.problem.metric) EXPECT_EQ(report.cost, static_cast<double>(l.plan.steps.size())) << c.plan;
+        if (!l.problem.metric) {
+            EXPECT_EQ(report.cost, static_cast<double>(l.plan.steps.size())) << c.plan;
+        }
     }
 }
 

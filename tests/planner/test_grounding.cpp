@@ -50,7 +50,9 @@ TEST(Grounding, QuantifiersExpandAndDisjunctionsSplit) {
             ++sweep;
             EXPECT_EQ(a.del.size(), 3u);
         }
-        if (name == "declare-tidy") EXPECT_EQ(a.precondition.positive.size(), 3u);
+        if (name == "declare-tidy") {
+            EXPECT_EQ(a.precondition.positive.size(), 3u);
+        }
     }
     EXPECT_EQ(ring, 3u);
     EXPECT_EQ(sweep, 2u);

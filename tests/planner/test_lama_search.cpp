@@ -62,8 +62,9 @@ INSTANTIATE_TEST_SUITE_P(Benchmarks, LamaSearch,
                          ::testing::Values(Instance{"blocksworld", "instance-10.pddl"},
                                            Instance{"depots", "instance-3.pddl"},
                                            Instance{"depots-numeric", "instance-3.pddl"}),
-                         [](const auto& info) {
-                             std::string n = std::string(info.param.domain) + "_" + info.param.problem;
+                         [](const ::testing::TestParamInfo<Instance>& instance) {
+                             std::string n =
+                                 std::string(instance.param.domain) + "_" + instance.param.problem;
                              for (char& c : n)
                                  if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
                              return n;
