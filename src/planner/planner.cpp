@@ -107,6 +107,21 @@ void validate(const pddl::Domain& domain, const pddl::Problem& problem, PlanResu
 #endif
 }
 
+// Every search of one solve counts in the run's statistics.
+void add_search_statistics(PlanStatistics& total, const SearchResult& search) {
+    total.expansions += search.statistics.expansions;
+    total.evaluations += search.statistics.evaluations;
+    total.generated += search.statistics.generated;
+    total.search_seconds += search.statistics.seconds;
+}
+
+// A later search (shortening, anytime restart) replaces the best plan only if strictly cheaper.
+void keep_if_cheaper(const GroundTask& task, SearchResult candidate, SearchResult& best) {
+    if (candidate.outcome != SearchOutcome::solved) return;
+    candidate.cost = plan_cost(task, candidate.plan);
+    if (candidate.cost < best.cost) best = std::move(candidate);
+}
+
 }  // namespace
 
 // Search (with optional anytime improvement), self-check, validation.
@@ -119,10 +134,7 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
     so.deadline = deadline;
     so.memory_limit_mb = options.memory_limit_mb;
     SearchResult best = run_search(task, initial, goal, so);
-    result.statistics.expansions += best.statistics.expansions;
-    result.statistics.evaluations += best.statistics.evaluations;
-    result.statistics.generated += best.statistics.generated;
-    result.statistics.search_seconds += best.statistics.seconds;
+    add_search_statistics(result.statistics, best);
     result.status = status_of(best.outcome);
     if (best.outcome != SearchOutcome::solved) return;
     best.cost = plan_cost(task, best.plan);
@@ -135,14 +147,8 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
         shorter.cost_bound = best.cost;
         shorter.max_expansions = shortening_budget(task);
         SearchResult better = run_search(task, initial, goal, shorter);
-        result.statistics.expansions += better.statistics.expansions;
-        result.statistics.evaluations += better.statistics.evaluations;
-        result.statistics.generated += better.statistics.generated;
-        result.statistics.search_seconds += better.statistics.seconds;
-        if (better.outcome == SearchOutcome::solved) {
-            better.cost = plan_cost(task, better.plan);
-            if (better.cost < best.cost) best = std::move(better);
-        }
+        add_search_statistics(result.statistics, better);
+        keep_if_cheaper(task, std::move(better), best);
     }
     if (options.anytime_seconds && *options.anytime_seconds > 0 &&
         options.algorithm != SearchAlgorithm::astar) {
@@ -158,13 +164,8 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
             again.deadline = stop;
             again.cost_bound = best.cost;
             SearchResult better = run_search(task, initial, goal, again);
-            result.statistics.expansions += better.statistics.expansions;
-            result.statistics.evaluations += better.statistics.evaluations;
-            result.statistics.search_seconds += better.statistics.seconds;
-            if (better.outcome == SearchOutcome::solved) {
-                better.cost = plan_cost(task, better.plan);
-                if (better.cost < best.cost) best = std::move(better);
-            }
+            add_search_statistics(result.statistics, better);
+            keep_if_cheaper(task, std::move(better), best);
         }
     }
     if (!replays(task, initial, goal, best.plan)) {
