@@ -10,6 +10,8 @@ through the same validator and both times are whole-process wall clock).
 
 --peer and --peer-name may be given several times (names pair up in order).
 --jobs N runs N domains at once (each domain's problems stay in order).
+--no-optio runs only the peers; --summarize A.csv B.csv prints the table of
+several runs' rows together.
 
 Within a domain, problems run in increasing order; a planner's series stops
 after --stop-after consecutive unsolved problems (the rest count as unsolved),
@@ -126,6 +128,8 @@ def main():
     ap.add_argument("--peer-name", action="append", default=[], help="name of the peer at the same position")
     ap.add_argument("--jobs", type=int, default=1, help="domains run at once")
     ap.add_argument("--stop-after", type=int, default=3)
+    ap.add_argument("--no-optio", action="store_true",
+                    help="run only the peers (their rows can later be merged with --summarize)")
     ap.add_argument("--csv", default="planner-benchmarks.csv")
     ap.add_argument("--summarize", nargs="*", default=None, help="only print the table from these CSV files")
     args = ap.parse_args()
@@ -144,7 +148,7 @@ def main():
         d for d in os.listdir(args.benchmarks)
         if os.path.isfile(os.path.join(args.benchmarks, d, "domain.pddl")))
     names = args.peer_name + [f"peer{i + 1}" for i in range(len(args.peer_name), len(args.peer))]
-    planners = [("optio", None)] + list(zip(names, args.peer))
+    planners = ([] if args.no_optio else [("optio", None)]) + list(zip(names, args.peer))
     rows = []
     lock = threading.Lock()
     with open(args.csv, "w", newline="") as f:

@@ -44,11 +44,11 @@ std::optional<Clock::time_point> deadline_of(const PlanOptions& options, Clock::
 namespace {
 
 // h_max costs one pass over the actions per evaluation, so the shortening
-// budget shrinks with the task: full on use-case sized tasks (up to 50
-// actions), about 500 expansions at 2000 actions. Counted in expansions, so
-// the outcome stays deterministic. (Without this, a 2000-action benchmark task
-// spent seconds proving its first plan optimal: docs/benchmarks-planner.md.)
-constexpr std::uint64_t SHORTEN_WORK = 1'000'000;  // expansions x ground actions
+// budget shrinks with the task: 1,500 expansions at 32 actions (the paper's
+// use cases need at most 31), 150 at 330, 25 at 2000. Counted in expansions,
+// so the outcome stays deterministic. (At 1,000,000 it doubled to tripled the
+// whole time of 20 ms benchmark tasks, against Metric-FF's median time.)
+constexpr std::uint64_t SHORTEN_WORK = 50'000;  // expansions x ground actions
 
 std::uint64_t shortening_budget(const GroundTask& task) {
     const std::uint64_t actions = std::max<std::uint64_t>(1, task.actions.size());

@@ -89,8 +89,8 @@ struct PlanOptions {
 // Tasks with at most this many ground actions are shortened (PlanOptions::shorten_small_tasks).
 inline constexpr std::size_t SHORTEN_MAX_ACTIONS = 2000;
 // A* expansions allowed for shortening; past that the first plan is kept. The
-// budget shrinks with the task (1,000,000 expansions x actions in all, see
-// planner.cpp), so it is the full 20,000 only up to 50 ground actions.
+// budget shrinks with the task (50,000 expansions x actions in all, see
+// planner.cpp): 1,500 on a 32-action use case, 25 at 2000 actions.
 inline constexpr std::uint64_t SHORTEN_MAX_EXPANSIONS = 20000;
 
 struct PlanResult {

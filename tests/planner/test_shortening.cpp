@@ -62,13 +62,13 @@ TEST(ShortenedSearch, NeverLongerThanTheUnshortenedPlan) {
 TEST(ShortenedSearch, BudgetShrinksWithTheNumberOfActions) {
     // Regression: satellite instance-10 (1784 ground actions, first plan after
     // about 140 expansions) spent 20000 h_max expansions, seconds, failing to
-    // shorten. The budget is now 1e6 / actions, about 560 here.
+    // shorten. The budget is now 50,000 / actions, about 28 here.
     auto t = testing::load(testing::benchmark("satellite", "domain.pddl"),
                            testing::benchmark("satellite", "instance-10.pddl"));
     PlanResult r = EmbeddedPlanner().plan(t.domain, t.problem, PlanOptions{});
     ASSERT_EQ(r.status, PlanStatus::solved);
     ASSERT_GT(r.statistics.actions, 1000u);
-    EXPECT_LT(r.statistics.expansions, 2000u);
+    EXPECT_LT(r.statistics.expansions, 600u);
     EXPECT_TRUE(testing::plan_is_valid(t, *r.plan));
 }
 
