@@ -13,12 +13,23 @@
 // which only widens the set of achievers, so every landmark found is sound
 // for numeric tasks too.
 //
-// LandmarkCount is LAMA's path-dependent lm-count: a search node carries the
-// set of landmarks accepted along its path (a bitset of words() words); a
-// landmark is accepted once it is true; h = number of landmarks still
-// required: not accepted, or accepted but needed again (a goal that is false
-// now, or false now and greedy-necessarily before a landmark not yet
-// accepted). Deterministic: generation depends on the task only, and stops
+// Reasonable orderings (Hoffmann, Porteous and Sebastia, 2004, as LAMA
+// approximates them): A is reasonably before B when achieving B first would
+// mean deleting B again to achieve A. A "interferes" with B if A and B are
+// mutex (mutexes.h), if every achiever of A deletes B, or if every achiever of
+// A also adds a fact mutex with B. Each goal landmark B gets every fact
+// landmark interfering with it; another landmark B gets those among the
+// other parents (and their ancestors) of its greedy-necessary children. In
+// blocksworld, this is what orders (on b c) before (on a b).
+//
+// LandmarkCount is LAMA's path-dependent lm-count, with Fast Downward's
+// past/future status: a search node carries the landmarks it has reached
+// ("past") and those it still needs ("future"). A landmark is past once true
+// on the path; it is future if never reached, or reached but needed again: a
+// goal that is false now, false now and greedy-necessarily before a landmark
+// not yet past, or reached while a reasonable predecessor was not yet past (it
+// then stays future until it is made true again). h = number of future
+// landmarks. Deterministic: generation depends on the task only, and stops
 // after a fixed amount of work (not a clock) on huge tasks.
 #pragma once
 
@@ -39,6 +50,7 @@ struct Landmark {
     std::vector<OperatorId> achievers;  // every operator with an effect adding one of the facts
     std::vector<LandmarkId> parents;    // greedy-necessary: parent true right before this first holds
     std::vector<LandmarkId> children;
+    std::vector<LandmarkId> reasonable_parents;  // landmarks to reach before this one (see above)
     [[nodiscard]] bool disjunctive() const { return facts.size() > 1; }
 };
 
@@ -48,7 +60,8 @@ struct LandmarkGraph {
     bool unsolvable = false;                       // some landmark has no relaxed-reachable achiever
     bool complete = true;                          // false if back-chaining stopped at the work budget
     [[nodiscard]] std::size_t size() const { return landmarks.size(); }
-    [[nodiscard]] std::size_t ordering_count() const;
+    [[nodiscard]] std::size_t ordering_count() const;  // greedy-necessary
+    [[nodiscard]] std::size_t reasonable_ordering_count() const;
     // The landmark that is exactly this single fact, if any.
     [[nodiscard]] const Landmark* find(FactId fact) const;
     [[nodiscard]] const Landmark* find(const std::vector<FactId>& disjunction) const;
@@ -57,6 +70,7 @@ struct LandmarkGraph {
 struct LandmarkOptions {
     bool disjunctive = true;
     std::size_t max_disjunction = 4;
+    bool reasonable_orderings = true;  // needs h^2 mutexes, skipped on tasks too big for them
     // Precondition visits of the relaxed explorations; past it, back-chaining
     // stops (the landmarks found so far stay sound).
     std::uint64_t work_budget = 300'000'000;
@@ -69,25 +83,30 @@ class LandmarkCount {
 public:
     LandmarkCount(const GroundTask& task, const LandmarkGraph& graph);
 
-    [[nodiscard]] std::size_t words() const { return words_; }
-    // Accepted set of the initial node: the landmarks true in `state`.
-    void initial_accepted(const State& state, std::uint64_t* out) const;
-    // Accepted set of the node reached by `op` from a node with set `parent`.
-    void progress(const std::uint64_t* parent, OperatorId op, const State& state, std::uint64_t* out) const;
-    // Landmarks still required (0 does not mean a goal state: goals beyond facts are not landmarks).
-    [[nodiscard]] double value(const std::uint64_t* accepted, const State& state) const;
-    // Operators among `applicable` that make a required landmark true.
-    void preferred(const std::uint64_t* accepted, const State& state,
-                   const std::vector<OperatorId>& applicable, std::vector<OperatorId>& out) const;
+    // Words of a node's status: past bits, then future bits.
+    [[nodiscard]] std::size_t words() const { return 2 * words_; }
+    // Status of the initial node: past = true in `state`; future = the others,
+    // and those true whose parents are not.
+    void initial_status(const State& state, std::uint64_t* out) const;
+    // Status of the node `state` reached from a node with status `parent` in `parent_state`.
+    void progress(const std::uint64_t* parent, const State& parent_state, const State& state,
+                  std::uint64_t* out) const;
+    // Future landmarks (0 does not mean a goal state: goals beyond facts are not landmarks).
+    [[nodiscard]] double value(const std::uint64_t* status) const;
+    // Operators among `applicable` that make a future landmark true.
+    void preferred(const std::uint64_t* status, const State& state, const std::vector<OperatorId>& applicable,
+                   std::vector<OperatorId>& out) const;
 
 private:
     [[nodiscard]] bool is_true(const Landmark& l, const State& state) const;
-    [[nodiscard]] bool required(std::size_t id, const std::uint64_t* accepted, const State& state) const;
+    void apply_orderings(const State& state, std::uint64_t* status) const;
 
     const LandmarkGraph& graph_;
-    std::size_t words_;
-    std::vector<std::uint32_t> watch_again_;  // goal landmarks and landmarks with children
-    std::vector<std::vector<FactId>> adds_;   // operator -> every fact it may add
+    std::size_t words_;                         // per bit set
+    std::vector<std::uint32_t> goals_;          // goal landmarks
+    std::vector<std::uint32_t> with_children_;  // landmarks with greedy-necessary children
+    std::vector<std::uint32_t> with_reasonable_;
+    std::vector<std::vector<FactId>> adds_;  // operator -> every fact it may add
 };
 
 }  // namespace optio::planner

@@ -43,6 +43,19 @@ inline Loaded load_fixture(const std::string& stem, const std::string& problem =
                 fixture(problem.empty() ? "problem_ok_" + stem + ".pddl" : problem));
 }
 
+// A loaded task and its grounding, for tests that search or evaluate heuristics directly.
+struct GroundedTask {
+    Loaded loaded;
+    GroundTask ground;
+};
+
+inline GroundedTask ground_task(Loaded t) {
+    Result<GroundTask> g = planner::ground(t.domain, t.problem);
+    if (!g.ok()) throw std::runtime_error(format_diagnostics(g.diagnostics()));
+    GroundTask task = std::move(g).value();
+    return {std::move(t), std::move(task)};
+}
+
 // Independent check where the validator exists; otherwise replay on a fresh grounding.
 inline ::testing::AssertionResult plan_is_valid(const Loaded& task, const pddl::Plan& plan) {
 #if OPTIO_HAVE_PDDL_VALIDATOR

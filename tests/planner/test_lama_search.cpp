@@ -11,17 +11,8 @@
 namespace optio::planner {
 namespace {
 
-struct Task {
-    testing::Loaded loaded;
-    GroundTask ground;
-};
-
-Task ground_task(testing::Loaded t) {
-    Result<GroundTask> g = ground(t.domain, t.problem);
-    if (!g.ok()) throw std::runtime_error(format_diagnostics(g.diagnostics()));
-    GroundTask task = std::move(g).value();
-    return {std::move(t), std::move(task)};
-}
+using Task = testing::GroundedTask;
+using testing::ground_task;
 
 SearchResult search(const Task& t, bool landmarks, bool landmark_preferred = false) {
     SearchOptions options;

@@ -130,34 +130,47 @@ TEST(Landmarks, GenerationIsDeterministic) {
     }
 }
 
-class LandmarkCountTest : public ::testing::Test {
+// Walks one path of a fixture's task and keeps lm-count's status along it.
+class CountFixture : public ::testing::Test {
 protected:
-    // Grounds the keys fixture and returns lm-count in its initial node.
-    double start(const std::string& problem = "") {
-        g_.emplace(ground_fixture("keys", problem));
+    // Grounds the fixture and returns lm-count in its initial node.
+    double begin(const std::string& stem, const std::string& problem = "") {
+        g_.emplace(ground_fixture(stem, problem));
         state_ = initial_state(g_->task);
         graph_.emplace(find_landmarks(g_->task, state_, g_->task.goal));
         h_.emplace(g_->task, *graph_);
-        accepted_.assign(h_->words(), 0);
-        h_->initial_accepted(state_, accepted_.data());
-        return h_->value(accepted_.data(), state_);
+        status_.assign(h_->words(), 0);
+        h_->initial_status(state_, status_.data());
+        return h_->value(status_.data());
     }
     // Applies the action to the current node and returns the new lm-count value.
     double step(const std::string& schema, const std::vector<std::string>& args) {
         const OperatorId op = action(*g_, schema, args);
         const GroundAction& a = g_->task.actions[op.index()];
         EXPECT_TRUE(applicable(a, state_));
+        const State parent = state_;
         state_ = successor(a, state_);
         std::vector<std::uint64_t> next(h_->words());
-        h_->progress(accepted_.data(), op, state_, next.data());
-        accepted_ = next;
-        return h_->value(accepted_.data(), state_);
+        h_->progress(status_.data(), parent, state_, next.data());
+        status_ = next;
+        return h_->value(status_.data());
+    }
+    // Future bits follow the past bits (landmarks.h).
+    bool future(const std::string& f) const {
+        const Landmark* l = graph_->find(fact(*g_, f));
+        const auto i = static_cast<std::size_t>(l - graph_->landmarks.data());
+        return (status_[h_->words() / 2 + i / 64] >> (i % 64)) & 1u;
     }
     std::optional<Grounded> g_;
     State state_;
     std::optional<LandmarkGraph> graph_;
     std::optional<LandmarkCount> h_;
-    std::vector<std::uint64_t> accepted_;
+    std::vector<std::uint64_t> status_;
+};
+
+class LandmarkCountTest : public CountFixture {
+protected:
+    double start(const std::string& problem = "") { return begin("keys", problem); }
 };
 
 TEST_F(LandmarkCountTest, CountsLandmarksNotYetReachedAlongThePath) {
@@ -186,10 +199,66 @@ TEST_F(LandmarkCountTest, ParentOfAnUnreachedLandmarkIsRequiredAgain) {
     // first: required again, so the count goes up by one.
     EXPECT_EQ(step("move", {"b", "a"}), 3.0);
     std::vector<OperatorId> preferred;
-    h_->preferred(accepted_.data(), state_,
-                  {action(*g_, "move", {"a", "b"}), action(*g_, "pick", {"k1", "a"})}, preferred);
+    h_->preferred(status_.data(), state_, {action(*g_, "move", {"a", "b"}), action(*g_, "pick", {"k1", "a"})},
+                  preferred);
     // Moving to b re-achieves a required landmark; picking k1 does not (the disjunction is accepted).
     EXPECT_EQ(preferred, (std::vector<OperatorId>{action(*g_, "move", {"a", "b"})}));
+}
+
+TEST(ReasonableOrderings, TheLowerGoalComesFirstInATower) {
+    const Grounded g = ground_fixture("blocks");
+    const LandmarkGraph graph = find_landmarks(g.task, initial_state(g.task), g.task.goal);
+    const Landmark* ab = graph.find(fact(g, "(on a b)"));
+    const Landmark* bc = graph.find(fact(g, "(on b c)"));
+    ASSERT_NE(ab, nullptr);
+    ASSERT_NE(bc, nullptr);
+    auto before = [&](const Landmark* first, const Landmark* then) {
+        const LandmarkId id(static_cast<std::size_t>(first - graph.landmarks.data()));
+        return std::find(then->reasonable_parents.begin(), then->reasonable_parents.end(), id) !=
+               then->reasonable_parents.end();
+    };
+    // Stacking a on b first, b would have to be freed again to go onto c.
+    EXPECT_TRUE(before(bc, ab));
+    EXPECT_FALSE(before(ab, bc));
+    EXPECT_GT(graph.reasonable_ordering_count(), 0u);
+
+    LandmarkOptions without;
+    without.reasonable_orderings = false;
+    EXPECT_EQ(find_landmarks(g.task, initial_state(g.task), g.task.goal, without).reasonable_ordering_count(),
+              0u);
+}
+
+class TowerCountTest : public CountFixture {
+protected:
+    void SetUp() override { begin("blocks"); }
+};
+
+TEST_F(TowerCountTest, AGoalReachedTooEarlyStaysFutureUntilMadeTrueAgain) {
+    step("pick-up", {"a"});
+    step("stack", {"a", "b"});
+    // True, but (on b c) is not reached yet: it will have to come off again.
+    EXPECT_TRUE(state_.has(fact(*g_, "(on a b)")));
+    EXPECT_TRUE(future("(on a b)"));
+    step("unstack", {"a", "b"});
+    step("put-down", {"a"});
+    step("pick-up", {"b"});
+    step("stack", {"b", "c"});
+    EXPECT_FALSE(future("(on b c)"));
+    EXPECT_TRUE(future("(on a b)"));
+    step("pick-up", {"a"});
+    step("stack", {"a", "b"});
+    EXPECT_FALSE(future("(on a b)"));
+    EXPECT_TRUE(is_goal(g_->task, state_));
+    EXPECT_EQ(h_->value(status_.data()), 0.0);
+}
+
+TEST_F(TowerCountTest, TheRightOrderNeverCountsAGoalTwice) {
+    step("pick-up", {"b"});
+    step("stack", {"b", "c"});
+    EXPECT_FALSE(future("(on b c)"));
+    step("pick-up", {"a"});
+    step("stack", {"a", "b"});
+    EXPECT_EQ(h_->value(status_.data()), 0.0);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include "planner/heuristics/relaxed_units.h"
 #include "planner/landmarks.h"
+#include "planner/landmarks/reasonable.h"
 
 namespace optio::planner {
 namespace {
@@ -234,6 +235,12 @@ std::size_t LandmarkGraph::ordering_count() const {
     return n;
 }
 
+std::size_t LandmarkGraph::reasonable_ordering_count() const {
+    std::size_t n = 0;
+    for (const Landmark& l : landmarks) n += l.reasonable_parents.size();
+    return n;
+}
+
 const Landmark* LandmarkGraph::find(FactId fact) const {
     return find(std::vector<FactId>{fact});
 }
@@ -249,7 +256,12 @@ const Landmark* LandmarkGraph::find(const std::vector<FactId>& disjunction) cons
 
 LandmarkGraph find_landmarks(const GroundTask& task, const State& initial, const Condition& goal,
                              const LandmarkOptions& options) {
-    return Generator(task, initial, goal, options).run();
+    LandmarkGraph graph = Generator(task, initial, goal, options).run();
+    if (options.reasonable_orderings && !graph.unsolvable && graph.size() > 1) {
+        const MutexTable mutexes = find_mutexes(task, initial);
+        if (mutexes.computed()) add_reasonable_orderings(task, mutexes, graph);
+    }
+    return graph;
 }
 
 }  // namespace optio::planner

@@ -63,7 +63,7 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         if (graph->size() > 0) lm_count.emplace(task, *graph);
     }
     const std::size_t lm_words = lm_count ? lm_count->words() : 0;
-    std::vector<std::uint64_t> accepted;  // lm_words per closed node, by state id
+    std::vector<std::uint64_t> status;  // lm_words per closed node, by state id: past and future landmarks
     std::vector<OperatorId> lm_preferred;
     const std::size_t queue_count = with_goal_count ? 4 : 2;
     OpenList queues[4];
@@ -104,12 +104,13 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
 
         std::uint32_t id = 0;
         State state;
+        State parent_state;
         double g = 0.0;
         if (entry.parent == SearchSpace::NONE) {
             state = initial;
             id = 0;
         } else {
-            State parent_state = space.state(entry.parent);
+            parent_state = space.state(entry.parent);
             state = successor(task.actions[entry.op.index()], parent_state);
             g = g_values[entry.parent] + space.cost(entry.op);
             id = space.insert(state, entry.parent, entry.op).first;
@@ -121,13 +122,13 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         if (g_values.size() <= id) g_values.resize(id + 1, 0.0);
         g_values[id] = g;
         if (lm_count) {
-            // Path-dependent: the accepted set comes from the parent the node was first closed from.
-            if (accepted.size() < (id + 1) * lm_words) accepted.resize((id + 1) * lm_words, 0);
-            std::uint64_t* mine = &accepted[id * lm_words];
+            // Path-dependent: the status comes from the parent the node was first closed from.
+            if (status.size() < (id + 1) * lm_words) status.resize((id + 1) * lm_words, 0);
+            std::uint64_t* mine = &status[id * lm_words];
             if (entry.parent == SearchSpace::NONE)
-                lm_count->initial_accepted(state, mine);
+                lm_count->initial_status(state, mine);
             else
-                lm_count->progress(&accepted[entry.parent * lm_words], entry.op, state, mine);
+                lm_count->progress(&status[entry.parent * lm_words], parent_state, state, mine);
         }
         if (options.cost_bound && g >= *options.cost_bound) continue;
         if (holds(goal, state)) {
@@ -139,7 +140,7 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         ++result.statistics.evaluations;
         if (h == Heuristic::DEAD_END) continue;
         double gc = with_goal_count ? goal_count(state) : 0.0;
-        if (lm_count) gc += lm_count->value(&accepted[id * lm_words], state);
+        if (lm_count) gc += lm_count->value(&status[id * lm_words]);
         bool progress = false;
         if (h < best_h) best_h = h, progress = true;
         if (with_goal_count && gc < best_goal_count) best_goal_count = gc, progress = true;
@@ -150,7 +151,7 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         ++result.statistics.expansions;
         generator.applicable_operators(state, applicable);
         if (lm_count && options.landmark_preferred) {
-            lm_count->preferred(&accepted[id * lm_words], state, applicable, lm_preferred);
+            lm_count->preferred(&status[id * lm_words], state, applicable, lm_preferred);
             preferred.insert(preferred.end(), lm_preferred.begin(), lm_preferred.end());
         }
         for (OperatorId op : preferred) is_preferred[op.index()] = 1;

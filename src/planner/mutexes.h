@@ -1,0 +1,49 @@
+// Mutexes: pairs of facts that no state reachable from a given state holds
+// together, found with h^2 (Haslum and Geffner, 2000) as a forward fixpoint
+// over fact pairs. Reachability is over-approximated (negative and numeric
+// conditions and conditional deletes are ignored), so every mutex reported is
+// sound. Landmark orderings use them (landmarks.h: reasonable orderings).
+//
+//   MutexTable m = find_mutexes(task, state);
+//   if (m.mutex(a, b)) ...   // a and b never hold together from `state` on
+//
+// The table costs facts^2 bits and a bounded amount of work; past either
+// limit it is left empty (computed() is false, mutex() always false), which
+// only means fewer orderings. Deterministic: the limits count work, not time.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "planner/task.h"
+
+namespace optio::planner {
+
+struct MutexOptions {
+    std::size_t max_facts = 12'000;           // 18 MB of pair bits at most
+    std::uint64_t work_budget = 300'000'000;  // 64-bit word operations of the fixpoint
+};
+
+class MutexTable {
+public:
+    MutexTable() = default;
+    [[nodiscard]] bool computed() const { return words_ != 0; }
+    [[nodiscard]] bool mutex(FactId a, FactId b) const {
+        if (!computed()) return false;
+        const std::uint64_t* row = &reachable_[a.index() * words_];
+        return ((row[b.index() >> 6] >> (b.index() & 63)) & 1u) == 0;
+    }
+    // Unordered pairs of distinct, reachable facts that are mutex.
+    [[nodiscard]] std::size_t pair_count() const;
+
+private:
+    friend MutexTable find_mutexes(const GroundTask&, const State&, const MutexOptions&);
+    std::size_t facts_ = 0;
+    std::size_t words_ = 0;                 // per row; 0 = not computed
+    std::vector<std::uint64_t> reachable_;  // row a, bit b: {a, b} reachable together
+};
+
+[[nodiscard]] MutexTable find_mutexes(const GroundTask& task, const State& state,
+                                      const MutexOptions& options = {});
+
+}  // namespace optio::planner
