@@ -50,6 +50,7 @@ struct Landmark {
     std::vector<OperatorId> achievers;  // every operator with an effect adding one of the facts
     std::vector<LandmarkId> parents;    // greedy-necessary: parent true right before this first holds
     std::vector<LandmarkId> children;
+    std::vector<LandmarkId> natural_parents;     // unreachable without them (not greedy-necessary)
     std::vector<LandmarkId> reasonable_parents;  // landmarks to reach before this one (see above)
     [[nodiscard]] bool disjunctive() const { return facts.size() > 1; }
 };
@@ -61,6 +62,7 @@ struct LandmarkGraph {
     bool complete = true;                          // false if back-chaining stopped at the work budget
     [[nodiscard]] std::size_t size() const { return landmarks.size(); }
     [[nodiscard]] std::size_t ordering_count() const;  // greedy-necessary
+    [[nodiscard]] std::size_t natural_ordering_count() const;
     [[nodiscard]] std::size_t reasonable_ordering_count() const;
     // The landmark that is exactly this single fact, if any.
     [[nodiscard]] const Landmark* find(FactId fact) const;

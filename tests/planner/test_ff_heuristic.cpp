@@ -48,14 +48,15 @@ TEST(FfHeuristic, GuidesGreedySearchThroughALargeBlocksworld) {
     // Regression: with FF's layer-by-layer relaxed plans, lama-first style
     // search ran out of 60 s on blocksworld instance-50 (1.4 million
     // expansions); with h_add supporters and reasonable orderings it needs
-    // about 19,000. The bound is on expansions, so it does not depend on the machine.
+    // about 2,300 (19,000 before natural orderings fed the reasonable ones).
+    // The bound is on expansions, so it does not depend on the machine.
     const Task t = ground_task(testing::load(testing::benchmark("blocksworld", "domain.pddl"),
                                              testing::benchmark("blocksworld", "instance-50.pddl")));
     SearchOptions options;
     options.deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     SearchResult r = run_search(t.ground, initial_state(t.ground), t.ground.goal, options);
     ASSERT_EQ(r.outcome, SearchOutcome::solved);
-    EXPECT_LT(r.statistics.expansions, 100000u);
+    EXPECT_LT(r.statistics.expansions, 10000u);
     EXPECT_TRUE(testing::plan_is_valid(t.loaded, to_plan(t.ground, r.plan)));
 }
 

@@ -205,6 +205,23 @@ TEST_F(LandmarkCountTest, ParentOfAnUnreachedLandmarkIsRequiredAgain) {
     EXPECT_EQ(preferred, (std::vector<OperatorId>{action(*g_, "move", {"a", "b"})}));
 }
 
+TEST(NaturalOrderings, WhatCannotBeReachedWithoutALandmarkComesAfterIt) {
+    // (at c) is unreachable without a key in hand, though it needs the key only through (open).
+    const Grounded g = ground_fixture("keys");
+    const LandmarkGraph graph = find_landmarks(g.task, initial_state(g.task), g.task.goal);
+    const Landmark* at_c = graph.find(fact(g, "(at c)"));
+    const Landmark* key = graph.find({fact(g, "(holding k1)"), fact(g, "(holding k2)")});
+    ASSERT_NE(at_c, nullptr);
+    ASSERT_NE(key, nullptr);
+    std::set<std::string> natural;
+    for (LandmarkId p : at_c->natural_parents) natural.insert(name(g, graph.landmarks[p.index()]));
+    EXPECT_EQ(natural, (std::set<std::string>{"(holding k1)|(holding k2)"}));
+    // Greedy-necessary orderings are not repeated as natural ones.
+    const Landmark* open = graph.find(fact(g, "(open)"));
+    ASSERT_NE(open, nullptr);
+    for (LandmarkId p : open->natural_parents) EXPECT_NE(name(g, graph.landmarks[p.index()]), "(at b)");
+}
+
 TEST(ReasonableOrderings, TheLowerGoalComesFirstInATower) {
     const Grounded g = ground_fixture("blocks");
     const LandmarkGraph graph = find_landmarks(g.task, initial_state(g.task), g.task.goal);

@@ -44,20 +44,25 @@ public:
     }
 
 private:
-    // The other parents of b's greedy-necessary children, and their ancestors.
+    // The other parents of b's greedy-necessary children, and their ancestors
+    // (parents here: greedy-necessary or natural).
     std::set<std::size_t> candidates(std::size_t b) const {
         std::set<std::size_t> out;
         std::vector<std::size_t> stack;
+        auto each_parent = [&](std::size_t x, auto&& visit) {
+            for (LandmarkId p : graph_.landmarks[x].parents) visit(p.index());
+            for (LandmarkId p : graph_.landmarks[x].natural_parents) visit(p.index());
+        };
         for (LandmarkId c : graph_.landmarks[b].children)
-            for (LandmarkId p : graph_.landmarks[c.index()].parents)
-                if (p.index() != b && !graph_.landmarks[p.index()].disjunctive() &&
-                    out.insert(p.index()).second)
-                    stack.push_back(p.index());
+            each_parent(c.index(), [&](std::size_t p) {
+                if (p != b && !graph_.landmarks[p].disjunctive() && out.insert(p).second) stack.push_back(p);
+            });
         while (!stack.empty()) {
             const std::size_t x = stack.back();
             stack.pop_back();
-            for (LandmarkId p : graph_.landmarks[x].parents)
-                if (out.insert(p.index()).second) stack.push_back(p.index());
+            each_parent(x, [&](std::size_t p) {
+                if (out.insert(p).second) stack.push_back(p);
+            });
         }
         return out;
     }

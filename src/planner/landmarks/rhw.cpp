@@ -47,7 +47,8 @@ private:
     struct Draft {
         std::vector<FactId> facts;
         bool goal = false;
-        std::set<std::uint32_t> parents;  // greedy-necessary, ordered for determinism
+        std::set<std::uint32_t> parents;     // greedy-necessary, ordered for determinism
+        std::vector<std::uint64_t> reached;  // facts relaxed-reachable without this landmark (bits)
     };
 
     [[nodiscard]] bool initially_true(const std::vector<FactId>& facts) const {
@@ -58,7 +59,7 @@ private:
         std::sort(facts.begin(), facts.end());
         auto [it, inserted] = ids_.try_emplace(facts, static_cast<std::uint32_t>(landmarks_.size()));
         if (inserted) {
-            landmarks_.push_back(Draft{facts, false, {}});
+            landmarks_.push_back(Draft{facts, false, {}, {}});
             if (facts.size() == 1) simple_.insert(facts.front());
             queue_.push_back(it->second);
         }
@@ -105,6 +106,7 @@ private:
         const std::vector<FactId> facts = landmarks_[id].facts;
         if (initially_true(facts)) return;
         explore(facts);
+        remember_reached(id);
         std::vector<std::uint32_t> first;
         for (FactId f : facts)
             for (std::uint32_t u : relaxed_.achievers[f.index()]) {
@@ -133,6 +135,16 @@ private:
             if (parent != id) landmarks_[id].parents.insert(parent);
         }
         if (options_.disjunctive) add_disjunctions(id, facts, first, shared);
+    }
+
+    // Kept for natural orderings, within a memory bound (past it, there are just fewer orderings).
+    void remember_reached(std::uint32_t id) {
+        const std::size_t words = (task_.fact_count() + 63) / 64;
+        if ((kept_words_ += words) > MAX_KEPT_WORDS) return;
+        std::vector<std::uint64_t>& bits = landmarks_[id].reached;
+        bits.assign(words, 0);
+        for (std::size_t f = 0; f < reached_.size(); ++f)
+            if (reached_[f]) bits[f >> 6] |= std::uint64_t{1} << (f & 63);
     }
 
     // Per predicate: if every first achiever needs a fact of it, one of those facts is a landmark.
@@ -205,7 +217,25 @@ private:
         for (std::size_t i = 0; i < graph_.landmarks.size(); ++i)
             for (LandmarkId p : graph_.landmarks[i].parents)
                 graph_.landmarks[p.index()].children.push_back(LandmarkId(i));
+        add_natural_orderings(remap);
         return std::move(graph_);
+    }
+
+    // L is naturally before the fact landmark F when F cannot be reached without L.
+    void add_natural_orderings(const std::vector<std::uint32_t>& remap) {
+        for (std::size_t i = 0; i < landmarks_.size(); ++i) {
+            const std::vector<std::uint64_t>& reached = landmarks_[i].reached;
+            if (remap[i] == UINT32_MAX || reached.empty()) continue;
+            const LandmarkId from(remap[i]);
+            for (std::size_t j = 0; j < landmarks_.size(); ++j) {
+                if (j == i || remap[j] == UINT32_MAX || landmarks_[j].facts.size() != 1) continue;
+                const std::size_t f = landmarks_[j].facts.front().index();
+                if ((reached[f >> 6] >> (f & 63)) & 1u) continue;
+                Landmark& to = graph_.landmarks[remap[j]];
+                if (std::find(to.parents.begin(), to.parents.end(), from) == to.parents.end())
+                    to.natural_parents.push_back(from);
+            }
+        }
     }
 
     const GroundTask& task_;
@@ -220,6 +250,8 @@ private:
     std::vector<FactId> frontier_;
     std::uint64_t work_ = 0;
     std::size_t disjunctive_count_ = 0;
+    static constexpr std::size_t MAX_KEPT_WORDS = 4'000'000;  // 32 MB of reachability bits
+    std::size_t kept_words_ = 0;
     std::vector<Draft> landmarks_;
     std::map<std::vector<FactId>, std::uint32_t> ids_;
     std::set<FactId> simple_;
@@ -238,6 +270,12 @@ std::size_t LandmarkGraph::ordering_count() const {
 std::size_t LandmarkGraph::reasonable_ordering_count() const {
     std::size_t n = 0;
     for (const Landmark& l : landmarks) n += l.reasonable_parents.size();
+    return n;
+}
+
+std::size_t LandmarkGraph::natural_ordering_count() const {
+    std::size_t n = 0;
+    for (const Landmark& l : landmarks) n += l.natural_parents.size();
     return n;
 }
 
