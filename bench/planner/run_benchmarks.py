@@ -140,6 +140,8 @@ def main():
             with open(path) as f:
                 rows += list(csv.DictReader(f))
         names = list(dict.fromkeys(r["planner"] for r in rows))
+        if "optio" in names:  # ratios are optio's against each peer, whatever order the files came in
+            names = ["optio"] + [n for n in names if n != "optio"]
         domains = sorted(set(r["domain"] for r in rows))
         print_summary(rows, domains, names, args)
         return

@@ -22,6 +22,24 @@ TEST(Limits, TimeLimitStopsSearch) {
     EXPECT_LT(elapsed, 5.0);  // generous: limits are checked every few expansions
 }
 
+TEST(Limits, TimeLimitStopsHillClimbingThatKeepsImproving) {
+    // Regression: every climb of EHC started a fresh search space whose limit
+    // counter checked the clock only every 128 expansions, so climbs that
+    // improve at once never looked at it (a 20 s limit on satellite-numeric
+    // instance-17 ran 34 s). Here every step improves and the deadline has passed.
+    const testing::GroundedTask t = testing::ground_task(testing::load_fixture("chain"));
+    SearchOptions options;
+    options.algorithm = SearchAlgorithm::ehc;
+    options.deadline = std::chrono::steady_clock::now();
+    const SearchResult r = run_search(t.ground, initial_state(t.ground), t.ground.goal, options);
+    EXPECT_EQ(r.outcome, SearchOutcome::time_limit);
+    EXPECT_LE(r.statistics.evaluations, 1u);
+    // Without a limit the same walk succeeds.
+    options.deadline.reset();
+    EXPECT_EQ(run_search(t.ground, initial_state(t.ground), t.ground.goal, options).outcome,
+              SearchOutcome::solved);
+}
+
 TEST(Limits, MemoryLimitStopsSearch) {
     auto t = testing::load(testing::benchmark("visitall-sat11", "domain.pddl"),
                            testing::benchmark("visitall-sat11", "instance-16.pddl"));
