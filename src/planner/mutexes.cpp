@@ -90,15 +90,14 @@ MutexTable find_mutexes(const GroundTask& task, const State& state, const MutexO
         for (std::size_t b : initial) set_pair(a, b);
 
     const std::vector<PairUnit> units = pair_units(task);
-    std::vector<std::uint64_t> visited_at(units.size(), 0);
-    std::vector<char> visited(units.size(), 0);
+    std::vector<std::uint64_t> visited_at(units.size(), 0);  // 0: never visited (ticks start at 1)
     std::vector<std::uint64_t> carried(words);
     std::uint64_t work = 0;
     for (bool changed = true; changed;) {
         changed = false;
         for (std::size_t u = 0; u < units.size(); ++u) {
             const PairUnit& unit = units[u];
-            if (visited[u]) {
+            if (visited_at[u] != 0) {
                 bool stale = unit.pre.empty() && singles_changed_at > visited_at[u];
                 for (FactId p : unit.pre)
                     if (changed_at[p.index()] > visited_at[u]) {
@@ -107,7 +106,6 @@ MutexTable find_mutexes(const GroundTask& task, const State& state, const MutexO
                     }
                 if (!stale) continue;
             }
-            visited[u] = 1;
             visited_at[u] = ++tick;
             bool applicable = true;
             for (std::size_t i = 0; i < unit.pre.size() && applicable; ++i)

@@ -4,7 +4,6 @@
 // falls back to a complete search, as Metric-FF does.
 #include <deque>
 #include <memory>
-#include <optional>
 
 #include "planner/heuristic.h"
 #include "planner/search/search_space.h"
@@ -24,18 +23,10 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
     ++result.statistics.evaluations;
     if (h == Heuristic::DEAD_END) return finish(SearchOutcome::unsolvable);
     std::vector<OperatorId> applicable_ops;
-    // Checked on every evaluation, across iterations: a fresh search space per
-    // iteration would reset its own counter, and climbs that improve within a
-    // few expansions never reached a check (a 20 s limit ran 34 s).
+    // Checked on every evaluation, across iterations: each climb's fresh search
+    // space would restart its own every-128-calls counter, and climbs that
+    // improve within a few expansions never reached a check (a 20 s limit ran 34 s).
     std::uint64_t checks = 0;
-    auto out_of_limits = [&]() -> std::optional<SearchOutcome> {
-        if (options.deadline && std::chrono::steady_clock::now() > *options.deadline)
-            return SearchOutcome::time_limit;
-        if (options.memory_limit_mb > 0 && (++checks & 1023) == 0 &&
-            resident_memory_mb() > options.memory_limit_mb)
-            return SearchOutcome::memory_limit;
-        return std::nullopt;
-    };
     while (!holds(goal, current)) {
         SearchSpace space(task, options);
         space.insert(current, SearchSpace::NONE, OperatorId());
@@ -43,7 +34,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
         std::deque<std::uint32_t> queue{0};
         bool improved = false;
         while (!queue.empty() && !improved) {
-            if (auto limit = out_of_limits()) return finish(*limit);
+            if (auto limit = limit_reached(options, ++checks)) return finish(*limit);
             const std::uint32_t id = queue.front();
             queue.pop_front();
             const State state = space.state(id);
@@ -60,7 +51,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
                 auto [nid, inserted] = space.insert(next, id, op);
                 if (!inserted) continue;
                 ++result.statistics.generated;
-                if (auto limit = out_of_limits()) return finish(*limit);
+                if (auto limit = limit_reached(options, ++checks)) return finish(*limit);
                 const double nh = heuristic->evaluate(next, &preferred);
                 ++result.statistics.evaluations;
                 helpful.push_back(preferred);

@@ -11,6 +11,16 @@
 
 namespace optio::planner::search {
 
+// The time limit on every call, the memory limit (a /proc read) every 1024th
+// `tick`. Callers that must not miss a deadline call it on every evaluation.
+inline std::optional<SearchOutcome> limit_reached(const SearchOptions& options, std::uint64_t tick) {
+    if (options.deadline && std::chrono::steady_clock::now() > *options.deadline)
+        return SearchOutcome::time_limit;
+    if (options.memory_limit_mb > 0 && (tick & 1023) == 0 && resident_memory_mb() > options.memory_limit_mb)
+        return SearchOutcome::memory_limit;
+    return std::nullopt;
+}
+
 class SearchSpace {
 public:
     SearchSpace(const GroundTask& task, const SearchOptions& options)
@@ -46,12 +56,7 @@ public:
     // Returns an outcome if a limit is hit (checked cheaply, every 128 calls).
     std::optional<SearchOutcome> out_of_limits() {
         if ((++ticks_ & 127) != 0) return std::nullopt;
-        if (options_.deadline && std::chrono::steady_clock::now() > *options_.deadline)
-            return SearchOutcome::time_limit;
-        if (options_.memory_limit_mb > 0 && (ticks_ & 1023) == 0 &&
-            resident_memory_mb() > options_.memory_limit_mb)
-            return SearchOutcome::memory_limit;
-        return std::nullopt;
+        return limit_reached(options_, ticks_);
     }
 
     [[nodiscard]] double cost(OperatorId op) const {

@@ -23,6 +23,15 @@ ice::IceSettings link_to(int port) {
     return ice::parse_ice_spec("ice:127.0.0.1:" + std::to_string(port)).value();
 }
 
+// The one final result so far is a failure with this reason.
+::testing::AssertionResult failed_once(const EventLog& events, const std::string& reason) {
+    const auto finals = events.finals();
+    if (finals.size() != 1) return ::testing::AssertionFailure() << finals.size() << " final results, not 1";
+    if (finals[0].outcome != CommandOutcome::failed) return ::testing::AssertionFailure() << "not a failure";
+    if (finals[0].reason != reason) return ::testing::AssertionFailure() << "reason: " << finals[0].reason;
+    return ::testing::AssertionSuccess();
+}
+
 struct IceRoundTrip : ::testing::Test {
     int port = free_port();
     EchoRobot robot{std::chrono::milliseconds(5)};
@@ -242,10 +251,8 @@ TEST(IceLinkErrors, AnAgentThatNeverAnswersTheHandshakeTimesOut) {
     link.send(LowCommand{"f1", "move", {"hall01"}});
     const auto took = std::chrono::steady_clock::now() - start;
     ::close(silent);
-    ASSERT_EQ(events.finals().size(), 1U);
-    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::failed);
-    EXPECT_EQ(events.finals()[0].reason, "cannot reach Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
-                                             std::to_string(port) + ": connection timed out");
+    EXPECT_TRUE(failed_once(events, "cannot reach Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
+                                        std::to_string(port) + ": connection timed out"));
     EXPECT_LT(took, std::chrono::seconds(3));
 }
 
@@ -286,10 +293,8 @@ TEST(IceLinkErrors, AFrozenAgentTimesOutAndTheCommandFailsWithTheReason) {
     link.set_event_handler(events.handler());
     link.connect();
     link.send(LowCommand{"t1", "move", {"hall01"}});  // returns after the invocation timeout
-    ASSERT_EQ(events.finals().size(), 1U);
-    EXPECT_EQ(events.finals()[0].outcome, CommandOutcome::failed);
-    EXPECT_EQ(events.finals()[0].reason, "cannot send to Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
-                                             std::to_string(port) + ": no answer in time");
+    EXPECT_TRUE(failed_once(events, "cannot send to Ice agent lowlevelagent:tcp -h 127.0.0.1 -p " +
+                                        std::to_string(port) + ": no answer in time"));
     robot.release();
     link.disconnect();
     agent.stop();
