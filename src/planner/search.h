@@ -4,7 +4,9 @@
 //           when it gets stuck, greedy best-first search takes over (Metric-FF)
 //   gbfs    greedy best-first search, lazy evaluation, FF heuristic, preferred
 //           operators in a second open list boosted on progress, alternated
-//           with landmark-count open lists (LAMA's first iteration)
+//           with landmark-count open lists (LAMA's first iteration); by
+//           default interleaved, by expansions, with the same search that
+//           also prefers landmark achievers (a two-search portfolio)
 //   wastar  weighted A* (f = g + w h), eager, FF heuristic with action costs
 //   astar   A* with h_max: optimal plans (by metric cost, else length)
 //
@@ -32,6 +34,8 @@ struct SearchOptions {
     bool goal_count_queues = true;     // gbfs: add goal-count open lists beside FF's (LAMA-like alternation)
     bool landmarks = true;  // gbfs: those lists count landmarks (LAMA's lm-count) where any are found
     bool landmark_preferred = false;  // gbfs: operators reaching a required landmark are preferred too
+    bool portfolio =
+        true;  // gbfs: interleave a second search with landmark_preferred (where landmarks exist)
     std::optional<std::uint64_t>
         max_expansions;  // wastar/astar: give up after this many (deterministic budget)
 };
