@@ -15,6 +15,8 @@
 #include "generated_videocall.h"
 #include "pddl/reader.h"
 #include "planner/heuristic.h"
+#include "planner/landmarks.h"
+#include "planner/mutexes.h"
 #include "planner/planner.h"
 #include "planner/task.h"
 
@@ -129,6 +131,10 @@ int main(int argc, char** argv) {
               [&] { auto h = planner::make_heuristic(planner::HeuristicKind::ff, task, task.goal, false); });
     auto h = planner::make_heuristic(planner::HeuristicKind::ff, task, task.goal, false);
     const planner::State s = planner::initial_state(task);
+    time_step("  landmark graph (with h^2 mutexes)", repeat, [&] {
+        if (planner::find_landmarks(task, s, task.goal).unsolvable) std::exit(1);
+    });
+    time_step("  h^2 mutexes alone", repeat, [&] { (void)planner::find_mutexes(task, s); });
     time_step("  one FF evaluation", repeat, [&] { (void)h->evaluate(s, nullptr); });
     return 0;
 }

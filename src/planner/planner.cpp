@@ -127,8 +127,9 @@ void keep_if_cheaper(const GroundTask& task, SearchResult candidate, SearchResul
 // Search (with optional anytime improvement), self-check, validation.
 void solve(const GroundTask& task, const State& initial, const Condition& goal, const PlanOptions& options,
            std::optional<Clock::time_point> deadline, const pddl::Domain& domain,
-           const pddl::Problem& problem, PlanResult& result) {
+           const pddl::Problem& problem, PlanResult& result, std::shared_ptr<PreparedSearch> prepared) {
     SearchOptions so;
+    so.prepared = std::move(prepared);
     so.algorithm = options.algorithm;
     so.weight = options.weight;
     so.deadline = deadline;

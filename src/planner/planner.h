@@ -160,6 +160,9 @@ public:
                                        const std::optional<GoalSpec>& goal = std::nullopt);
     [[nodiscard]] const GroundTask& task() const { return *task_; }
     [[nodiscard]] std::size_t regroundings() const { return regroundings_; }
+    // How often the search's goal-dependent parts were built: once per
+    // grounding and goal, not once per replan.
+    [[nodiscard]] std::size_t preparations() const { return preparations_; }
     void set_options(const PlanOptions& options) { options_ = options; }
 
 private:
@@ -170,8 +173,10 @@ private:
     pddl::Problem problem_;
     PlanOptions options_;
     std::unique_ptr<GroundTask> task_;
-    std::shared_ptr<ReplanState> state_;  // rebuilt with task_
+    std::shared_ptr<ReplanState> state_;        // rebuilt with task_
+    std::shared_ptr<PreparedSearch> prepared_;  // for task_ and the last goal; reset with task_
     std::size_t regroundings_ = 0;
+    std::size_t preparations_ = 0;
 };
 
 // Converts a search plan to a typed plan (artificial goal actions dropped).

@@ -346,6 +346,7 @@ PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
             task_ = std::make_unique<GroundTask>(std::move(grounded).value());
             problem_ = std::move(stated);
             ++regroundings_;
+            prepared_.reset();  // a new task object (its address may even be the old one's)
             state_ = std::make_shared<ReplanState>(*task_, problem_);
             mapping = state_.get();
             facts = task_->initial_facts;
@@ -361,8 +362,15 @@ PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
             result.status = PlanStatus::unsolvable;
         } else {
             std::sort(target.positive.begin(), target.positive.end());
+            // Only the greedy search (also ehc's fallback) uses the prepared parts.
+            const bool greedy =
+                options_.algorithm == SearchAlgorithm::gbfs || options_.algorithm == SearchAlgorithm::ehc;
+            if (greedy && (!prepared_ || !prepared_->serves(*task_, target))) {
+                prepared_ = std::make_shared<PreparedSearch>(*task_, target);
+                ++preparations_;
+            }
             solve(*task_, make_state(*task_, facts, values), target, options_, deadline, *domain_,
-                  mapping->stated, result);
+                  mapping->stated, result, greedy ? prepared_ : nullptr);
         }
     } catch (const std::bad_alloc&) {
         result = PlanResult{};

@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -24,6 +25,33 @@
 namespace optio::planner {
 
 enum class SearchAlgorithm { ehc, gbfs, wastar, astar };
+
+class Heuristic;
+
+// What gbfs builds from the task and the goal alone (the FF heuristic's
+// relaxed task, the successor generator), kept to be reused by later searches
+// on the same task and goal: the replanner's, which then pay only for what
+// depends on the state (the landmarks). Not thread-safe: one search at a time.
+class PreparedSearch {
+public:
+    PreparedSearch(const GroundTask& task, const Condition& goal);
+    ~PreparedSearch();
+    PreparedSearch(const PreparedSearch&) = delete;
+    PreparedSearch& operator=(const PreparedSearch&) = delete;
+
+    // Built for this very task object and an equal goal.
+    [[nodiscard]] bool serves(const GroundTask& task, const Condition& goal) const {
+        return &task == task_ && goal == goal_;
+    }
+    [[nodiscard]] Heuristic& heuristic() const { return *heuristic_; }
+    [[nodiscard]] const SuccessorGenerator& generator() const { return generator_; }
+
+private:
+    const GroundTask* task_;
+    Condition goal_;
+    std::unique_ptr<Heuristic> heuristic_;
+    SuccessorGenerator generator_;
+};
 
 struct SearchOptions {
     SearchAlgorithm algorithm = SearchAlgorithm::gbfs;
@@ -34,10 +62,12 @@ struct SearchOptions {
     bool goal_count_queues = true;     // gbfs: add goal-count open lists beside FF's (LAMA-like alternation)
     bool landmarks = true;  // gbfs: those lists count landmarks (LAMA's lm-count) where any are found
     bool landmark_preferred = false;  // gbfs: operators reaching a required landmark are preferred too
-    bool portfolio =
-        true;  // gbfs: interleave a second search with landmark_preferred (where landmarks exist)
-    std::optional<std::uint64_t>
-        max_expansions;  // wastar/astar: give up after this many (deterministic budget)
+    // gbfs: interleave a second search with landmark_preferred (where landmarks exist).
+    bool portfolio = true;
+    // wastar/astar: give up after this many (deterministic budget).
+    std::optional<std::uint64_t> max_expansions;
+    // gbfs: reuse its heuristic and generator when it serves this task and goal (else ignored).
+    std::shared_ptr<PreparedSearch> prepared;
 };
 
 enum class SearchOutcome { solved, unsolvable, gave_up, time_limit, memory_limit };

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <optional>
 
 #include "planner/planner.h"
@@ -16,10 +17,12 @@ using Clock = std::chrono::steady_clock;
                                                            Clock::time_point start);
 
 // Search (with shortening and anytime improvement), self-check on the ground
-// task, then the lifted validator; fills `result`.
+// task, then the lifted validator; fills `result`. `prepared`, if it serves
+// the task and goal, spares the greedy search rebuilding its parts.
 void solve(const GroundTask& task, const State& initial, const Condition& goal, const PlanOptions& options,
            std::optional<Clock::time_point> deadline, const pddl::Domain& domain,
-           const pddl::Problem& problem, PlanResult& result);
+           const pddl::Problem& problem, PlanResult& result,
+           std::shared_ptr<PreparedSearch> prepared = nullptr);
 
 void fill_task_statistics(const GroundTask& task, PlanStatistics& s);
 

@@ -33,12 +33,14 @@ struct LinearExpression {
     double constant = 0.0;
     std::vector<std::pair<NumericVarId, double>> terms;
     [[nodiscard]] bool is_constant() const { return terms.empty(); }
+    bool operator==(const LinearExpression&) const = default;
 };
 
 // expression (comparator) 0
 struct NumericCondition {
     LinearExpression expression;
     pddl::Comparator comparator = pddl::Comparator::greater_equal;
+    bool operator==(const NumericCondition&) const = default;
 };
 
 enum class NumericEffectKind : std::uint8_t { assign, increase, decrease, scale_up, scale_down };
@@ -55,6 +57,7 @@ struct Condition {
     std::vector<FactId> negative;
     std::vector<NumericCondition> numeric;
     [[nodiscard]] bool empty() const { return positive.empty() && negative.empty() && numeric.empty(); }
+    bool operator==(const Condition&) const = default;
 };
 
 struct ConditionalEffect {

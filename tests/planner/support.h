@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -80,6 +81,15 @@ inline ::testing::AssertionResult plan_is_valid(const Loaded& task, const pddl::
     if (!is_goal(g, s)) return ::testing::AssertionFailure() << "goal not reached";
     return ::testing::AssertionSuccess();
 #endif
+}
+
+// A ground atom of the task's domain and problem, by names.
+inline pddl::GroundAtom atom(const Loaded& t, const std::string& predicate,
+                             const std::vector<std::string>& args) {
+    pddl::GroundAtom a;
+    a.predicate = *t.domain.find_predicate(predicate);
+    for (const std::string& name : args) a.args.push_back(*t.problem.find_object(name));
+    return a;
 }
 
 }  // namespace optio::planner::testing

@@ -6,14 +6,8 @@
 namespace optio::planner {
 namespace {
 
+using testing::atom;
 using testing::load_fixture;
-
-pddl::GroundAtom atom(const testing::Loaded& t, const std::string& predicate, std::vector<std::string> args) {
-    pddl::GroundAtom a;
-    a.predicate = *t.domain.find_predicate(predicate);
-    for (const std::string& name : args) a.args.push_back(*t.problem.find_object(name));
-    return a;
-}
 
 // The fluent atoms true after executing the first `steps` steps of `plan`.
 std::vector<pddl::GroundAtom> state_after(const testing::Loaded& t, const pddl::Plan& plan,

@@ -173,9 +173,10 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         if (graph->unsolvable) return finished(unsolvable, SearchOutcome::unsolvable, start);
         if (graph->size() > 0) landmark_count.emplace(task, *graph);
     }
-    auto heuristic = make_heuristic(HeuristicKind::ff, task, goal, false);
-    const SuccessorGenerator generator(task);
-    const SharedParts shared{*heuristic, generator, landmark_count ? &*landmark_count : nullptr};
+    std::shared_ptr<PreparedSearch> prepared = options.prepared;
+    if (!prepared || !prepared->serves(task, goal)) prepared = std::make_shared<PreparedSearch>(task, goal);
+    const SharedParts shared{prepared->heuristic(), prepared->generator(),
+                             landmark_count ? &*landmark_count : nullptr};
     const Guidance guidance{options.goal_count_queues, options.landmark_preferred};
     LazyGreedySearch first(task, initial, goal, options, guidance, shared);
     // The portfolio's second search differs only by preferring landmark

@@ -5,6 +5,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "planner/heuristic.h"
 #include "planner/search/search_space.h"
 
 namespace optio::planner {
@@ -22,6 +23,14 @@ std::size_t peak_memory_mb() {
     getrusage(RUSAGE_SELF, &usage);
     return static_cast<std::size_t>(usage.ru_maxrss) / 1024;
 }
+
+PreparedSearch::PreparedSearch(const GroundTask& task, const Condition& goal)
+    : task_(&task),
+      goal_(goal),
+      heuristic_(make_heuristic(HeuristicKind::ff, task, goal, false)),
+      generator_(task) {}
+
+PreparedSearch::~PreparedSearch() = default;
 
 SearchResult run_search(const GroundTask& task, const State& initial, const Condition& goal,
                         const SearchOptions& options) {
