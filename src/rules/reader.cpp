@@ -310,6 +310,11 @@ private:
         if (!is_value(peek()))
             fail(peek(), "rules.missing-value",
                  std::string("expected ") + what + ", found " + describe(peek()));
+        // A bare `not` reads as negation after `is`; as a value anywhere it is
+        // refused, so that a value never means two things (the writer quotes it).
+        if (is_word(peek(), "not"))
+            fail(peek(), "rules.keyword-value",
+                 std::string("expected ") + what + ", found the keyword 'not' (write \"not\" for the word)");
         Token token = take();
         return {std::move(token.text), token.kind == Tok::string, std::move(token.span)};
     }

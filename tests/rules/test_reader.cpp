@@ -189,7 +189,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadCase{"rules_error_duplicate_parameter.rules", "rules.duplicate-parameter", 1, 20, "appears twice"},
         BadCase{"rules_error_bad_comparison.rules", "rules.bad-comparison", 1, 20, "expected 'is'"},
         BadCase{"rules_error_condition_without_is.rules", "rules.bad-comparison", 1, 37,
-                "expected 'is' or 'is not'"}),
+                "expected 'is' or 'is not'"},
+        // Found by the fuzzer: a bare `not` read as a value, printed quoted, read back different.
+        BadCase{"rules_error_keyword_value.rules", "rules.keyword-value", 1, 22, "the keyword 'not'"}),
     [](const auto& case_info) { return testing::case_name(case_info.param); });
 
 TEST(RulesReader, NotesSuggestTheIntendedName) {
