@@ -15,11 +15,12 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
     const auto start = std::chrono::steady_clock::now();
     SearchResult result;
     auto finish = [&](SearchOutcome outcome) { return finished(result, outcome, start); };
-    SuccessorGenerator generator(task);
-    auto heuristic = make_heuristic(HeuristicKind::ff, task, goal, false);
+    const std::shared_ptr<PreparedSearch> prepared = prepared_for(options, task, goal);
+    const SuccessorGenerator& generator = prepared->generator();
+    Heuristic& heuristic = prepared->heuristic();
     std::vector<OperatorId> preferred;
     State current = initial;
-    double h = heuristic->evaluate(current, &preferred);
+    double h = heuristic.evaluate(current, &preferred);
     ++result.statistics.evaluations;
     if (h == Heuristic::DEAD_END) return finish(SearchOutcome::unsolvable);
     std::vector<OperatorId> applicable_ops;
@@ -52,7 +53,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
                 if (!inserted) continue;
                 ++result.statistics.generated;
                 if (auto limit = limit_reached(options, ++checks)) return finish(*limit);
-                const double nh = heuristic->evaluate(next, &preferred);
+                const double nh = heuristic.evaluate(next, &preferred);
                 ++result.statistics.evaluations;
                 helpful.push_back(preferred);
                 if (nh == Heuristic::DEAD_END) continue;

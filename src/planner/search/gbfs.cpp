@@ -154,12 +154,6 @@ namespace {
 // Expansions each search of the portfolio gets before the other's turn.
 constexpr std::uint64_t PORTFOLIO_SLICE = 1000;
 
-void add_statistics(SearchStatistics& total, const SearchStatistics& part) {
-    total.expansions += part.expansions;
-    total.evaluations += part.evaluations;
-    total.generated += part.generated;
-}
-
 }  // namespace
 
 SearchResult greedy_best_first(const GroundTask& task, const State& initial, const Condition& goal,
@@ -173,8 +167,7 @@ SearchResult greedy_best_first(const GroundTask& task, const State& initial, con
         if (graph->unsolvable) return finished(unsolvable, SearchOutcome::unsolvable, start);
         if (graph->size() > 0) landmark_count.emplace(task, *graph);
     }
-    std::shared_ptr<PreparedSearch> prepared = options.prepared;
-    if (!prepared || !prepared->serves(task, goal)) prepared = std::make_shared<PreparedSearch>(task, goal);
+    const std::shared_ptr<PreparedSearch> prepared = prepared_for(options, task, goal);
     const SharedParts shared{prepared->heuristic(), prepared->generator(),
                              landmark_count ? &*landmark_count : nullptr};
     const Guidance guidance{options.goal_count_queues, options.landmark_preferred};

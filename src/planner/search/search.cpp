@@ -36,13 +36,14 @@ SearchResult run_search(const GroundTask& task, const State& initial, const Cond
                         const SearchOptions& options) {
     switch (options.algorithm) {
         case SearchAlgorithm::ehc: {
-            SearchResult first = search::enforced_hill_climbing(task, initial, goal, options);
+            // Both searches use one FF heuristic and successor generator.
+            SearchOptions shared = options;
+            shared.prepared = search::prepared_for(options, task, goal);
+            SearchResult first = search::enforced_hill_climbing(task, initial, goal, shared);
             if (first.outcome != SearchOutcome::gave_up) return first;
             // Metric-FF: hill-climbing failed, restart with a complete search.
-            SearchResult second = search::greedy_best_first(task, initial, goal, options);
-            second.statistics.expansions += first.statistics.expansions;
-            second.statistics.evaluations += first.statistics.evaluations;
-            second.statistics.generated += first.statistics.generated;
+            SearchResult second = search::greedy_best_first(task, initial, goal, shared);
+            search::add_statistics(second.statistics, first.statistics);
             second.statistics.seconds += first.statistics.seconds;
             return second;
         }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -75,6 +76,20 @@ private:
     std::vector<OperatorId> operator_;
     std::uint64_t ticks_ = 0;
 };
+
+// Adds the counts of `part` (not its seconds) to `total`.
+inline void add_statistics(SearchStatistics& total, const SearchStatistics& part) {
+    total.expansions += part.expansions;
+    total.evaluations += part.evaluations;
+    total.generated += part.generated;
+}
+
+// The options' prepared parts if they serve this task and goal, else new ones.
+inline std::shared_ptr<PreparedSearch> prepared_for(const SearchOptions& options, const GroundTask& task,
+                                                    const Condition& goal) {
+    if (options.prepared && options.prepared->serves(task, goal)) return options.prepared;
+    return std::make_shared<PreparedSearch>(task, goal);
+}
 
 // Stamps the outcome and the elapsed time on `result` and returns a copy.
 inline SearchResult finished(SearchResult& result, SearchOutcome outcome,
