@@ -1,8 +1,9 @@
 #include "usecase/writer.h"
 
+#include <algorithm>
 #include <cmath>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include "rules/writer.h"
 
@@ -10,18 +11,31 @@ namespace optio::usecase {
 
 namespace {
 
+// ASCII only, whatever the locale.
+bool ascii_alnum(char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+bool plain_first(char c) {
+    return ascii_alnum(c) || c == '_' || c == '(';
+}
+
+bool plain_rest(char c) {
+    static constexpr std::string_view extra = "_ ()<>=.+*/-";
+    return ascii_alnum(c) || extra.find(c) != std::string_view::npos;
+}
+
+// A linear scan, not a regex: std::regex recurses per character and a long
+// description overflowed the stack on save.
 bool plain_safe(const std::string& text) {
-    if (text.empty()) return false;
-    static const std::regex safe(R"(^[A-Za-z0-9_(][A-Za-z0-9_ ()<>=.+*/-]*$)");
-    if (!std::regex_match(text, safe)) return false;
-    if (text.back() == ' ') return false;
+    if (text.empty() || !plain_first(text.front()) || text.back() == ' ') return false;
+    if (!std::all_of(text.begin() + 1, text.end(), plain_rest)) return false;
+    if (text.size() > 5) return true;  // longer than any reserved word
+    std::string lower;
+    for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     static const char* const reserved[] = {"true", "false", "yes", "no", "null", "on", "off", "y", "n"};
-    for (const char* word : reserved) {
-        std::string lower;
-        for (char c : text) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-        if (lower == word) return false;
-    }
-    return true;
+    return std::none_of(std::begin(reserved), std::end(reserved),
+                        [&](const char* word) { return lower == word; });
 }
 
 std::string quoted(const std::string& text) {
@@ -94,6 +108,7 @@ public:
                 line(2, "name", e.action);
                 line(2, "source", e.source.str());
                 line(2, "target", e.target.str());
+                if (e.bookkeeping) raw(2, "bookkeeping: true");
                 if (e.changes_given) {
                     // Keep explicit changes explicit even when empty ("this action changes nothing").
                     if (e.add.empty() && e.del.empty() && e.numeric.empty()) raw(2, "add: []");
