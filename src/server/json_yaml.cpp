@@ -37,18 +37,23 @@ bool parse_real(const std::string& s, double& out) {
     return end == s.c_str() + s.size();
 }
 
-json convert(const YAML::Node& node) {
+json convert(const YAML::Node& node, int depth) {
+    if (depth > MAX_NESTING) {
+        throw YamlSyntaxError{"nested deeper than " + std::to_string(MAX_NESTING) + " levels",
+                              node.Mark().line + 1, node.Mark().column + 1};
+    }
     switch (node.Type()) {
         case YAML::NodeType::Null:
         case YAML::NodeType::Undefined: return nullptr;
         case YAML::NodeType::Sequence: {
             json array = json::array();
-            for (const auto& item : node) array.push_back(convert(item));
+            for (const auto& item : node) array.push_back(convert(item, depth + 1));
             return array;
         }
         case YAML::NodeType::Map: {
             json object = json::object();
-            for (const auto& item : node) object[item.first.as<std::string>()] = convert(item.second);
+            for (const auto& item : node)
+                object[item.first.as<std::string>()] = convert(item.second, depth + 1);
             return object;
         }
         case YAML::NodeType::Scalar: {
@@ -78,6 +83,39 @@ bool needs_quotes(const std::string& s) {
         if (s == w) return true;
     }
     return s.front() == ' ' || s.back() == ' ';
+}
+
+// RFC 6901: '~' and '/' inside a key are escaped.
+std::string pointer_segment(const std::string& key) {
+    std::string out;
+    for (char c : key) {
+        if (c == '~')
+            out += "~0";
+        else if (c == '/')
+            out += "~1";
+        else
+            out += c;
+    }
+    return out;
+}
+
+// Recursion bounded by MAX_NESTING: it stops one level past the limit.
+void check_nesting(const json& value, int depth, std::string& pointer) {
+    if (depth > MAX_NESTING) throw NestingTooDeep{pointer};
+    const auto length = pointer.size();
+    if (value.is_object()) {
+        for (const auto& [key, item] : value.items()) {
+            pointer += "/" + pointer_segment(key);
+            check_nesting(item, depth + 1, pointer);
+            pointer.resize(length);
+        }
+    } else if (value.is_array()) {
+        for (std::size_t i = 0; i < value.size(); ++i) {
+            pointer += "/" + std::to_string(i);
+            check_nesting(value[i], depth + 1, pointer);
+            pointer.resize(length);
+        }
+    }
 }
 
 void emit(YAML::Emitter& out, const json& value) {
@@ -125,13 +163,15 @@ void emit(YAML::Emitter& out, const json& value) {
 
 json yaml_to_json(const std::string& text) {
     try {
-        return convert(YAML::Load(text));
+        return convert(YAML::Load(text), 0);
     } catch (const YAML::Exception& error) {
         throw YamlSyntaxError{error.msg, error.mark.line + 1, error.mark.column + 1};
     }
 }
 
 std::string json_to_yaml(const json& value) {
+    std::string pointer;
+    check_nesting(value, 0, pointer);
     YAML::Emitter out;
     out.SetIndent(2);
     emit(out, value);

@@ -206,6 +206,11 @@ HttpResponse StudioApi::handle(const HttpRequest& request) {
         return route(request);
     } catch (const ApiError& error) {
         return error_response(error.status, error.code, error.message, error.extra);
+    } catch (const NestingTooDeep& error) {
+        return error_response(400, "studio.too-deep",
+                              "request body: nested deeper than " + std::to_string(MAX_NESTING) +
+                                  " levels at '" + error.pointer + "'",
+                              {{"pointer", error.pointer}});
     } catch (const ProjectError& error) {
         json extra = json::object();
         if (!error.current_revision().empty()) extra["current_revision"] = error.current_revision();
