@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 namespace optio::server {
@@ -42,7 +45,65 @@ bool is_inside(const fs::path& path, const fs::path& root) {
     return true;
 }
 
+// flock() that retries when a signal interrupts it.
+bool lock_file(int fd, int operation) {
+    int rc = 0;
+    do {
+        rc = ::flock(fd, operation);
+    } while (rc != 0 && errno == EINTR);
+    return rc == 0;
+}
+
+// ".NAME.tmp-PID-N", as write_file_atomic names its temporary files.
+bool is_temporary_name(const std::string& name) {
+    return name.size() > 1 && name[0] == '.' && name.find(".tmp-") != std::string::npos;
+}
+
+// A temporary file left by a killed save: older than a minute and not locked
+// by a save still under way (write_file_atomic holds a lock on it).
+void remove_if_stale(const fs::path& path, std::chrono::seconds min_age) {
+    std::error_code error;
+    const auto modified = fs::last_write_time(path, error);
+    if (error || fs::file_time_type::clock::now() - modified < min_age) return;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOFOLLOW);
+    if (fd < 0) return;
+    if (lock_file(fd, LOCK_EX | LOCK_NB)) fs::remove(path, error);
+    ::close(fd);
+}
+
 }  // namespace
+
+ProjectLock::ProjectLock(const fs::path& root) {
+    const fs::path path = root / LOCK_FILE_NAME;
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC | O_NOFOLLOW, 0644);
+    if (fd_ < 0 || !lock_file(fd_, LOCK_EX)) {
+        if (fd_ >= 0) ::close(fd_);
+        throw ProjectError(500, "studio.lock-failed",
+                           "cannot lock the project folder (" + path.filename().string() + ") for a save");
+    }
+}
+
+ProjectLock::~ProjectLock() {
+    ::close(fd_);  // closing the last descriptor releases the lock
+}
+
+std::size_t remove_stale_temporaries(const fs::path& root, std::chrono::seconds min_age) {
+    std::size_t removed = 0;
+    std::error_code error;
+    std::vector<fs::path> folders{root / USE_CASE_DIR};
+    for (const auto& entry : fs::directory_iterator(root / ROBOT_DIR, error)) {
+        if (entry.is_directory(error) && !entry.is_symlink(error)) folders.push_back(entry.path());
+    }
+    for (const auto& folder : folders) {
+        for (const auto& entry : fs::directory_iterator(folder, error)) {
+            if (!is_temporary_name(entry.path().filename().string()) || !entry.is_regular_file(error))
+                continue;
+            remove_if_stale(entry.path(), min_age);
+            if (!fs::exists(entry.path(), error)) ++removed;
+        }
+    }
+    return removed;
+}
 
 std::string revision_of(const std::string& content) {
     // FNV-1a 64: detects concurrent edits; not a security measure.
@@ -86,6 +147,8 @@ void write_file_atomic(const fs::path& path, const std::string& content) {
     if (fd < 0)
         throw ProjectError(500, "studio.write-failed",
                            "cannot create a temporary file for '" + path.filename().string() + "'");
+    // Locked until closed, so the start-up clean-up never takes a save under way for a stale one.
+    (void)lock_file(fd, LOCK_EX | LOCK_NB);
     std::size_t written = 0;
     while (written < content.size()) {
         const auto n = ::write(fd, content.data() + written, content.size() - written);
@@ -112,6 +175,11 @@ Project::Project(const fs::path& root) {
         throw ProjectError(500, "studio.bad-project", "cannot open project folder '" + root.string() + "'");
     fs::create_directories(root_ / USE_CASE_DIR, error);
     fs::create_directories(root_ / ROBOT_DIR, error);
+    // Best effort: a read-only project opens for reading, it only cannot be saved to.
+    if (::access(root_.c_str(), W_OK) == 0) {
+        ProjectLock lock(root_);
+        (void)remove_stale_temporaries(root_, STALE_TEMPORARY_AGE);
+    }
 }
 
 fs::path Project::inside(const fs::path& path) const {
@@ -180,6 +248,7 @@ StoredFile Project::read_use_case(const std::string& id) const {
 
 StoredFile Project::create_use_case(const std::string& id, const std::string& content) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto path = use_case_path(id);
     std::error_code error;
     if (fs::exists(fs::symlink_status(path, error))) {
@@ -193,6 +262,7 @@ StoredFile Project::create_use_case(const std::string& id, const std::string& co
 StoredFile Project::save_use_case(const std::string& id, const std::string& content,
                                   const std::string& base_revision) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto path = use_case_path(id);
     std::error_code error;
     if (!fs::is_regular_file(path, error)) not_found("use case", id);
@@ -209,6 +279,7 @@ StoredFile Project::save_use_case(const std::string& id, const std::string& cont
 
 StoredFile Project::rename_use_case(const std::string& id, const std::string& new_id) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto from = use_case_path(id);
     const auto to = use_case_path(new_id);
     std::error_code error;
@@ -226,6 +297,7 @@ StoredFile Project::rename_use_case(const std::string& id, const std::string& ne
 
 void Project::delete_use_case(const std::string& id, const std::string& base_revision) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto path = use_case_path(id);
     std::error_code error;
     if (!fs::is_regular_file(path, error)) not_found("use case", id);
@@ -296,6 +368,7 @@ std::vector<StoredFile> Project::read_robot(const std::string& name) const {
 
 void Project::create_robot(const std::string& name, const std::map<std::string, std::string>& files) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto dir = robot_dir(name);
     std::error_code error;
     if (fs::exists(fs::symlink_status(dir, error))) {
@@ -309,6 +382,7 @@ void Project::create_robot(const std::string& name, const std::map<std::string, 
 
 void Project::rename_robot(const std::string& name, const std::string& new_name) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto from = robot_dir(name);
     const auto to = robot_dir(new_name);
     std::error_code error;
@@ -322,6 +396,7 @@ void Project::rename_robot(const std::string& name, const std::string& new_name)
 
 void Project::delete_robot(const std::string& name) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto dir = robot_dir(name);
     std::error_code error;
     if (!fs::is_directory(dir, error)) not_found("robot", name);
@@ -332,6 +407,7 @@ void Project::delete_robot(const std::string& name) {
 StoredFile Project::write_robot_file(const std::string& robot, const std::string& file,
                                      const std::string& content, const std::string& base_revision) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto dir = robot_dir(robot);
     std::error_code error;
     if (!fs::is_directory(dir, error)) not_found("robot", robot);
@@ -351,6 +427,7 @@ StoredFile Project::write_robot_file(const std::string& robot, const std::string
 
 void Project::delete_robot_file(const std::string& robot, const std::string& file) {
     std::lock_guard lock(mutex_);
+    ProjectLock across_processes(root_);
     const auto path = robot_file_path(robot, file);
     std::error_code error;
     if (!fs::is_regular_file(path, error)) not_found("catalogue", robot + "/" + file);

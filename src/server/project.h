@@ -8,9 +8,12 @@
 // request can reach outside it (no '..', no absolute paths, no symlink out).
 // Saves are atomic (temporary file in the same folder, then rename) and carry
 // a revision, the content hash of the file: a save based on a stale revision
-// is refused with a conflict that names both revisions.
+// is refused with a conflict that names both revisions. The check and the
+// rename run under an advisory lock on PROJECT/.optio.lock, so the revision
+// check also holds between studios (processes) sharing the folder.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
 #include <map>
 #include <mutex>
@@ -106,6 +109,27 @@ private:
     std::filesystem::path root_;
     mutable std::mutex mutex_;  // serialises check-then-write sequences
 };
+
+// The advisory lock file in a project's root (flock; released when closed).
+inline constexpr const char* LOCK_FILE_NAME = ".optio.lock";
+
+// Holds the project's cross-process lock for its lifetime; throws ProjectError.
+class ProjectLock {
+public:
+    explicit ProjectLock(const std::filesystem::path& root);
+    ~ProjectLock();
+    ProjectLock(const ProjectLock&) = delete;
+    ProjectLock& operator=(const ProjectLock&) = delete;
+
+private:
+    int fd_ = -1;
+};
+
+// A killed save leaves its temporary file (".NAME.tmp-*"); Project removes
+// those older than this at start-up, unless a save still holds them.
+inline constexpr std::chrono::seconds STALE_TEMPORARY_AGE{60};
+// Removes stale temporary files under usecases/ and robots/*/; returns how many.
+std::size_t remove_stale_temporaries(const std::filesystem::path& root, std::chrono::seconds min_age);
 
 // Reads a whole file; throws ProjectError 404 if missing.
 [[nodiscard]] std::string read_file_text(const std::filesystem::path& path);
