@@ -47,6 +47,7 @@ struct RunArgs {
     bool verbose = false;
     bool quiet = false;
     int max_replans = 25;
+    usecase::ProblemExtension extension;  // --object, --init, --goal
 };
 
 struct RunsArgs {
@@ -113,12 +114,16 @@ ExitCode exit_code_of(executor::RunStatus status, bool signalled) {
 ExitCode run_command(const RunArgs& args) {
     // Before any thread exists, so every thread inherits the mask.
     SignalWatcher::block();
-    auto loaded = executor::load_mission(args.input, args.problem, args.robot_profile);
+    auto loaded = executor::load_mission(args.input, args.problem, args.robot_profile, args.extension);
     if (!loaded.ok()) {
         std::cerr << format_diagnostics(loaded.diagnostics());
         return ExitCode::input_error;
     }
     const executor::Mission& mission = loaded->mission;
+    if (const auto refused = executor::check_mission(mission); refused.has_errors()) {
+        std::cerr << format_diagnostics(refused);
+        return ExitCode::input_error;
+    }
 
     std::unique_ptr<executor::PlanSource> planner;
     planner::PlanOptions plan_options;
@@ -330,8 +335,15 @@ void register_executor_commands(CLI::App& app, Context& context) {
     run->add_option("input", run_args->input, "Use case file (.yaml) or bundle folder from `optio compile`")
         ->required();
     run->add_option("--problem", run_args->problem, "Problem to run (default: the first)");
-    run->add_option("--robot", run_args->robot,
-                    "sim (default), mqtt://host[:port]/robot, mqtts://..., process:COMMAND, or ice:HOST:PORT");
+    run->add_option("--object", run_args->extension.objects,
+                    "NAME:TYPE: an object added to the problem for this run (repeatable)");
+    run->add_option("--init", run_args->extension.init,
+                    "FACT: an initial fact added to the problem, e.g. \"(in_hall ana h03)\" (repeatable)");
+    run->add_option("--goal", run_args->extension.goals,
+                    "FACT: a goal added to the problem, e.g. \"(videocall_done ana)\" (repeatable)");
+    run->add_option(
+        "--robot", run_args->robot,
+        "sim (default), mqtt://host[:port]/robot, mqtts://..., process:COMMAND, or ice:HOST:PORT");
     run->add_option("--robot-profile", run_args->robot_profile,
                     "Robot profile folder (default: the use case's)");
     run->add_option("--scenario", run_args->scenario,

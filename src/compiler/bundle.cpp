@@ -149,6 +149,7 @@ std::string manifest_json(const Manifest& m) {
         Json action;
         action["action"] = a.action;
         action["kind"] = to_string(a.kind);
+        if (a.bookkeeping) action["bookkeeping"] = true;
         Json params = Json::array();
         for (const auto& [name, type] : a.parameters) params.push_back(Json{{"name", name}, {"type", type}});
         action["parameters"] = params;

@@ -281,19 +281,36 @@ private:
             groups[e.action].emplace_back(&e, lifting::lift_edge(u_, e));
         }
         for (const auto& name : order) {
-            const auto& group = groups[name];
-            const auto& [first_edge, first] = group.front();
-            const auto reference = first.canonical_lines();
-            bool consistent = true;
-            for (std::size_t i = 1; i < group.size(); ++i) {
-                const auto& [edge, schema] = group[i];
-                const auto lines = schema.canonical_lines();
-                if (lines == reference) continue;
-                consistent = false;
-                report_conflict(*first_edge, reference, *edge, lines);
+            auto& group = groups[name];
+            if (!consistent(group)) {
+                // Arrows that differ only where one names a fixed object and another a
+                // parameter still make one action: the fixed object becomes an argument.
+                std::vector<std::pair<const usecase::Edge*, Schema>> relifted;
+                for (const auto& [edge, schema] : group)
+                    relifted.emplace_back(edge, lifting::lift_edge(u_, *edge, false));
+                if (!consistent(relifted)) {
+                    report_conflicts(group);
+                    continue;
+                }
+                group = std::move(relifted);
             }
-            if (!consistent) continue;
             add_action(name, group);
+        }
+    }
+
+    static bool consistent(const std::vector<std::pair<const usecase::Edge*, Schema>>& group) {
+        const auto reference = group.front().second.canonical_lines();
+        return std::all_of(group.begin() + 1, group.end(),
+                           [&](const auto& member) { return member.second.canonical_lines() == reference; });
+    }
+
+    void report_conflicts(const std::vector<std::pair<const usecase::Edge*, Schema>>& group) {
+        const auto& [first_edge, first] = group.front();
+        const auto reference = first.canonical_lines();
+        for (std::size_t i = 1; i < group.size(); ++i) {
+            const auto& [edge, schema] = group[i];
+            const auto lines = schema.canonical_lines();
+            if (lines != reference) report_conflict(*first_edge, reference, *edge, lines);
         }
     }
 
@@ -334,8 +351,10 @@ private:
         for (std::size_t i = 0; i < s.parameter_names.size(); ++i) {
             origin.parameters.emplace_back(s.parameter_names[i], s.parameter_types[i]);
         }
+        origin.bookkeeping = true;
         for (const auto& [edge, schema] : group) {
             origin.edges.push_back(EdgeBinding{edge->id, edge->source, edge->target, schema.arguments});
+            origin.bookkeeping = origin.bookkeeping && edge->bookkeeping;
         }
 
         pddl::ConditionNode pre;
@@ -663,6 +682,40 @@ private:
     }
 
     // ------------------------------------------------------------- rules
+    static std::string rule_head(const ActionOrigin& origin) {
+        std::string params;
+        for (const auto& [p, t] : origin.parameters) params += (params.empty() ? "" : ", ") + p.substr(1);
+        return "High: " + origin.action + "(" + params + ")";
+    }
+
+    // Lows bind `$name` by the head's positions, so each head parameter must
+    // be the compiled parameter at its place: by name (`point2` for ?point2)
+    // or by type (`point` for the one ?point1 - point). A name that belongs
+    // to another place is a misordered head, which would send the wrong object.
+    void check_rule_head(const rules::HighToLowRule& rule, const ActionOrigin& origin) {
+        for (std::size_t i = 0; i < rule.parameters.size(); ++i) {
+            const std::string& written = rule.parameters[i];
+            const auto& [name, type] = origin.parameters[i];
+            if (to_lower(written) == to_lower(name.substr(1))) continue;
+            const bool names_other =
+                std::any_of(origin.parameters.begin(), origin.parameters.end(),
+                            [&](const auto& p) { return to_lower(p.first.substr(1)) == to_lower(written); });
+            const auto of_type = std::count_if(origin.parameters.begin(), origin.parameters.end(),
+                                               [&](const auto& p) { return p.second == type; });
+            if (!names_other && to_lower(written) == to_lower(type) && of_type == 1) continue;
+            std::string message = "the rule for '" + rule.action + "' names '" + written + "' as parameter " +
+                                  std::to_string(i + 1) + ", where the action has " + name.substr(1) +
+                                  " (a " + type + ")";
+            if (names_other) message += "; '" + written + "' is another of its parameters";
+            Diagnostic& d = d_.error("compiler.rule-head-mismatch", rule.span, message);
+            d.element = "rules.high_to_low";
+            d.notes.push_back("the action's parameters, in order: write " + rule_head(origin));
+            d.notes.push_back(
+                "a parameter is named as in the action, or by its type when only one has that type");
+            return;
+        }
+    }
+
     void check_rules() {
         const auto& h2l = u_.rules.high_to_low.high_to_low;
         for (const auto& origin : bundle_.manifest.actions) {
@@ -679,19 +732,21 @@ private:
                         "the rule for '" + rule.action + "' names " + std::to_string(rule.parameters.size()) +
                             " parameter(s), the action has " + std::to_string(action.parameter_count));
                     d.element = "rules.high_to_low";
-                    std::string params;
-                    for (const auto& [p, t] : origin.parameters)
-                        params += (params.empty() ? "" : ", ") + p.substr(1);
-                    d.notes.push_back("write High: " + origin.action + "(" + params + ")");
+                    d.notes.push_back("write " + rule_head(origin));
+                } else {
+                    check_rule_head(rule, origin);
                 }
             }
-            if (!found && origin.kind != ActionKind::recovery) {
+            if (!found && origin.kind != ActionKind::recovery && !origin.bookkeeping) {
                 const usecase::Edge* edge = u_.find_edge(origin.edges.front().edge);
-                Diagnostic& d = d_.warning("compiler.missing-rule",
-                                           edge->action_span.known() ? edge->action_span : edge->span,
-                                           "action '" + origin.action +
-                                               "' has no high-to-low rule: the robot will do nothing for it");
+                Diagnostic& d = d_.warning(
+                    "compiler.missing-rule", edge->action_span.known() ? edge->action_span : edge->span,
+                    "action '" + origin.action +
+                        "' has no high-to-low rule: a run will not start until it has one");
                 d.element = edge->id.str();
+                d.notes.push_back(
+                    "add a rule `" + rule_head(origin) +
+                    "`, or mark the action `bookkeeping: true` if the robot has nothing to do for it");
             }
         }
         if (robot_ == nullptr) {
@@ -745,7 +800,14 @@ std::string read_text(const std::string& path) {
 }  // namespace
 
 Result<Bundle> compile(const UseCase& use_case, const usecase::RobotProfile* robot, const Options& options) {
-    return Compiler(use_case, robot, options).run();
+    if (options.extension.empty()) return Compiler(use_case, robot, options).run();
+    UseCase extended = use_case;
+    DiagnosticList diagnostics = usecase::extend_problem(extended, options.extension);
+    if (diagnostics.has_errors()) return Result<Bundle>(std::move(diagnostics));
+    auto result = Compiler(extended, robot, options).run();
+    diagnostics.append(result.diagnostics());
+    if (!result.ok()) return Result<Bundle>(std::move(diagnostics));
+    return Result<Bundle>(std::move(result).value(), std::move(diagnostics));
 }
 
 Result<Bundle> compile_file(const std::string& use_case_path, const std::string& robot_dir,

@@ -35,6 +35,7 @@
 #include "core/result.h"
 #include "pddl/ast.h"
 #include "rules/ast.h"
+#include "usecase/problem_extension.h"
 #include "usecase/robot_profile.h"
 #include "usecase/use_case.h"
 
@@ -64,6 +65,7 @@ struct ActionOrigin {
     std::vector<EdgeBinding> edges;                               // empty for recovery actions
     usecase::StateId checkpoint;                                  // recovery actions
     std::string event;                                            // recovery actions
+    bool bookkeeping = false;  // every edge says `bookkeeping: true`: sends nothing, needs no rule
     std::vector<ElementOrigin> preconditions;
     std::vector<ElementOrigin> effects;
 };
@@ -121,6 +123,9 @@ struct Bundle {
 struct Options {
     bool reachability = true;      // relaxed-reachability diagnostics
     bool unused_catalogue = true;  // profile.unused-* infos
+    // Objects, initial facts and goals added to one problem before the use
+    // case is checked and compiled (missions with parameters).
+    usecase::ProblemExtension extension;
 };
 
 // `robot` may be null: the robot checks are skipped with a warning

@@ -6,7 +6,7 @@ namespace optio::compiler::lifting {
 
 Arg Lifter::arg(const std::string& object) {
     const usecase::ObjectDecl* decl = use_case_.find_object(object);
-    if (decl != nullptr && decl->fixed) return Arg{false, 0, object};
+    if (decl != nullptr && decl->fixed && keep_fixed_) return Arg{false, 0, object};
     auto it = index_.find(object);
     if (it != index_.end()) return Arg{true, it->second, {}};
     const std::string type = decl != nullptr && !decl->type.empty() ? decl->type : "object";
@@ -99,9 +99,9 @@ std::vector<std::string> Schema::canonical_lines() const {
     return lines;
 }
 
-Schema lift_edge(const usecase::UseCase& u, const usecase::Edge& edge) {
+Schema lift_edge(const usecase::UseCase& u, const usecase::Edge& edge, bool keep_fixed) {
     Schema schema;
-    Lifter lifter(u);
+    Lifter lifter(u, keep_fixed);
     const usecase::PartialState* source = u.find_state(edge.source);
     const std::string from_state = "state:" + edge.source.str();
     const std::string from_edge = "edge:" + edge.id.str();

@@ -69,10 +69,12 @@ struct Schema {
     [[nodiscard]] std::vector<std::string> canonical_lines() const;
 };
 
-// Lifts objects in order of first appearance; fixed objects stay constants.
+// Lifts objects in order of first appearance; fixed objects stay constants
+// unless keep_fixed is false (then they are lifted like any other object).
 class Lifter {
 public:
-    explicit Lifter(const usecase::UseCase& use_case) : use_case_(use_case) {}
+    explicit Lifter(const usecase::UseCase& use_case, bool keep_fixed = true)
+        : use_case_(use_case), keep_fixed_(keep_fixed) {}
     Arg arg(const std::string& object);
     Atom atom(const usecase::Fact& fact, std::string origin);
     Term term(const usecase::NumericTerm& term);
@@ -80,6 +82,7 @@ public:
 
 private:
     const usecase::UseCase& use_case_;
+    bool keep_fixed_ = true;
     std::map<std::string, std::size_t> index_;
     std::vector<std::string> objects_;
     std::vector<std::string> names_;
@@ -87,6 +90,7 @@ private:
     std::map<std::string, int> counters_;
 };
 
-[[nodiscard]] Schema lift_edge(const usecase::UseCase& use_case, const usecase::Edge& edge);
+[[nodiscard]] Schema lift_edge(const usecase::UseCase& use_case, const usecase::Edge& edge,
+                               bool keep_fixed = true);
 
 }  // namespace optio::compiler::lifting

@@ -616,6 +616,10 @@ RunResult Execution::run() {
         e.value = mission_.use_case;
         emit();
     }
+    // A run whose actions would silently send the robot nothing never starts.
+    if (const auto refused = check_mission(mission_); refused.has_errors()) {
+        return finish(RunStatus::failed, refused.items().front().message);
+    }
     try {
         link_.connect();
     } catch (const std::exception& error) {

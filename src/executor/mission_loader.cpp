@@ -114,11 +114,14 @@ Result<LoadedMission> load_bundle_folder(const std::string& folder, const std::s
     auto low = rules::read_rules_file((fs::path(folder) / "low_to_high.rules").string());
     if (!low.ok()) return low.diagnostics();
     merge_rules(mission, *high, *low);
+    mission.rules_source = (fs::path(folder) / "high_to_low.rules").string();
     mission.catalogue = robot->catalogue;
     mission.link = robot->link;
     for (const auto& action : manifest.value("actions", nlohmann::json::array())) {
         if (action.value("kind", "") == "recovery")
             mission.recovery_actions.insert(action.value("action", ""));
+        if (action.value("bookkeeping", false))
+            mission.bookkeeping_actions.insert(action.value("action", ""));
     }
     for (const auto& predicate : manifest.value("predicates", nlohmann::json::array())) {
         if (predicate.contains("event")) mission.event_predicates.insert(predicate.value("predicate", ""));
@@ -159,6 +162,11 @@ Result<Mission> mission_from_bundle(const compiler::Bundle& bundle, const usecas
     mission.link = robot.link;
     for (const auto& action : bundle.manifest.actions) {
         if (action.kind == compiler::ActionKind::recovery) mission.recovery_actions.insert(action.action);
+        if (action.bookkeeping) mission.bookkeeping_actions.insert(action.action);
+    }
+    mission.rules_source = "the use case's rules (high_to_low)";
+    for (const auto& source : bundle.manifest.sources) {
+        if (source.role == "use case") mission.rules_source = source.path + " (rules.high_to_low)";
     }
     for (const auto& predicate : bundle.manifest.predicates) {
         if (!predicate.event.empty()) mission.event_predicates.insert(predicate.predicate);
@@ -173,14 +181,26 @@ Result<Mission> mission_from_bundle(const compiler::Bundle& bundle, const usecas
 }
 
 Result<LoadedMission> load_mission(const std::string& path, const std::string& problem,
-                                   const std::string& robot_dir) {
+                                   const std::string& robot_dir, const usecase::ProblemExtension& extension) {
     std::error_code error;
     if (!fs::exists(path, error)) {
         return error_at("executor.no-such-input", path,
                         "no use case file or bundle folder at '" + path + "'");
     }
-    if (fs::is_directory(path, error)) return load_bundle_folder(path, problem, robot_dir);
-    auto bundle = compiler::compile_file(path, robot_dir);
+    if (fs::is_directory(path, error)) {
+        if (!extension.empty()) {
+            return error_at(
+                "executor.extension-needs-use-case", path,
+                "objects, initial facts and goals can only be added to a use case file, not to the "
+                "compiled bundle '" +
+                    path + "': run the use case's .yaml file");
+        }
+        return load_bundle_folder(path, problem, robot_dir);
+    }
+    compiler::Options options;
+    options.extension = extension;
+    options.extension.problem = problem;
+    auto bundle = compiler::compile_file(path, robot_dir, options);
     if (!bundle.ok()) return bundle.diagnostics();
     // The profile the compiler used: given, else <dir of file>/../robots/<robot>.
     std::string profile_dir = robot_dir;

@@ -11,6 +11,7 @@
 #include "compiler/compiler.h"
 #include "core/result.h"
 #include "executor/mission.h"
+#include "usecase/problem_extension.h"
 #include "usecase/robot_profile.h"
 
 namespace optio::executor {
@@ -22,9 +23,12 @@ struct LoadedMission {
     DiagnosticList warnings;
 };
 
-// `problem` = "" picks the first problem.
+// `problem` = "" picks the first problem. `extension` adds objects, initial
+// facts and goals to that problem (usecase/problem_extension.h); it needs a
+// use case file: a compiled bundle refuses it (executor.extension-needs-use-case).
 [[nodiscard]] Result<LoadedMission> load_mission(const std::string& path, const std::string& problem = {},
-                                                 const std::string& robot_dir = {});
+                                                 const std::string& robot_dir = {},
+                                                 const usecase::ProblemExtension& extension = {});
 
 [[nodiscard]] Result<Mission> mission_from_bundle(const compiler::Bundle& bundle,
                                                   const usecase::RobotProfile& robot,

@@ -151,6 +151,10 @@ struct Edge {
     std::vector<Fact> add;
     std::vector<Fact> del;
     std::vector<NumericChange> numeric;
+    // Bookkeeping: the action sends the robot nothing and its effects are
+    // believed (`bookkeeping: true`). Any other action needs a high-to-low
+    // rule before a run may start.
+    bool bookkeeping = false;
     SourceSpan span;
     SourceSpan action_span;
     SourceSpan source_span;

@@ -192,16 +192,20 @@ TEST(Bundle, FixedObjectsStayConstants) {
     for (auto& o : u.objects) {
         if (o.name == "hall_announce") o.fixed = true;
     }
-    // The two move edges now lift differently (the hall is a constant in both, on
-    // different sides): the compiler reports it instead of picking one.
-    auto conflict = compile(u, nullptr);
-    ASSERT_FALSE(conflict.ok());
-    EXPECT_EQ(conflict.diagnostics().items().front().code, "compiler.conflicting-schema");
+    u.rules = {};
+    // The two move edges would lift differently (the hall is a constant in both,
+    // on different sides): move lifts the fixed hall instead, and stays one
+    // action of two parameters, while the other actions keep the constant.
+    auto unified = compile(u, nullptr);
+    ASSERT_TRUE(unified.ok()) << format_diagnostics(unified.diagnostics());
+    EXPECT_EQ(unified->domain.action(*unified->domain.find_action("move")).parameter_count, 2u);
+    EXPECT_EQ(testing::plan_lines(testing::reread(unified.value(), "lunch")),
+              (std::vector<std::string>{"0: (MOVE CHARGING_BASE HALL_ANNOUNCE)", "1: (PLAY_SOUND)",
+                                        "2: (SAY_MENU)", "3: (MOVE HALL_ANNOUNCE CHARGING_BASE)"}));
     // With distinct names, the hall stays a constant and the actions lose that parameter.
     for (auto& e : u.edges) {
         if (e.id.str() == "go_back") e.action = "go_home";
     }
-    u.rules = {};
     auto result = compile(u, nullptr);
     ASSERT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
     ASSERT_EQ(result->domain.constants.size(), 1u);
