@@ -424,9 +424,9 @@ private:
         std::vector<const usecase::Edge*> edges;
         std::set<usecase::StateId> visited = {checkpoint};
         std::vector<usecase::StateId> queue = {checkpoint};
-        while (!queue.empty()) {
-            const usecase::StateId state = queue.back();
-            queue.pop_back();
+        // Breadth first, so that edges come in flow order from the checkpoint.
+        for (std::size_t next = 0; next < queue.size(); ++next) {
+            const usecase::StateId state = queue[next];
             for (const auto& e : u_.edges) {
                 if (e.source != state) continue;
                 edges.push_back(&e);
@@ -436,6 +436,35 @@ private:
             }
         }
         return edges;
+    }
+
+    static bool is_checkpoint_fact(const usecase::PartialState& checkpoint, const usecase::Fact& fact) {
+        return std::any_of(checkpoint.facts.begin(), checkpoint.facts.end(),
+                           [&](const usecase::Fact& c) { return !c.negated && c.same_atom(fact); });
+    }
+
+    bool over_constants(const usecase::Fact& fact) const {
+        return std::all_of(fact.args.begin(), fact.args.end(), [&](const std::string& a) {
+            const usecase::ObjectDecl* object = u_.find_object(a);
+            return object != nullptr && object->fixed;
+        });
+    }
+
+    // Some arrow adds a fact of this predicate; predicates an arrow replaces (adds and
+    // deletes, as a move does with the location) are recorded in `replaced`.
+    bool achieved_by_some_edge(const usecase::Fact& fact, std::set<std::string>& replaced) const {
+        bool achieved = false;
+        for (const auto& e : u_.edges) {
+            const auto changes = usecase::effective_changes(u_, e);
+            for (const auto& f : changes.add) {
+                if (f.predicate != fact.predicate) continue;
+                achieved = true;
+                if (std::any_of(changes.del.begin(), changes.del.end(),
+                                [&](const usecase::Fact& d) { return d.predicate == f.predicate; }))
+                    replaced.insert(f.predicate);
+            }
+        }
+        return achieved;
     }
 
     void build_recoveries() {
@@ -449,18 +478,27 @@ private:
 
     void add_recovery(const usecase::ExogenousEvent& event, const usecase::PartialState& checkpoint) {
         const auto edges = segment(checkpoint.id);
-        // Facts added downstream, except values that an edge replaces (it adds and deletes
-        // the same predicate, as a move does with the robot's location): those stay as observed.
+        // What the flow changed since the checkpoint, by each fact's first change in flow
+        // order: first added, it did not hold at the checkpoint and is deleted; first
+        // deleted, it held and is added back. Values that an edge replaces (it adds and
+        // deletes the same predicate, as a move does with the robot's location) stay as
+        // observed.
         std::set<std::string> replaced;
         std::vector<usecase::Fact> added;
+        std::vector<usecase::Fact> restored;
+        std::set<std::string> seen;
         for (const auto* e : edges) {
             const auto changes = usecase::effective_changes(u_, *e);
             for (const auto& f : changes.add) {
-                added.push_back(f);
-                const bool also_deleted =
-                    std::any_of(changes.del.begin(), changes.del.end(),
-                                [&](const usecase::Fact& d) { return d.predicate == f.predicate; });
-                if (also_deleted) replaced.insert(f.predicate);
+                if (std::any_of(changes.del.begin(), changes.del.end(),
+                                [&](const usecase::Fact& d) { return d.predicate == f.predicate; }))
+                    replaced.insert(f.predicate);
+            }
+            for (const auto& f : changes.del) {
+                if (seen.insert(f.text()).second) restored.push_back(f);
+            }
+            for (const auto& f : changes.add) {
+                if (seen.insert(f.text()).second) added.push_back(f);
             }
         }
         pddl::Action action;
@@ -511,13 +549,20 @@ private:
         clear.args = event_args;
         eff.children.push_back(dom().formulas.add(clear));
         origin.effects.push_back({"(not " + event_text + ")", "event:" + event.predicate});
+        const bool keep = checkpoint.checkpoint_recovery == usecase::CheckpointRecovery::keep;
+        if (!keep) {
+            // Re-achieve: the checkpoint's facts that the flow achieves go too (the ones no arrow
+            // adds are static, the use case's ground truth, and stay).
+            for (const auto& c : checkpoint.facts) {
+                if (!c.negated && achieved_by_some_edge(c, replaced)) added.push_back(c);
+            }
+        }
         std::set<std::string> done;
         for (const auto& f : added) {
-            // Facts of the checkpoint itself must hold for the restart, so they stay.
-            const bool at_checkpoint =
-                std::any_of(checkpoint.facts.begin(), checkpoint.facts.end(),
-                            [&](const usecase::Fact& c) { return !c.negated && c.same_atom(f); });
-            if (at_checkpoint || replaced.count(f.predicate) || u_.find_event(f.predicate)) continue;
+            // Keep: facts of the checkpoint itself hold for the restart, so they stay.
+            const bool at_checkpoint = is_checkpoint_fact(checkpoint, f);
+            if ((keep && at_checkpoint) || replaced.count(f.predicate) || u_.find_event(f.predicate))
+                continue;
             // Every non-fixed argument is quantified: the restart must not depend on a binding choice.
             pddl::EffectNode del;
             del.kind = pddl::EffectKind::del;
@@ -555,6 +600,18 @@ private:
             }
             eff.children.push_back(id);
             origin.effects.push_back({"(not " + text + ")", from});
+        }
+        for (const auto& f : restored) {
+            if (!keep && is_checkpoint_fact(checkpoint, f)) continue;  // re-achieved, not restored
+            if (replaced.count(f.predicate) || u_.find_event(f.predicate) || !over_constants(f)) continue;
+            // Only facts over fixed objects (or none) can be added back: the others name
+            // objects the recovery does not bind, and stay as observed.
+            pddl::EffectNode add;
+            add.kind = pddl::EffectKind::add;
+            add.predicate = predicate_ids_.at(f.predicate);
+            for (const auto& a : f.args) add.args.push_back(pddl::Term::object(constant_ids_.at(a)));
+            eff.children.push_back(dom().formulas.add(std::move(add)));
+            origin.effects.push_back({f.text(), from});
         }
         action.effect = dom().formulas.add(std::move(eff));
         dom().actions.push_back(std::move(action));

@@ -504,7 +504,9 @@ private:
         state.span = span(node);
         state.id = read_id(node, "a state");
         const std::string element = state.id.str();
-        check_keys(node, {"id", "label", "facts", "conditions", "checkpoint", "position"}, element);
+        check_keys(node,
+                   {"id", "label", "facts", "conditions", "checkpoint", "checkpoint_recovery", "position"},
+                   element);
         state.label = optional_text(node, "label", element);
         read_facts(node, "facts", element, state.facts, true);
         for_each_scalar(node, "conditions", element, [&](const YAML::Node& item) {
@@ -512,6 +514,19 @@ private:
                 state.conditions.push_back(*c);
         });
         state.checkpoint = optional_bool(node, "checkpoint", element);
+        if (auto recovery = get(node, "checkpoint_recovery"); recovery && !recovery->IsNull()) {
+            auto text = scalar(*recovery, "'checkpoint_recovery'", element);
+            if (text && *text == "reachieve") {
+                state.checkpoint_recovery = CheckpointRecovery::reachieve;
+            } else if (text && *text != "keep") {
+                error("usecase.wrong-type", content_span(*recovery),
+                      "'checkpoint_recovery' must be 'keep' or 'reachieve', found '" + *text + "'", element);
+            }
+            if (!state.checkpoint) {
+                error("usecase.wrong-type", content_span(*recovery),
+                      "'checkpoint_recovery' needs 'checkpoint: true' on the same state", element);
+            }
+        }
         if (auto position = get(node, "position"); position && !position->IsNull()) {
             if (expect_map(*position, "'position'", element)) {
                 check_keys(*position, {"x", "y"}, element);

@@ -129,12 +129,19 @@ struct Position {
 };
 
 // A box of the drawing: the facts that must hold for the robot to be "there".
+// What a checkpoint recovery does with the checkpoint's own facts.
+enum class CheckpointRecovery {
+    keep,       // they stay: the flow resumes just after the checkpoint (no greeting again)
+    reachieve,  // the ones the flow achieved are deleted too: the flow redoes the checkpoint's own step
+};
+
 struct PartialState {
     StateId id;
     std::string label;
     std::vector<Fact> facts;
     std::vector<NumericCondition> conditions;
     bool checkpoint = false;
+    CheckpointRecovery checkpoint_recovery = CheckpointRecovery::keep;  // `checkpoint_recovery:`
     std::optional<Position> position;
     SourceSpan span;
 };

@@ -92,6 +92,8 @@ public:
                 item(1, "id", s.id.str());
                 text(2, "label", s.label);
                 if (s.checkpoint) raw(2, "checkpoint: true");
+                if (s.checkpoint_recovery == CheckpointRecovery::reachieve)
+                    raw(2, "checkpoint_recovery: reachieve");
                 if (s.position)
                     raw(2, "position: {x: " + number(s.position->x) + ", y: " + number(s.position->y) + "}");
                 facts(2, "facts", s.facts);

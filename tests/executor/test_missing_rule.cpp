@@ -9,10 +9,7 @@
 
 #include "executor/executor.h"
 #include "executor/mission_loader.h"
-#include "executor/planner_source.h"
-#include "robot/sim/simulated_robot.h"
-#include "robot/sim_link.h"
-#include "support.h"
+#include "sim_run.h"
 
 using namespace optio;
 using namespace optio::executor;
@@ -57,21 +54,6 @@ protected:
     }
     [[nodiscard]] fs::path path() const { return root_ / "usecases" / "announcer.yaml"; }
 
-    // Runs the mission on the simulated robot; returns the commands it received.
-    std::vector<std::string> run(const Mission& mission, RunResult& result) {
-        robot::VirtualClock clock;
-        std::ostringstream robot_out;
-        robot::sim::SimulatedRobot robot(clock, {}, &robot_out);
-        robot::SimLink link(robot);
-        auto source = ReplannerSource::create(mission);
-        if (!source.ok()) throw std::runtime_error(format_diagnostics(source.diagnostics()));
-        Execution execution(mission, **source, link, clock);
-        std::vector<RunEvent> events;
-        execution.subscribe([&](const RunEvent& event) { events.push_back(event); });
-        result = execution.run();
-        return optio::executor::testing::command_lines(events);
-    }
-
     fs::path root_;
     std::string text_;
 };
@@ -86,11 +68,11 @@ TEST_F(AnnouncerWithoutPlaySoundRule, CheckNamesTheActionAndTheRuleFile) {
 }
 
 TEST_F(AnnouncerWithoutPlaySoundRule, TheRunDoesNotStartAndSendsNothing) {
-    RunResult result;
-    const auto commands = run(load(text_), result);
-    EXPECT_EQ(result.status, RunStatus::failed);
-    EXPECT_NE(result.reason.find("'play_sound' has no high-to-low rule"), std::string::npos) << result.reason;
-    EXPECT_TRUE(commands.empty());
+    const auto run = executor::testing::run_on_sim(load(text_));
+    EXPECT_EQ(run.result.status, RunStatus::failed);
+    EXPECT_NE(run.result.reason.find("'play_sound' has no high-to-low rule"), std::string::npos)
+        << run.result.reason;
+    EXPECT_TRUE(run.commands.empty());
 }
 
 TEST_F(AnnouncerWithoutPlaySoundRule, MarkedAsBookkeepingItRunsAndSendsNothingForIt) {
@@ -100,12 +82,12 @@ TEST_F(AnnouncerWithoutPlaySoundRule, MarkedAsBookkeepingItRunsAndSendsNothingFo
                  "    bookkeeping: true\n");
     const Mission mission = load(marked);
     EXPECT_TRUE(check_mission(mission).empty());
-    RunResult result;
-    const auto commands = run(mission, result);
-    EXPECT_EQ(result.status, RunStatus::goals_reached) << result.reason;
-    EXPECT_EQ(result.actions_done, 4);
-    for (const auto& command : commands) EXPECT_EQ(command.find("playSound"), std::string::npos) << command;
-    EXPECT_FALSE(commands.empty());
+    const auto run = executor::testing::run_on_sim(mission);
+    EXPECT_EQ(run.result.status, RunStatus::goals_reached) << run.result.reason;
+    EXPECT_EQ(run.result.actions_done, 4);
+    for (const auto& command : run.commands)
+        EXPECT_EQ(command.find("playSound"), std::string::npos) << command;
+    EXPECT_FALSE(run.commands.empty());
 }
 
 }  // namespace

@@ -1,15 +1,13 @@
 // Missions with parameters: objects, initial facts and goals added to a
 // problem for one run, checked like the file and located at the argument.
+#include <algorithm>
 #include <filesystem>
-#include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "executor/executor.h"
 #include "executor/mission_loader.h"
-#include "executor/planner_source.h"
-#include "robot/sim/simulated_robot.h"
-#include "robot/sim_link.h"
+#include "sim_run.h"
 
 using namespace optio;
 using namespace optio::executor;
@@ -38,19 +36,11 @@ TEST(MissionParameters, AnExtendedProblemRunsToItsNewGoal) {
     ASSERT_TRUE(loaded.ok()) << format_diagnostics(loaded.diagnostics());
     const Mission& mission = loaded->mission;
     ASSERT_TRUE(mission.problem->find_object("ana").has_value());
-    robot::VirtualClock clock;
-    std::ostringstream robot_out;
-    robot::sim::SimulatedRobot robot(clock, {}, &robot_out);
-    robot::SimLink link(robot);
-    auto source = ReplannerSource::create(mission);
-    ASSERT_TRUE(source.ok()) << format_diagnostics(source.diagnostics());
-    Execution execution(mission, **source, link, clock);
-    const RunResult result = execution.run();
-    EXPECT_EQ(result.status, RunStatus::goals_reached) << result.reason;
-    pddl::GroundAtom attended{
-        *mission.domain->find_predicate("attended"), {*mission.problem->find_object("ana")}, {}};
-    EXPECT_TRUE(execution.belief().holds(attended));
-    EXPECT_NE(robot_out.str().find("CALL_PATIENT ana IN hall_tv"), std::string::npos) << robot_out.str();
+    const auto run = executor::testing::run_on_sim(mission);
+    EXPECT_EQ(run.result.status, RunStatus::goals_reached) << run.result.reason;
+    EXPECT_NE(std::find(run.actions_done.begin(), run.actions_done.end(), "(say_bye ana)"),
+              run.actions_done.end());
+    EXPECT_NE(run.robot_output.find("CALL_PATIENT ana IN hall_tv"), std::string::npos) << run.robot_output;
 }
 
 TEST(MissionParameters, TheFileIsUnchanged) {

@@ -74,7 +74,14 @@ export function Inspector({ model, selection, problem, onChange, onSelect, onPro
         <section className="selected" data-testid="state-inspector">
           <h3>Situation <code>{state.id}</code></h3>
           <label>Name <input data-testid="state-edit-label" value={state.label ?? ''} onChange={(e) => onChange(updateState(model, state.id, { label: e.target.value }))} /></label>
-          <label className="check"><input type="checkbox" data-testid="state-checkpoint" checked={!!state.checkpoint} onChange={(e) => onChange(updateState(model, state.id, { checkpoint: e.target.checked || undefined }))} /> Checkpoint (restart here after an interruption)</label>
+          <label className="check"><input type="checkbox" data-testid="state-checkpoint" checked={!!state.checkpoint} onChange={(e) => onChange(updateState(model, state.id, { checkpoint: e.target.checked || undefined, checkpoint_recovery: e.target.checked ? state.checkpoint_recovery : undefined }))} /> Checkpoint (restart here after an interruption)</label>
+          {state.checkpoint && (
+            <label>After an interruption <select data-testid="state-checkpoint-recovery" value={state.checkpoint_recovery ?? 'keep'}
+              onChange={(e) => onChange(updateState(model, state.id, { checkpoint_recovery: e.target.value === 'reachieve' ? 'reachieve' : undefined }))}>
+              <option value="keep">keep what was reached here, go on from here</option>
+              <option value="reachieve">do the step that reached here again</option>
+            </select></label>
+          )}
           <h4>Facts that hold here</h4>
           <FactList facts={state.facts ?? []} testId="state-facts" onRemove={(i) => onChange(updateState(model, state.id, { facts: (state.facts ?? []).filter((_, j) => j !== i) }))} />
           <FactInput model={model} testId="fact-input" onAdd={(fact, m) => {
@@ -90,6 +97,8 @@ export function Inspector({ model, selection, problem, onChange, onSelect, onPro
           <h3>Action <code>{edge.id}</code></h3>
           <label>Action name <input data-testid="edge-edit-name" value={edge.name} onChange={(e) => onChange(updateEdge(model, edge.id, { name: slug(e.target.value) }))} /></label>
           <p className="help">From <b>{states.find((s) => s.id === edge.source)?.label ?? edge.source}</b> to <b>{states.find((s) => s.id === edge.target)?.label ?? edge.target}</b>.</p>
+          <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
+            onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>
           <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={edge.add !== undefined || edge.delete !== undefined}
             onChange={(e) => {
               const derived = edgeChanges(model, { ...edge, add: undefined, delete: undefined });

@@ -11,6 +11,7 @@ export interface State {
   id: string;
   label?: string;
   checkpoint?: boolean;
+  checkpoint_recovery?: 'keep' | 'reachieve';
   position?: Position;
   facts?: string[];
   conditions?: string[];
@@ -23,6 +24,7 @@ export interface Edge {
   add?: string[];
   delete?: string[];
   numeric?: string[];
+  bookkeeping?: boolean;
 }
 export interface OptionGroup { name: string; colour?: string; description?: string; states?: string[]; actions?: string[] }
 export interface ExogenousEvent { predicate: string; recovery?: 'handlers' | 'checkpoint'; description?: string }
