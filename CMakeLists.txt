@@ -11,6 +11,16 @@ option(OPTIO_BUILD_BENCH "Build the benchmark drivers under bench/" ON)
 option(OPTIO_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 option(OPTIO_WERROR "Treat warnings as errors" OFF)
 
+# The full IPC benchmark set: optional input of bench/ and of the tests that go
+# beyond the in-repo corpus (tests/corpus); they skip, saying so, without it.
+# Default: ../shared/benchmarks beside the source tree, when it exists.
+set(optio_default_benchmarks "")
+if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/../shared/benchmarks")
+  get_filename_component(optio_default_benchmarks "${CMAKE_CURRENT_SOURCE_DIR}/../shared/benchmarks" ABSOLUTE)
+endif()
+set(OPTIO_BENCHMARKS_DIR "${optio_default_benchmarks}" CACHE PATH
+    "Folder of the full benchmark set (<domain>/domain.pddl, instance-N.pddl); empty: none")
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(build_types)
 include(warnings)

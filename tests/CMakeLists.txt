@@ -6,9 +6,12 @@ function(optio_test name)
   file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
   add_executable(test_${name} ${sources})
   target_link_libraries(test_${name} PRIVATE optio_warnings ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  # Benchmark PDDL: the corpus in tests/corpus, and the optional full set
+  # (OPTIO_BENCHMARKS_DIR, overridable from the environment): support/benchmark_sets.h.
+  target_include_directories(test_${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
   target_compile_definitions(test_${name} PRIVATE
     OPTIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    OPTIO_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+    OPTIO_BENCHMARKS_DIR="${OPTIO_BENCHMARKS_DIR}"
     OPTIO_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()

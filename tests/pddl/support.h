@@ -6,6 +6,7 @@
 #include <sstream>
 #include <string>
 
+#include "benchmark_sets.h"
 #include "pddl/ast.h"
 
 namespace optio::pddl::testing {
@@ -13,8 +14,9 @@ namespace optio::pddl::testing {
 inline std::string fixture(const std::string& name) {
     return std::string(OPTIO_SOURCE_DIR) + "/tests/pddl/" + name;
 }
+// A file of the benchmark corpus (tests/corpus): benchmark("blocksworld/domain.pddl").
 inline std::string benchmark(const std::string& name) {
-    return std::string(OPTIO_SHARED_DIR) + "/benchmarks/" + name;
+    return test_corpus::corpus_file(name);
 }
 
 inline std::string slurp(const std::string& path) {

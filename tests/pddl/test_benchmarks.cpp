@@ -1,5 +1,7 @@
-// Every domain and problem under /work/shared/benchmarks reads and checks
-// without errors, and the round trip read -> write -> read -> write holds.
+// Every domain and problem of a benchmark collection reads and checks without
+// errors, and the round trip read -> write -> read -> write holds. Always on
+// the corpus in tests/corpus; also on the full set when OPTIO_BENCHMARKS_DIR
+// names it (support/benchmark_sets.h), skipped with a message otherwise.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -22,9 +24,8 @@ struct BenchmarkSet {
     std::vector<fs::path> problems;
 };
 
-std::vector<BenchmarkSet> benchmark_sets() {
+std::vector<BenchmarkSet> benchmark_sets(const fs::path& root) {
     std::vector<BenchmarkSet> sets;
-    const fs::path root = fs::path(OPTIO_SHARED_DIR) / "benchmarks";
     for (const auto& entry : fs::directory_iterator(root)) {
         if (!entry.is_directory() || !fs::exists(entry.path() / "domain.pddl")) continue;
         BenchmarkSet set{entry.path() / "domain.pddl", {}};
@@ -50,11 +51,36 @@ void expect_clean(const DiagnosticList& diagnostics, const fs::path& path) {
     }
 }
 
+// A collection and the least it must hold, so that a missing folder fails.
+struct Collection {
+    const char* name;
+    std::size_t domains, problems;
+};
+// Test names and ctest's listing show the collection by its name.
+void PrintTo(const Collection& collection, std::ostream* out) {
+    *out << collection.name;
+}
+
+class Benchmarks : public ::testing::TestWithParam<Collection> {
+protected:
+    void SetUp() override {
+        if (std::string(GetParam().name) == "corpus") {
+            root_ = test_corpus::corpus_dir();
+            return;
+        }
+        const auto dir = test_corpus::full_set_dir();
+        if (!dir) GTEST_SKIP() << test_corpus::full_set_missing();
+        ASSERT_TRUE(test_corpus::is_full_set(*dir));
+        root_ = *dir;
+    }
+    fs::path root_;
+};
+
 }  // namespace
 
-TEST(Benchmarks, EveryDomainAndProblemReadsAndChecksClean) {
-    const auto sets = benchmark_sets();
-    ASSERT_GE(sets.size(), 19u);
+TEST_P(Benchmarks, EveryDomainAndProblemReadsAndChecksClean) {
+    const auto sets = benchmark_sets(root_);
+    ASSERT_GE(sets.size(), GetParam().domains);
     std::size_t problems = 0;
     for (const auto& set : sets) {
         auto domain = read_domain_file(set.domain.string());
@@ -68,11 +94,11 @@ TEST(Benchmarks, EveryDomainAndProblemReadsAndChecksClean) {
             ++problems;
         }
     }
-    EXPECT_GE(problems, 300u);
+    EXPECT_GE(problems, GetParam().problems);
 }
 
-TEST(Benchmarks, RoundTripGivesTheSameModelAndTheSameText) {
-    for (const auto& set : benchmark_sets()) {
+TEST_P(Benchmarks, RoundTripGivesTheSameModelAndTheSameText) {
+    for (const auto& set : benchmark_sets(root_)) {
         auto domain = read_domain_file(set.domain.string());
         ASSERT_TRUE(domain.ok());
         const std::string domain_text = write_domain(*domain);
@@ -92,3 +118,9 @@ TEST(Benchmarks, RoundTripGivesTheSameModelAndTheSameText) {
         }
     }
 }
+
+// The corpus: 19 domains, 44 problems (tests/corpus/README.md); the full set
+// as of docs/benchmarks-planner.md: 19 domains, 311 problems.
+INSTANTIATE_TEST_SUITE_P(Collections, Benchmarks,
+                         ::testing::Values(Collection{"corpus", 19, 44}, Collection{"full_set", 19, 300}),
+                         [](const ::testing::TestParamInfo<Collection>& param) { return param.param.name; });

@@ -1,5 +1,7 @@
-// The validator accepts every reference plan under benchmarks/*/plans and
-// rejects mutated plans naming the step that fails.
+// The validator accepts every reference plan under <collection>/*/plans and
+// rejects mutated plans naming the step that fails. Always on the corpus in
+// tests/corpus; also on the full set when OPTIO_BENCHMARKS_DIR names it
+// (support/benchmark_sets.h), skipped with a message otherwise.
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -20,9 +22,8 @@ struct Case {
     fs::path domain, problem, plan;
 };
 
-std::vector<Case> reference_plans() {
+std::vector<Case> reference_plans(const fs::path& root) {
     std::vector<Case> cases;
-    const fs::path root = fs::path(OPTIO_SHARED_DIR) / "benchmarks";
     for (const auto& dir : fs::directory_iterator(root)) {
         if (!fs::exists(dir.path() / "plans")) continue;
         for (const auto& plan : fs::directory_iterator(dir.path() / "plans")) {
@@ -50,11 +51,36 @@ Loaded load(const Case& c) {
     return {std::move(*domain), std::move(*problem), std::move(*plan)};
 }
 
+// A collection and the least number of reference plans it holds.
+struct Collection {
+    const char* name;
+    std::size_t plans;
+};
+// Test names and ctest's listing show the collection by its name.
+void PrintTo(const Collection& collection, std::ostream* out) {
+    *out << collection.name;
+}
+
+class ReferencePlans : public ::testing::TestWithParam<Collection> {
+protected:
+    void SetUp() override {
+        if (std::string(GetParam().name) == "corpus") {
+            cases_ = reference_plans(test_corpus::corpus_dir());
+            return;
+        }
+        const auto dir = test_corpus::full_set_dir();
+        if (!dir) GTEST_SKIP() << test_corpus::full_set_missing();
+        ASSERT_TRUE(test_corpus::is_full_set(*dir));
+        cases_ = reference_plans(*dir);
+    }
+    std::vector<Case> cases_;
+};
+
 }  // namespace
 
-TEST(Validator, AcceptsEveryReferencePlan) {
-    const auto cases = reference_plans();
-    ASSERT_GE(cases.size(), 270u);
+TEST_P(ReferencePlans, AreAllAccepted) {
+    const auto& cases = cases_;
+    ASSERT_GE(cases.size(), GetParam().plans);
     for (const auto& c : cases) {
         const Loaded l = load(c);
         ASSERT_FALSE(l.plan.steps.empty()) << c.plan;
@@ -68,8 +94,8 @@ TEST(Validator, AcceptsEveryReferencePlan) {
 
 // Appends, after the goal is reached, the first step of the plan that is not
 // applicable there; the validator must name exactly that step.
-TEST(Validator, RejectsABadStepAppendedAfterTheGoalNamingThatStep) {
-    for (const auto& c : reference_plans()) {
+TEST_P(ReferencePlans, WithABadStepAppendedAfterTheGoalAreRejectedNamingThatStep) {
+    for (const auto& c : cases_) {
         Loaded l = load(c);
         const std::size_t n = l.plan.steps.size();
         bool found = false;
@@ -88,8 +114,8 @@ TEST(Validator, RejectsABadStepAppendedAfterTheGoalNamingThatStep) {
     }
 }
 
-TEST(Validator, RejectsADroppedStepAtOrAfterIt) {
-    for (const auto& c : reference_plans()) {
+TEST_P(ReferencePlans, WithADroppedStepAreRejectedAtOrAfterIt) {
+    for (const auto& c : cases_) {
         Loaded l = load(c);
         if (l.plan.steps.size() < 2) continue;
         const std::size_t k = l.plan.steps.size() / 2;
@@ -103,6 +129,11 @@ TEST(Validator, RejectsADroppedStepAtOrAfterIt) {
         }
     }
 }
+
+// The corpus: 43 reference plans (tests/corpus/README.md); the full set: 277.
+INSTANTIATE_TEST_SUITE_P(Collections, ReferencePlans,
+                         ::testing::Values(Collection{"corpus", 43}, Collection{"full_set", 270}),
+                         [](const ::testing::TestParamInfo<Collection>& param) { return param.param.name; });
 
 TEST(Validator, BlocksworldMutationsNameTheFailingStepAndPrecondition) {
     const std::string dir = benchmark("blocksworld/");

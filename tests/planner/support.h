@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "benchmark_sets.h"
 #include "pddl/reader.h"
 #include "planner/grounding.h"
 #include "planner/planner.h"
@@ -18,8 +19,9 @@ namespace optio::planner::testing {
 inline std::string fixture(const std::string& name) {
     return std::string(OPTIO_SOURCE_DIR) + "/tests/planner/fixtures/" + name;
 }
+// A file of the benchmark corpus (tests/corpus): benchmark("depots", "instance-7.pddl").
 inline std::string benchmark(const std::string& domain, const std::string& file) {
-    return std::string(OPTIO_SHARED_DIR) + "/benchmarks/" + domain + "/" + file;
+    return test_corpus::corpus_file(domain + "/" + file);
 }
 
 struct Loaded {

@@ -54,7 +54,7 @@ TEST(CliPlan, ExitCodeBands) {
     EXPECT_EQ(optio_plan(pair("typing", "problem_ok_videocall.pddl")).exit_code, 2);  // wrong domain
     EXPECT_EQ(optio_plan(pair("typing") + " --search nosuch").exit_code, 2);
     EXPECT_EQ(optio_plan(testing::benchmark("visitall-sat11", "domain.pddl") + " " +
-                         testing::benchmark("visitall-sat11", "instance-16.pddl") +
+                         testing::benchmark("visitall-sat11", "instance-1.pddl") +
                          " --search astar --time-limit 0.2")
                   .exit_code,
               20);

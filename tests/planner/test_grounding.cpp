@@ -100,7 +100,7 @@ TEST(Grounding, UnreachableGoalIsDetected) {
 
 TEST(Grounding, TimeLimitIsReported) {
     auto t = testing::load(testing::benchmark("visitall-sat11", "domain.pddl"),
-                           testing::benchmark("visitall-sat11", "instance-16.pddl"));
+                           testing::benchmark("visitall-sat11", "instance-1.pddl"));
     GroundingOptions options;
     options.deadline = std::chrono::steady_clock::now();  // already over
     Result<GroundTask> g = ground(t.domain, t.problem, options);

@@ -8,9 +8,9 @@ namespace optio::planner {
 namespace {
 
 TEST(Limits, TimeLimitStopsSearch) {
-    // visitall-16 takes far longer than 0.3 s with A*.
+    // visitall-1 takes far longer than 0.3 s with A* (more than 15 s).
     auto t = testing::load(testing::benchmark("visitall-sat11", "domain.pddl"),
-                           testing::benchmark("visitall-sat11", "instance-16.pddl"));
+                           testing::benchmark("visitall-sat11", "instance-1.pddl"));
     PlanOptions options;
     options.algorithm = SearchAlgorithm::astar;
     options.time_limit_seconds = 0.3;
@@ -42,7 +42,7 @@ TEST(Limits, TimeLimitStopsHillClimbingThatKeepsImproving) {
 
 TEST(Limits, MemoryLimitStopsSearch) {
     auto t = testing::load(testing::benchmark("visitall-sat11", "domain.pddl"),
-                           testing::benchmark("visitall-sat11", "instance-16.pddl"));
+                           testing::benchmark("visitall-sat11", "instance-1.pddl"));
     PlanOptions options;
     options.algorithm = SearchAlgorithm::astar;
     options.memory_limit_mb = 1;  // any process is bigger than this

@@ -53,7 +53,7 @@ std::string bad(const std::string& name) {
     return quote(std::string(OPTIO_SOURCE_DIR) + "/tests/pddl/bad/" + name);
 }
 std::string bench(const std::string& name) {
-    return quote(std::string(OPTIO_SHARED_DIR) + "/benchmarks/" + name);
+    return quote(std::string(OPTIO_SOURCE_DIR) + "/tests/corpus/" + name);  // tests/corpus/README.md
 }
 
 }  // namespace
