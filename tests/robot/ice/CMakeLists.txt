@@ -6,6 +6,8 @@ if(OPTIO_ICE_FOUND)
   # Shared helpers: wait_until, free_port, Child, EventLog, EchoRobot.
   target_include_directories(test_robot_ice PRIVATE "${PROJECT_SOURCE_DIR}/tests/robot/links")
   target_compile_definitions(test_robot_ice PRIVATE MOSQUITTO_BINARY="/usr/sbin/mosquitto")
+  # test_ice_cli.cpp runs the optio binary.
+  add_dependencies(test_robot_ice optio)
 else()
   message(STATUS "tests/robot/ice: skipped (no ZeroC Ice)")
 endif()

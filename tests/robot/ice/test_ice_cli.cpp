@@ -16,8 +16,12 @@ const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
 const std::string CLARC = std::string(OPTIO_SOURCE_DIR) + "/examples/robots/clarc";
 const std::string USECASES = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/";
 
-bool optio_built() {
-    return fs::exists(OPTIO);
+// optio is a build dependency of this test (its CMakeLists.txt): absent means
+// a broken build, so the test fails rather than skips.
+::testing::AssertionResult optio_built() {
+    if (fs::exists(OPTIO)) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure()
+           << "optio not built at " << OPTIO << " (a build dependency of this test)";
 }
 
 // The robot's lines ("robot: move(...)") without their timestamps.
@@ -64,7 +68,7 @@ struct IceDeployment : ::testing::Test {
 };
 
 TEST_F(IceDeployment, TheAnnouncerRunsEndToEndOverIceExactlyAsOnTheInProcessSimulator) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const auto expected = local_lines("announcer.yaml");
     ASSERT_FALSE(expected.empty());
     const fs::path log = dir / "executed.jsonl";
@@ -93,7 +97,7 @@ TEST_F(IceDeployment, TheAnnouncerRunsEndToEndOverIceExactlyAsOnTheInProcessSimu
 }
 
 TEST_F(IceDeployment, TheCancelledVideocallReplansOverIceAndTheRobotReturnsToItsBase) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const std::string scenario =
         std::string(OPTIO_SOURCE_DIR) + "/examples/scenarios/videocall-call-cancelled.yaml";
     const auto expected = local_lines("videocall.yaml", scenario);
@@ -113,7 +117,7 @@ TEST_F(IceDeployment, TheCancelledVideocallReplansOverIceAndTheRobotReturnsToIts
 }
 
 TEST_F(IceDeployment, AnUnreachableAgentFailsTheRunWithAClearErrorAndExitCode31) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     int code = 0;
     const std::string out =
         run({OPTIO, "run", USECASES + "announcer.yaml", "--robot", spec(), "--no-history"}, code);
@@ -125,7 +129,7 @@ TEST_F(IceDeployment, AnUnreachableAgentFailsTheRunWithAClearErrorAndExitCode31)
 }
 
 TEST_F(IceDeployment, BadIceOptionsAreInputErrors) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     int code = 0;
     std::string out =
         run({OPTIO, "run", USECASES + "announcer.yaml", "--robot", "ice:host:0", "--no-history"}, code);
@@ -142,7 +146,7 @@ TEST_F(IceDeployment, BadIceOptionsAreInputErrors) {
 }
 
 TEST_F(IceDeployment, AnAgentKilledDuringACommandIsReportedAndThePendingCommandFails) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     auto sim =
         serve({"--scenario", std::string(OPTIO_SOURCE_DIR) + "/tests/robot/ice/never-answer-move.yaml"});
     EventLog events;
@@ -168,7 +172,7 @@ TEST_F(IceDeployment, AnAgentKilledDuringACommandIsReportedAndThePendingCommandF
 }
 
 TEST_F(IceDeployment, AnAgentRestartedDuringARunIsReachedAgainAndTheRunFinishes) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const fs::path first_log = dir / "first.jsonl";
     auto sim = serve({"--scenario", std::string(OPTIO_SOURCE_DIR) + "/tests/robot/ice/never-answer-move.yaml",
                       "--log", first_log.string()});
@@ -198,7 +202,7 @@ TEST_F(IceDeployment, AnAgentRestartedDuringARunIsReachedAgainAndTheRunFinishes)
 }
 
 TEST_F(IceDeployment, TwoAgentsCannotShareAPort) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     auto sim = serve({"--quiet"});
     int code = 0;
     const std::string out =

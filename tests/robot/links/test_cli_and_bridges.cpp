@@ -15,8 +15,12 @@ using namespace std::chrono_literals;
 
 const std::string PY_BRIDGE = std::string(OPTIO_SOURCE_DIR) + "/examples/bridges/python_bridge.py";
 
-bool optio_built() {
-    return fs::exists(OPTIO);
+// optio is a build dependency of this test (its CMakeLists.txt): absent means
+// a broken build, so the test fails rather than skips.
+::testing::AssertionResult optio_built() {
+    if (fs::exists(OPTIO)) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure()
+           << "optio not built at " << OPTIO << " (a build dependency of this test)";
 }
 
 struct Deployment : ::testing::Test {
@@ -56,7 +60,7 @@ struct Deployment : ::testing::Test {
 };
 
 TEST_F(Deployment, RobotSimWithAnUnreachableBrokerExitsNonZeroWithAClearError) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const int closed = free_port();
     int code = 0;
     const std::string out = run({OPTIO, "robot", "sim", "--mqtt",
@@ -70,7 +74,7 @@ TEST_F(Deployment, RobotSimWithAnUnreachableBrokerExitsNonZeroWithAClearError) {
 }
 
 TEST_F(Deployment, RobotSimServesTheSimulatorOverMqttAndTheFleetListShowsIt) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const fs::path log = dir / "executed.jsonl";
     Child sim({OPTIO, "robot", "sim", "--mqtt", broker.url("clarc1"), "--robot-profile", CLARC, "--log",
                log.string(), "--heartbeat-ms", "200"},
@@ -105,7 +109,7 @@ TEST_F(Deployment, RobotSimServesTheSimulatorOverMqttAndTheFleetListShowsIt) {
 }
 
 TEST_F(Deployment, AKilledRobotIsMarkedOfflineByItsLastWill) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     Child sim({OPTIO, "robot", "sim", "--mqtt", broker.url("clarc2"), "--robot-profile", CLARC, "--quiet"},
               dir / "sim.out");
     connect("clarc2");
@@ -132,7 +136,7 @@ std::vector<std::string> robot_lines(const std::string& output) {
 }
 
 TEST_F(Deployment, TheAnnouncerRunsEndToEndOverMqttExactlyAsOnTheInProcessSimulator) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const std::string announcer = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/announcer.yaml";
     int code = 0;
     const std::string local =
@@ -169,7 +173,7 @@ TEST_F(Deployment, TheAnnouncerRunsEndToEndOverMqttExactlyAsOnTheInProcessSimula
 }
 
 TEST_F(Deployment, TheCancelledVideocallReplansOverMqttAndTheRobotReturnsToItsBase) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const std::string videocall = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/videocall.yaml";
     const std::string scenario =
         std::string(OPTIO_SOURCE_DIR) + "/examples/scenarios/videocall-call-cancelled.yaml";
@@ -198,7 +202,7 @@ TEST_F(Deployment, TheCancelledVideocallReplansOverMqttAndTheRobotReturnsToItsBa
 }
 
 TEST_F(Deployment, TheAnnouncerRunsEndToEndThroughTheExampleProcessBridge) {
-    if (!optio_built()) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(optio_built());
     const std::string announcer = std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/announcer.yaml";
     const std::string bridge = "process:/usr/bin/python3 " + std::string(OPTIO_SOURCE_DIR) +
                                "/examples/bridges/jsonl_bridge.py clarc";

@@ -75,7 +75,7 @@ TEST_F(Credentials, TheProfileGivesUserAndPasswordAlsoFromTheEnvironment) {
 }
 
 TEST_F(Credentials, RobotSimAndRobotsLogInWithTheUrlsCredentials) {
-    if (!fs::exists(OPTIO)) GTEST_SKIP() << "optio not built at " << OPTIO;
+    ASSERT_TRUE(fs::exists(OPTIO)) << "optio not built at " << OPTIO << " (a build dependency of this test)";
     {
         Child refused_sim({OPTIO, "robot", "sim", "--mqtt", url("robot:wrong@"), "--robot-profile", CLARC},
                           dir / "refused.out");

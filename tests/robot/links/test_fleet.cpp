@@ -23,7 +23,8 @@ struct Fleet : ::testing::Test {
     fs::path dir = make_temp_dir("optio-fleet");
 
     void SetUp() override {
-        if (!fs::exists(OPTIO)) GTEST_SKIP() << "optio not built at " << OPTIO;
+        ASSERT_TRUE(fs::exists(OPTIO))
+            << "optio not built at " << OPTIO << " (a build dependency of this test)";
     }
     void TearDown() override { fs::remove_all(dir); }
     std::string broker_url() const { return "mqtt://127.0.0.1:" + std::to_string(broker.port()); }
