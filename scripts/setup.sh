@@ -1,16 +1,20 @@
 #!/usr/bin/env bash
 # Idempotent set-up for a fresh Debian 12 machine: installs only what is
-# missing (apt, then npm for the studio), then configures and builds Optio.
-#   scripts/setup.sh [--build-dir DIR] [--build-type Release|Debug|RelWithDebInfo]
+# missing (apt, then npm for the studio), then configures and builds Optio:
+# every target (tests, benchmarks), or with --target only the ones named
+# (scripts/start.sh builds just `optio`, the program the studio runs).
+#   scripts/setup.sh [--build-dir DIR] [--build-type Release|Debug|RelWithDebInfo] [--target NAME]...
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="$root/build"
 build_type="Release"
+targets=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir="$2"; shift 2 ;;
     --build-type) build_type="$2"; shift 2 ;;
+    --target) targets+=(--target "$2"); shift 2 ;;
     *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -55,4 +59,4 @@ if [ -f "$root/web/package-lock.json" ]; then
 fi
 
 cmake -S "$root" -B "$build_dir" -DCMAKE_BUILD_TYPE="$build_type" >/dev/null
-cmake --build "$build_dir" -j "$(nproc)"
+cmake --build "$build_dir" -j "$(nproc)" "${targets[@]}"

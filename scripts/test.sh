@@ -6,7 +6,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 quick=0
 [ "${1:-}" = "--quick" ] && quick=1
-bash "$root/scripts/setup.sh"
+bash "$root/scripts/setup.sh"  # every target: optio, the tests, the benchmark drivers
 
 status=0
 echo "== C++ tests (ctest)"
