@@ -15,7 +15,8 @@ fi
 [[ -n "${build}" ]] || { echo "no build directory; configure one with cmake first" >&2; exit 2; }
 cmake --build "${build}" --target optio_pddl_bench -j2 >/dev/null
 driver="${build}/bench/pddl/optio_pddl_bench"
-benchmarks="${root}/../shared/benchmarks"
+# The full benchmark set (optional): $OPTIO_BENCHMARKS_DIR, else ../shared/benchmarks.
+benchmarks="${OPTIO_BENCHMARKS_DIR:-${root}/../shared/benchmarks}"
 scratch="$(mktemp -d)"
 trap 'rm -rf "${scratch}"' EXIT
 
@@ -25,6 +26,8 @@ if [[ -d "${benchmarks}" ]]; then
   while read -r size file; do
     for ((run = 0; run < ${RUNS:-3}; ++run)); do "${driver}" "$(dirname "${file}")/domain.pddl" "${file}"; done
   done < <(find "${benchmarks}" -name 'instance-*.pddl' -printf '%s %p\n' | sort -rn | head -n 3)
+else
+  echo "# no benchmark set at ${benchmarks} (set OPTIO_BENCHMARKS_DIR): generated problems only"
 fi
 sizes=(560)                     # 560 x 560 grid: about 54 MB
 [[ "${BIG:-0}" == 1 ]] && sizes+=(790)  # about 108 MB

@@ -1,12 +1,17 @@
 #!/usr/bin/env python3
-"""Runs `optio plan` over ../shared/benchmarks and prints per-domain coverage
+"""Runs `optio plan` over the full benchmark set and prints per-domain coverage
 and median times; with --peer, runs a peer planner on the same problems in the
 same run (through `optio plan --planner external`, so both planners' plans go
 through the same validator and both times are whole-process wall clock).
 
   bench/planner/run_benchmarks.py --time-limit 60 --jobs 2 \
-      --peer "/work/peers/mff21/ff -s 0 -o {domain} -f {problem}" --peer-name metricff21 \
-      --peer "fast-downward.py --alias lama-first --plan-file {plan} {domain} {problem}" --peer-name lama-first
+      --peer "$PEERS_DIR/mff21/ff -s 0 -o {domain} -f {problem}" --peer-name metricff21 \
+      --peer "$PEERS_DIR/downward/fast-downward.py --alias lama-first --plan-file {plan} {domain} {problem}" \
+      --peer-name lama-first
+
+The set is --benchmarks DIR, else $OPTIO_BENCHMARKS_DIR, else ../shared/benchmarks
+beside the repository (tests/corpus holds only the few problems the tests use).
+PEERS_DIR is wherever the peer planners were built (outside the repository).
 
 --peer and --peer-name may be given several times (names pair up in order).
 --jobs N runs N domains at once (each domain's problems stay in order).
@@ -15,7 +20,7 @@ several runs' rows together.
 
 Within a domain, problems run in increasing order; a planner's series stops
 after --stop-after consecutive unsolved problems (the rest count as unsolved),
-as in ../shared/benchmarks/baseline.
+as in the set's baseline/ folder.
 """
 import argparse
 import concurrent.futures
@@ -118,7 +123,9 @@ def print_summary(rows, domains, names, args):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--optio", default=os.path.join(ROOT, "build", "src", "cli", "optio"))
-    ap.add_argument("--benchmarks", default=os.path.join(os.path.dirname(ROOT), "shared", "benchmarks"))
+    ap.add_argument("--benchmarks", default=os.environ.get("OPTIO_BENCHMARKS_DIR")
+                    or os.path.join(os.path.dirname(ROOT), "shared", "benchmarks"),
+                    help="the full benchmark set (default: $OPTIO_BENCHMARKS_DIR, else ../shared/benchmarks)")
     ap.add_argument("--time-limit", type=float, default=10.0)
     ap.add_argument("--memory-limit", type=int, default=4096)
     ap.add_argument("--search", default="")
@@ -146,6 +153,9 @@ def main():
         print_summary(rows, domains, names, args)
         return
 
+    if not os.path.isdir(args.benchmarks):
+        sys.exit(f"run_benchmarks.py: no benchmark set at {args.benchmarks}: "
+                 "pass --benchmarks DIR or set OPTIO_BENCHMARKS_DIR (docs/benchmarks.md)")
     domains = args.domains or sorted(
         d for d in os.listdir(args.benchmarks)
         if os.path.isfile(os.path.join(args.benchmarks, d, "domain.pddl")))
