@@ -27,7 +27,7 @@ std::vector<fs::path> corpus_domains() {
 
 }  // namespace
 
-TEST(Corpus, EveryDomainHasItsDomainFileAndItsUpstreamAttribution) {
+TEST(BenchmarkCorpus, EveryDomainHasItsDomainFileAndItsUpstreamAttribution) {
     const auto domains = corpus_domains();
     EXPECT_EQ(domains.size(), 19u);
     for (const auto& domain : domains) {
@@ -37,7 +37,7 @@ TEST(Corpus, EveryDomainHasItsDomainFileAndItsUpstreamAttribution) {
     EXPECT_TRUE(fs::is_regular_file(optio::test_corpus::corpus_dir() / "README.md"));
 }
 
-TEST(Corpus, EveryFileIsAVerbatimCopyOfTheFullSet) {
+TEST(BenchmarkCorpus, EveryFileIsAVerbatimCopyOfTheFullSet) {
     const auto full = optio::test_corpus::full_set_dir();
     if (!full) GTEST_SKIP() << optio::test_corpus::full_set_missing();
     ASSERT_TRUE(optio::test_corpus::is_full_set(*full));
