@@ -30,6 +30,7 @@ enum class EventKind {
     robot_status,
     malformed_message,  // a robot message or value that could not be used; ignored
     warning,
+    alert,  // failure policy: a retry, an action excluded, the fallback (for staff; also sent on the link)
     stop_requested,
     goal_reached,
     run_finished,

@@ -55,6 +55,7 @@ const char* to_string(EventKind kind) {
         case EventKind::robot_status: return "robot_status";
         case EventKind::malformed_message: return "malformed_message";
         case EventKind::warning: return "warning";
+        case EventKind::alert: return "alert";
         case EventKind::stop_requested: return "stop_requested";
         case EventKind::goal_reached: return "goal_reached";
         case EventKind::run_finished: return "run_finished";
@@ -378,6 +379,7 @@ bool Execution::make_plan() {
             auto& e = event(EventKind::fallback, "pursuing the fallback: " + why);
             e.reason = why;
             emit();
+            alert("pursuing the fallback: " + why, {}, why);
         }
         const auto attempt = planner_.plan(belief_, goals_);
         if (attempt.status == PlanStatus::found) {
@@ -428,6 +430,7 @@ bool Execution::make_plan() {
         auto& f = event(EventKind::fallback, "pursuing the fallback: " + why);
         f.reason = why;
         emit();
+        alert("pursuing the fallback: " + why, {}, why);
     }
 }
 
@@ -514,72 +517,112 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
         emit();
     }
     for (const auto& command : commands) {
-        const auto id = options_.run_id + "-" + std::to_string(++command_counter_);
         const auto command_string = command_text(command.name, command.args);
-        awaited_id_ = id;
-        awaited_result_.reset();
-        {
-            auto& e = event(EventKind::command_sent, command_string);
-            e.command_id = id;
-            e.command = command_string;
-            e.action = text;
-            e.step = static_cast<int>(cursor_);
-            emit();
+        const int retries = mission_.link.retries_for(command.name);
+        for (int attempt = 0;; ++attempt) {
+            const auto sent = send_command(command, command_string, text, reason);
+            if (sent != ActionOutcome::failed) {
+                if (sent == ActionOutcome::stopped) return sent;
+                break;
+            }
+            if (attempt >= retries) return ActionOutcome::failed;
+            // Back-off doubles per attempt: retry k waits retry_backoff x 2^(k-1).
+            const auto backoff = mission_.link.retry_backoff * (std::int64_t{1} << attempt);
+            alert("retrying " + command_string + " (" + std::to_string(attempt + 1) + " of " +
+                      std::to_string(retries) + ") in " + std::to_string(backoff.count()) + " ms: " + reason,
+                  text, reason);
+            if (!pause(backoff)) return ActionOutcome::stopped;
         }
-        if (update_arrived_) {
-            latencies_.push_back(std::chrono::steady_clock::now() - *update_arrived_);
-            update_arrived_.reset();
-        }
-        ++result_.commands_sent;
-        try {
-            link_.send(robot::LowCommand{id, command.name, command.args});
-        } catch (const std::exception& error) {
-            reason = std::string("could not send ") + command_string + ": " + error.what();
-            auto& e = event(EventKind::command_failed, reason);
+    }
+    return ActionOutcome::done;
+}
+
+// One command sent and awaited (its result, or its timeout).
+Execution::ActionOutcome Execution::send_command(const rules::Command& command,
+                                                 const std::string& command_string, const std::string& text,
+                                                 std::string& reason) {
+    const auto id = options_.run_id + "-" + std::to_string(++command_counter_);
+    awaited_id_ = id;
+    awaited_result_.reset();
+    {
+        auto& e = event(EventKind::command_sent, command_string);
+        e.command_id = id;
+        e.command = command_string;
+        e.action = text;
+        e.step = static_cast<int>(cursor_);
+        emit();
+    }
+    if (update_arrived_) {
+        latencies_.push_back(std::chrono::steady_clock::now() - *update_arrived_);
+        update_arrived_.reset();
+    }
+    ++result_.commands_sent;
+    try {
+        link_.send(robot::LowCommand{id, command.name, command.args});
+    } catch (const std::exception& error) {
+        reason = std::string("could not send ") + command_string + ": " + error.what();
+        auto& e = event(EventKind::command_failed, reason);
+        e.command_id = id;
+        e.command = command_string;
+        e.reason = reason;
+        emit();
+        return ActionOutcome::failed;
+    }
+    const auto deadline = clock_.now() + mission_.link.timeout_for(command.name);
+    while (!awaited_result_) {
+        auto input = wait_next(deadline);
+        if (!input) {
+            reason = command_string + " timed out after " +
+                     std::to_string(mission_.link.timeout_for(command.name).count()) + " ms";
+            auto& e = event(EventKind::command_timeout, reason);
             e.command_id = id;
             e.command = command_string;
             e.reason = reason;
             emit();
+            awaited_id_.clear();
+            link_.stop();
             return ActionOutcome::failed;
         }
-        const auto deadline = clock_.now() + mission_.link.timeout_for(command.name);
-        while (!awaited_result_) {
-            auto input = wait_next(deadline);
-            if (!input) {
-                reason = command_string + " timed out after " +
-                         std::to_string(mission_.link.timeout_for(command.name).count()) + " ms";
-                auto& e = event(EventKind::command_timeout, reason);
-                e.command_id = id;
-                e.command = command_string;
-                e.reason = reason;
-                emit();
-                awaited_id_.clear();
-                link_.stop();
-                return ActionOutcome::failed;
-            }
-            process(*input);
-            if (stop_) {
-                awaited_id_.clear();
-                return ActionOutcome::stopped;
-            }
+        process(*input);
+        if (stop_) {
+            awaited_id_.clear();
+            return ActionOutcome::stopped;
         }
-        awaited_id_.clear();
-        if (awaited_result_->outcome == robot::CommandOutcome::failed) {
-            reason = command_string + " failed" +
-                     (awaited_result_->reason.empty() ? "" : ": " + awaited_result_->reason);
-            auto& e = event(EventKind::command_failed, reason);
-            e.command_id = id;
-            e.command = command_string;
-            e.reason = awaited_result_->reason;
-            emit();
-            return ActionOutcome::failed;
-        }
-        auto& e = event(EventKind::command_done, command_string + " done");
+    }
+    awaited_id_.clear();
+    if (awaited_result_->outcome == robot::CommandOutcome::failed) {
+        reason = command_string + " failed" +
+                 (awaited_result_->reason.empty() ? "" : ": " + awaited_result_->reason);
+        auto& e = event(EventKind::command_failed, reason);
         e.command_id = id;
         e.command = command_string;
+        e.reason = awaited_result_->reason;
         emit();
+        return ActionOutcome::failed;
     }
+    auto& e = event(EventKind::command_done, command_string + " done");
+    e.command_id = id;
+    e.command = command_string;
+    emit();
     return ActionOutcome::done;
+}
+
+// Waits `span` on the run's clock while handling what arrives; false when stopped.
+bool Execution::pause(robot::Millis span) {
+    const auto deadline = clock_.now() + span;
+    while (auto input = wait_next(deadline)) {
+        process(*input);
+        if (stop_) return false;
+    }
+    return true;
+}
+
+void Execution::alert(const std::string& message, const std::string& action, const std::string& reason) {
+    auto& e = event(EventKind::alert, message);
+    e.action = action;
+    e.reason = reason;
+    emit();
+    link_.report_alert(robot::RunAlert{options_.run_id, message, action, reason});
 }
 
 RunResult Execution::finish(RunStatus status, std::string reason) {
@@ -675,6 +718,15 @@ RunResult Execution::run() {
             e.step = static_cast<int>(cursor_);
             e.reason = reason;
             emit();
+            // Failure policy: its retries are spent, so this ground action is out of the run's
+            // next plans; when no plan does without it, make_plan turns to the fallback.
+            if (planner_.exclude(step)) {
+                alert("gave up on " + text + " for the rest of this run: " + reason, text, reason);
+            } else {
+                alert("gave up on " + text + ", but " + planner_.describe() +
+                          " cannot leave it out of new plans",
+                      text, reason);
+            }
             need_plan = true;
             continue;
         }

@@ -99,6 +99,11 @@ private:
     bool make_plan();
     std::string check_rest_of_plan();
     ActionOutcome execute(const pddl::PlanStep& step, std::string& reason);
+    ActionOutcome send_command(const rules::Command& command, const std::string& command_string,
+                               const std::string& text, std::string& reason);
+    bool pause(robot::Millis span);
+    // An `alert` event, also reported on the robot link for staff.
+    void alert(const std::string& message, const std::string& action = {}, const std::string& reason = {});
     bool wait_while_stuck();
     RunResult finish(RunStatus status, std::string reason);
     RunEvent& event(EventKind kind, std::string message);

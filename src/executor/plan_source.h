@@ -44,6 +44,12 @@ public:
     virtual ~PlanSource() = default;
     [[nodiscard]] virtual PlanAttempt plan(const Belief& belief, const GoalSet& goals) = 0;
     [[nodiscard]] virtual std::string describe() const = 0;
+    // Keeps this ground action out of every later plan (executor/exclusion.h);
+    // false when this source cannot (the failure policy then goes to the fallback).
+    virtual bool exclude(const pddl::PlanStep& step) {
+        (void)step;
+        return false;
+    }
 };
 
 }  // namespace optio::executor

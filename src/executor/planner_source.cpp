@@ -1,5 +1,6 @@
 #include "executor/planner_source.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace optio::executor {
@@ -42,7 +43,24 @@ Result<std::unique_ptr<ReplannerSource>> ReplannerSource::create(const Mission& 
                                                                  planner::PlanOptions options) {
     auto replanner = planner::Replanner::create(*mission.domain, *mission.problem, options);
     if (!replanner.ok()) return replanner.diagnostics();
-    return std::unique_ptr<ReplannerSource>(new ReplannerSource(std::move(replanner).value()));
+    return std::unique_ptr<ReplannerSource>(
+        new ReplannerSource(mission, std::move(replanner).value(), options));
+}
+
+bool ReplannerSource::exclude(const pddl::PlanStep& step) {
+    if (std::find(excluded_.begin(), excluded_.end(), step) != excluded_.end()) return true;
+    auto excluded = excluded_;
+    excluded.push_back(step);
+    ExcludedTask task = exclude_ground_actions(*domain_, excluded);
+    pddl::Problem problem = *problem_;
+    problem.init.insert(problem.init.end(), task.atoms.begin(), task.atoms.end());
+    auto replanner = planner::Replanner::create(*task.domain, problem, options_);
+    if (!replanner.ok()) return false;
+    excluded_ = std::move(excluded);
+    replanner_ = std::move(replanner).value();
+    excluded_task_ =
+        std::move(task);  // after the replanner: the old domain lives as long as the old replanner
+    return true;
 }
 
 PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
@@ -54,8 +72,11 @@ PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
         spec.negated = goals.negative;
         goal = std::move(spec);
     }
-    const auto result = replanner_.plan_from(belief.facts(), belief.fluents(), goal);
-    return attempt_of(result, since(start));
+    if (excluded_task_.atoms.empty())
+        return attempt_of(replanner_.plan_from(belief.facts(), belief.fluents(), goal), since(start));
+    auto facts = belief.facts();
+    facts.insert(facts.end(), excluded_task_.atoms.begin(), excluded_task_.atoms.end());
+    return attempt_of(replanner_.plan_from(facts, belief.fluents(), goal), since(start));
 }
 
 ExternalSource::ExternalSource(const Mission& mission, planner::ExternalPlannerConfig config,
@@ -68,9 +89,17 @@ std::string ExternalSource::describe() const {
 
 PlanAttempt ExternalSource::plan(const Belief& belief, const GoalSet& goals) {
     const auto start = std::chrono::steady_clock::now();
-    const auto problem = problem_from(belief, goals);
-    const auto result = planner_.plan(*mission_.domain, problem, options_);
-    return attempt_of(result, since(start));
+    auto problem = problem_from(belief, goals);
+    if (excluded_.empty())
+        return attempt_of(planner_.plan(*mission_.domain, problem, options_), since(start));
+    problem.init.insert(problem.init.end(), excluded_task_.atoms.begin(), excluded_task_.atoms.end());
+    return attempt_of(planner_.plan(*excluded_task_.domain, problem, options_), since(start));
+}
+
+bool ExternalSource::exclude(const pddl::PlanStep& step) {
+    if (std::find(excluded_.begin(), excluded_.end(), step) == excluded_.end()) excluded_.push_back(step);
+    excluded_task_ = exclude_ground_actions(*mission_.domain, excluded_);
+    return true;
 }
 
 pddl::Problem problem_from(const Belief& belief, const GoalSet& goals) {

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "core/result.h"
+#include "executor/exclusion.h"
 #include "executor/mission.h"
 #include "executor/plan_source.h"
 #include "planner/planner.h"
@@ -23,10 +24,21 @@ public:
                                                                          planner::PlanOptions options = {});
     PlanAttempt plan(const Belief& belief, const GoalSet& goals) override;
     [[nodiscard]] std::string describe() const override { return "embedded planner"; }
+    // Grounds again, once, with the exclusion compiled in.
+    bool exclude(const pddl::PlanStep& step) override;
     [[nodiscard]] const planner::Replanner& replanner() const { return replanner_; }
 
 private:
-    explicit ReplannerSource(planner::Replanner replanner) : replanner_(std::move(replanner)) {}
+    ReplannerSource(const Mission& mission, planner::Replanner replanner, planner::PlanOptions options)
+        : domain_(mission.domain),
+          problem_(mission.problem),
+          options_(options),
+          replanner_(std::move(replanner)) {}
+    std::shared_ptr<const pddl::Domain> domain_;
+    std::shared_ptr<const pddl::Problem> problem_;
+    planner::PlanOptions options_;
+    std::vector<pddl::PlanStep> excluded_;
+    ExcludedTask excluded_task_;  // owns the domain the replanner grounds once something is excluded
     planner::Replanner replanner_;
 };
 
@@ -36,9 +48,12 @@ public:
                    planner::PlanOptions options = {});
     PlanAttempt plan(const Belief& belief, const GoalSet& goals) override;
     [[nodiscard]] std::string describe() const override;
+    bool exclude(const pddl::PlanStep& step) override;
 
 private:
     const Mission& mission_;
+    std::vector<pddl::PlanStep> excluded_;
+    ExcludedTask excluded_task_;
     planner::ExternalPlanner planner_;
     std::string command_;
     planner::PlanOptions options_;

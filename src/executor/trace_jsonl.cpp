@@ -73,6 +73,7 @@ void ProgressPrinter::print(const RunEvent& event) {
         case EventKind::checkpoint_recovery:
         case EventKind::malformed_message:
         case EventKind::warning:
+        case EventKind::alert:
         case EventKind::robot_status:
         case EventKind::stop_requested:
         case EventKind::goal_reached:

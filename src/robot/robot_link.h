@@ -50,6 +50,16 @@ struct MalformedMessage {
 
 using RobotEvent = std::variant<CommandResult, VariableUpdate, RobotStatus, MalformedMessage>;
 
+// Something staff should be told about a run (a retry, an action given up,
+// the fallback): the executor's failure policy sends it to the link as well
+// as to the trace.
+struct RunAlert {
+    std::string run;      // the run id ("run7")
+    std::string message;  // one readable sentence
+    std::string action;   // "(move charging_base hall_tv)", if any
+    std::string reason;   // why, if known
+};
+
 class RobotLink {
 public:
     virtual ~RobotLink() = default;
@@ -59,6 +69,8 @@ public:
     virtual void send(const LowCommand& command) = 0;
     virtual void stop() = 0;  // ask the robot to stop whatever it is doing
     virtual void disconnect() = 0;
+    // Best effort, never throws: links with a place for alerts (MQTT: optio/<robot>/alert) publish them.
+    virtual void report_alert(const RunAlert& alert) { (void)alert; }
     [[nodiscard]] virtual std::string describe()
         const = 0;  // "simulator", "mqtt://127.0.0.1:1883 robot clarc1"
 };

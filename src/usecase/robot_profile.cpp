@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <map>
+#include <tuple>
 
 #include <yaml-cpp/yaml.h>
 
@@ -80,10 +82,11 @@ public:
     void check_timeouts(const RobotProfile& profile) {
         std::vector<std::string> names;
         for (const auto& action : profile.catalogue.low_actions) names.push_back(action.name);
-        for (const auto& [command, mark] : timeout_marks_) {
+        for (const auto& [command, mark, what] : command_marks_) {
             if (profile.catalogue.find_low_action(command)) continue;
-            Diagnostic& d = error("profile.unknown-command-timeout", mark,
-                                  "timeout for '" + command + "', which is not in LowActions.csv");
+            Diagnostic& d = error(
+                what == "timeout" ? "profile.unknown-command-timeout" : "profile.unknown-command-retries",
+                mark, what + " for '" + command + "', which is not in LowActions.csv");
             if (auto near = closest_match(command, names); !near.empty())
                 d.notes.push_back("did you mean '" + near + "'?");
         }
@@ -156,6 +159,21 @@ private:
         return parsed;
     }
 
+    // A retry count: a whole number from 0 to MAX_RETRIES.
+    std::optional<int> retries(const YAML::Node& key_node, const YAML::Node& value) {
+        auto text = scalar(key_node, value);
+        if (!text) return std::nullopt;
+        int n = -1;
+        const auto [end, ec] = std::from_chars(text->data(), text->data() + text->size(), n);
+        if (ec != std::errc() || end != text->data() + text->size() || n < 0 || n > MAX_RETRIES) {
+            error("profile.bad-retries", value.Mark(),
+                  "'" + *text + "' is not a retry count for '" + key_node.Scalar() +
+                      "': write a whole number from 0 to " + std::to_string(MAX_RETRIES));
+            return std::nullopt;
+        }
+        return n;
+    }
+
     void link(const YAML::Node& node, LinkSettings& link) {
         if (node.IsNull()) return;
         if (!node.IsMap()) {
@@ -168,6 +186,24 @@ private:
             const YAML::Node& value = item.second;
             if (key == "default_timeout") {
                 if (auto d = duration(item.first, value)) link.default_timeout = *d;
+            } else if (key == "default_retries") {
+                if (auto n = retries(item.first, value)) link.default_retries = *n;
+            } else if (key == "retry_backoff") {
+                if (auto d = duration(item.first, value)) link.retry_backoff = *d;
+            } else if (key == "retries") {
+                if (value.IsNull()) continue;
+                if (!value.IsMap()) {
+                    error("profile.expected-mapping", value.Mark(),
+                          "'retries' must map low-level actions to how often they are retried");
+                    continue;
+                }
+                for (const auto& entry : value) {
+                    if (!plain_key(entry.first)) continue;
+                    if (auto n = retries(entry.first, entry.second)) {
+                        link.command_retries[entry.first.Scalar()] = *n;
+                        command_marks_.emplace_back(entry.first.Scalar(), entry.first.Mark(), "retries");
+                    }
+                }
             } else if (key == "timeouts") {
                 if (value.IsNull()) continue;
                 if (!value.IsMap()) {
@@ -180,14 +216,15 @@ private:
                     std::string command = timeout.first.Scalar();
                     if (auto d = duration(timeout.first, timeout.second)) {
                         link.command_timeouts[command] = *d;
-                        timeout_marks_.emplace_back(command, timeout.first.Mark());
+                        command_marks_.emplace_back(command, timeout.first.Mark(), "timeout");
                     }
                 }
             } else if (value.IsScalar()) {
                 link.options[key] = value.Scalar();
             } else {
                 error("profile.expected-scalar", value.Mark(),
-                      "link option '" + key + "' must be a single value (only 'timeouts' is a mapping)");
+                      "link option '" + key +
+                          "' must be a single value (only 'timeouts' and 'retries' are mappings)");
             }
         }
     }
@@ -195,7 +232,8 @@ private:
     std::string_view text_;
     std::string file_;
     DiagnosticList& out_;
-    std::vector<std::pair<std::string, YAML::Mark>> timeout_marks_;
+    std::vector<std::tuple<std::string, YAML::Mark, std::string>>
+        command_marks_;  // command, where, "timeout"/"retries"
 };
 
 // ------------------------------------------------------------------ catalogues
@@ -411,6 +449,11 @@ Result<RobotProfile> read_profile(const ProfileTexts& texts, ProfileFiles files)
 std::chrono::milliseconds LinkSettings::timeout_for(std::string_view command) const {
     auto it = command_timeouts.find(std::string(command));
     return it == command_timeouts.end() ? default_timeout : it->second;
+}
+
+int LinkSettings::retries_for(std::string_view command) const {
+    auto it = command_retries.find(std::string(command));
+    return it == command_retries.end() ? default_retries : it->second;
 }
 
 std::optional<std::chrono::milliseconds> parse_duration(std::string_view text) {

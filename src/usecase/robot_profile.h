@@ -29,14 +29,23 @@
 
 namespace optio::usecase {
 
+// Retries of one command at most: a retry loop is a policy, not a way to wait.
+inline constexpr int MAX_RETRIES = 10;
+
 struct LinkSettings {
     std::chrono::milliseconds default_timeout{30'000};
     std::map<std::string, std::chrono::milliseconds> command_timeouts;  // low action -> timeout
+    // Failure policy: how often a failed or timed-out command is sent again
+    // before its action counts as failed; retry k waits retry_backoff x 2^(k-1).
+    int default_retries = 0;
+    std::map<std::string, int> command_retries;  // low action -> retries
+    std::chrono::milliseconds retry_backoff{1'000};
     // Other scalar keys under `link:`, kept as text for the robot links
     // (for example `mqtt_topic: clarc1`).
     std::map<std::string, std::string> options;
 
     [[nodiscard]] std::chrono::milliseconds timeout_for(std::string_view command) const;
+    [[nodiscard]] int retries_for(std::string_view command) const;
 };
 
 // Paths of the files the profile was read from ("" for an absent optional one).

@@ -64,6 +64,15 @@ void MqttLink::stop() {
     client_->publish(topics_.cmd, wire::encode(wire::StopRequest{}), false);
 }
 
+void MqttLink::report_alert(const RunAlert& alert) {
+    if (!client_) return;
+    try {
+        client_->publish(topics_.alert, wire::encode_alert(alert), false);
+    } catch (const std::exception&) {
+        // Best effort: the alert is in the trace and the run history anyway.
+    }
+}
+
 void MqttLink::disconnect() {
     if (client_) client_->stop();
     client_.reset();

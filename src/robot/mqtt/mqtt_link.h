@@ -34,6 +34,7 @@ public:
     void send(const LowCommand& command) override;
     void stop() override;
     void disconnect() override;
+    void report_alert(const RunAlert& alert) override;
     [[nodiscard]] std::string describe() const override { return settings_.describe(); }
 
     [[nodiscard]] std::size_t pending() const;  // commands without done/failed yet

@@ -173,7 +173,7 @@ std::string MqttSettings::describe() const {
 
 Topics topics_for(const std::string& robot) {
     const std::string base = "optio/" + robot + "/";
-    return Topics{base + "cmd", base + "result", base + "vars", base + "status"};
+    return Topics{base + "cmd", base + "result", base + "vars", base + "status", base + "alert"};
 }
 
 Result<MqttSettings> apply_mqtt_url(MqttSettings base, std::string_view url) {

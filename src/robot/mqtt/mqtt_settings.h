@@ -44,6 +44,7 @@ struct MqttSettings {
 // The four topics of one robot.
 struct Topics {
     std::string cmd, result, vars, status;
+    std::string alert;  // the controller's alerts for staff (not subscribed by the link)
 };
 [[nodiscard]] Topics topics_for(const std::string& robot);
 inline constexpr const char* STATUS_WILDCARD = "optio/+/status";

@@ -234,6 +234,14 @@ std::int64_t now_ms() {
     return duration_cast<milliseconds>(system_clock::now().time_since_epoch()).count();
 }
 
+std::string encode_alert(const RunAlert& alert) {
+    json out{{"v", PROTOCOL_VERSION}, {"type", "alert"}, {"run", alert.run}, {"message", alert.message}};
+    if (!alert.action.empty()) out["action"] = alert.action;
+    if (!alert.reason.empty()) out["reason"] = alert.reason;
+    out["timestamp_ms"] = now_ms();
+    return out.dump(-1, ' ', false, json::error_handler_t::replace);
+}
+
 std::string encode(const Message& message) {
     json out{{"v", PROTOCOL_VERSION}, {"type", message_type(message)}};
     std::visit(

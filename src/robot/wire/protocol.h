@@ -42,6 +42,9 @@ using Message =
     std::variant<LowCommand, StopRequest, SyncRequest, CommandResult, VariableUpdate, StatusMessage>;
 
 [[nodiscard]] std::string encode(const Message& message);
+// Controller -> staff:
+// {"v":1,"type":"alert","run":...,"message":...,"action":...,"reason":...,"timestamp_ms":...}
+[[nodiscard]] std::string encode_alert(const RunAlert& alert);
 
 // `where` names the channel in diagnostics ("optio/clarc1/result", "bridge stdout").
 // Diagnostic codes: robot.wire.invalid-json, robot.wire.not-an-object,
