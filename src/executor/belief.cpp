@@ -9,6 +9,8 @@ namespace optio::executor {
 namespace {
 
 constexpr double EPSILON = 1e-9;
+// Sensed keeps atoms and functions in one set; a function's key starts with this.
+constexpr std::uint32_t FUNCTION_MARK = 0xffffffffu;
 
 AtomKey key_of(std::uint32_t symbol, const std::vector<pddl::ObjectId>& args) {
     AtomKey key;
@@ -271,7 +273,27 @@ void Belief::collect(pddl::EffectId id, std::vector<pddl::ObjectId>& binding,
     }
 }
 
-BeliefChanges Belief::apply(const pddl::PlanStep& step) {
+void Sensed::note(const pddl::GroundAtom& atom) {
+    keys_.insert(key_of(atom.predicate.value(), atom.args));
+}
+
+void Sensed::note(pddl::FunctionId function, const std::vector<pddl::ObjectId>& args) {
+    auto key = key_of(function.value(), args);
+    key.symbols.insert(key.symbols.begin(), FUNCTION_MARK);
+    keys_.insert(std::move(key));
+}
+
+bool Sensed::covers(const pddl::GroundAtom& atom) const {
+    return keys_.count(key_of(atom.predicate.value(), atom.args)) != 0;
+}
+
+bool Sensed::covers(pddl::FunctionId function, const std::vector<pddl::ObjectId>& args) const {
+    auto key = key_of(function.value(), args);
+    key.symbols.insert(key.symbols.begin(), FUNCTION_MARK);
+    return keys_.count(key) != 0;
+}
+
+BeliefChanges Belief::apply(const pddl::PlanStep& step, const Sensed& sensed) {
     const auto& action = domain_.action(step.action);
     std::vector<pddl::ObjectId> binding(action.variables.size());
     std::copy(step.args.begin(), step.args.end(), binding.begin());
@@ -281,14 +303,26 @@ BeliefChanges Belief::apply(const pddl::PlanStep& step) {
     std::vector<pddl::FluentValue> values;
     collect(action.effect, binding, adds, dels, values);
     BeliefChanges changes;
+    auto overruled = [&](const pddl::GroundAtom& atom) {
+        if (!sensed.covers(atom)) return false;
+        if (std::find(changes.overruled.begin(), changes.overruled.end(), atom) == changes.overruled.end())
+            changes.overruled.push_back(atom);
+        return true;
+    };
     for (const auto& atom : dels) {
+        if (overruled(atom)) continue;
         const bool re_added = std::find(adds.begin(), adds.end(), atom) != adds.end();
         if (!re_added && remove(atom)) changes.deleted.push_back(atom);
     }
     for (const auto& atom : adds) {
+        if (overruled(atom)) continue;
         if (add(atom)) changes.added.push_back(atom);
     }
     for (const auto& fluent : values) {
+        if (sensed.covers(fluent.function, fluent.args)) {
+            changes.overruled_values.push_back(fluent);
+            continue;
+        }
         set(fluent.function, fluent.args, fluent.value);
         changes.fluents.push_back(fluent);
     }

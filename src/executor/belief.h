@@ -33,7 +33,30 @@ struct BeliefChanges {
     std::vector<pddl::GroundAtom> added;
     std::vector<pddl::GroundAtom> deleted;
     std::vector<pddl::FluentValue> fluents;  // new values
-    [[nodiscard]] bool empty() const { return added.empty() && deleted.empty() && fluents.empty(); }
+    // Predicted effects of an action that were not applied because the robot
+    // sensed the same atom or function while the action ran (Sensed).
+    std::vector<pddl::GroundAtom> overruled;
+    std::vector<pddl::FluentValue> overruled_values;  // the predicted values
+    [[nodiscard]] bool empty() const {
+        return added.empty() && deleted.empty() && fluents.empty() && overruled.empty() &&
+               overruled_values.empty();
+    }
+};
+
+// The atoms and functions the robot's values set while one action ran
+// (between its first command and its completion). The world as observed
+// wins: the action's predicted effects on these are not applied.
+class Sensed {
+public:
+    void note(const pddl::GroundAtom& atom);
+    void note(pddl::FunctionId function, const std::vector<pddl::ObjectId>& args);
+    [[nodiscard]] bool covers(const pddl::GroundAtom& atom) const;
+    [[nodiscard]] bool covers(pddl::FunctionId function, const std::vector<pddl::ObjectId>& args) const;
+    [[nodiscard]] bool empty() const { return keys_.empty(); }
+    void clear() { keys_.clear(); }
+
+private:
+    std::unordered_set<AtomKey, AtomKeyHash> keys_;  // functions are marked by a leading ~0u
 };
 
 class Belief {
@@ -50,8 +73,9 @@ public:
     [[nodiscard]] bool applicable(const pddl::PlanStep& step) const;
     [[nodiscard]] bool goal_holds() const;
     // Applies the step's effects (conditional effects evaluated before any change;
-    // deletes before adds, as PDDL says) and returns what changed.
-    BeliefChanges apply(const pddl::PlanStep& step);
+    // deletes before adds, as PDDL says) and returns what changed. Effects on
+    // atoms and functions in `sensed` are skipped and listed as overruled.
+    BeliefChanges apply(const pddl::PlanStep& step, const Sensed& sensed = {});
 
     // Facts and values, sorted, for the planner and for traces.
     [[nodiscard]] std::vector<pddl::GroundAtom> facts() const;

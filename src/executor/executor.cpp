@@ -320,10 +320,10 @@ void Execution::observe(const robot::VariableUpdate& update, std::chrono::steady
             }
             continue;
         }
-        const auto text = belief_.to_string(atom);
+        if (acting_) sensed_.note(atom);
         if (fact.add ? belief_.add(atom) : belief_.remove(atom)) {
-            (fact.add ? changed.added : changed.deleted).push_back(text);
-            observed_since_plan_.push_back((fact.add ? "+" : "-") + text);
+            (fact.add ? changed.added : changed.deleted).push_back(belief_.to_string(atom));
+            (fact.add ? observed_since_plan_.added : observed_since_plan_.deleted).push_back(atom);
         }
     }
     for (const auto& change : observation->functions) {
@@ -335,9 +335,10 @@ void Execution::observe(const robot::VariableUpdate& update, std::chrono::steady
         if (change.op == rules::EffectKind::increase) value = current + change.value;
         if (change.op == rules::EffectKind::decrease) value = current - change.value;
         belief_.set(function, resolved->second, value);
-        const auto text = belief_.to_string(pddl::FluentValue{function, resolved->second, value, {}});
-        changed.values.push_back(text);
-        observed_since_plan_.push_back(text);
+        if (acting_) sensed_.note(function, resolved->second);
+        pddl::FluentValue fluent{function, resolved->second, value, {}};
+        changed.values.push_back(belief_.to_string(fluent));
+        observed_since_plan_.fluents.push_back(std::move(fluent));
     }
     if (!changed.added.empty() || !changed.deleted.empty() || !changed.values.empty()) {
         std::string message = "observed";
@@ -400,7 +401,7 @@ bool Execution::make_plan() {
             }
             bindings_ = base_bindings_;
             for (const auto& [name, object] : plan_bindings_) bindings_[name] = object;
-            observed_since_plan_.clear();
+            observed_since_plan_ = {};
             goals_changed_ = false;
             const bool first = !planned_once_;
             if (!first) ++result_.replans;
@@ -513,6 +514,7 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
         e.step = static_cast<int>(cursor_);
         emit();
     }
+    sensed_.clear();
     for (const auto& command : commands) {
         const auto id = options_.run_id + "-" + std::to_string(++command_counter_);
         const auto command_string = command_text(command.name, command.args);
@@ -531,6 +533,7 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
             update_arrived_.reset();
         }
         ++result_.commands_sent;
+        acting_ = true;  // from the first command on, the robot's values overrule the prediction
         try {
             link_.send(robot::LowCommand{id, command.name, command.args});
         } catch (const std::exception& error) {
@@ -638,20 +641,15 @@ RunResult Execution::run() {
         if (!divergence.empty()) {
             auto& e = event(EventKind::divergence, "divergence: " + divergence);
             e.reason = divergence;
-            for (const auto& fact : observed_since_plan_) {
-                if (!fact.empty() && fact.front() == '+')
-                    e.added.push_back(fact.substr(1));
-                else if (!fact.empty() && fact.front() == '-')
-                    e.deleted.push_back(fact.substr(1));
-                else
-                    e.values.push_back(fact);
+            for (const auto& atom : observed_since_plan_.added) {
+                e.added.push_back(belief_.to_string(atom));
+                if (mission_.event_predicates.count(mission_.domain->predicate(atom.predicate).name) != 0)
+                    e.message += " (exogenous event " + e.added.back() + ")";
             }
-            for (const auto& fact : e.added) {
-                const auto open = fact.find_first_not_of('(');
-                const auto name = fact.substr(open, fact.find_first_of(" )", open) - open);
-                if (mission_.event_predicates.count(name) != 0)
-                    e.message += " (exogenous event " + fact + ")";
-            }
+            for (const auto& atom : observed_since_plan_.deleted)
+                e.deleted.push_back(belief_.to_string(atom));
+            for (const auto& value : observed_since_plan_.fluents)
+                e.values.push_back(belief_.to_string(value));
             emit();
             need_plan = true;
             continue;
@@ -662,6 +660,7 @@ RunResult Execution::run() {
         const auto step = plan_.steps[cursor_];
         std::string reason;
         const auto outcome = execute(step, reason);
+        acting_ = false;
         if (outcome == ActionOutcome::stopped) return finish(RunStatus::stopped, stop_reason_);
         const auto text = belief_.to_string(step);
         if (outcome == ActionOutcome::failed) {
@@ -674,7 +673,10 @@ RunResult Execution::run() {
             need_plan = true;
             continue;
         }
-        const auto changes = belief_.apply(step);
+        const auto changes = belief_.apply(step, sensed_);
+        // A predicted effect the robot's values contradicted counts as observed.
+        for (const auto& atom : changes.overruled)
+            (belief_.holds(atom) ? observed_since_plan_.added : observed_since_plan_.deleted).push_back(atom);
         ++result_.actions_done;
         {
             auto& e = event(EventKind::action_done, "done: " + text);
@@ -698,6 +700,16 @@ RunResult Execution::run() {
             for (const auto& value : changes.fluents) {
                 e.values.push_back(belief_.to_string(value));
                 message += " " + e.values.back();
+            }
+            for (const auto& atom : changes.overruled) {
+                message += std::string(" (sensed ") + (belief_.holds(atom) ? "+" : "-") +
+                           belief_.to_string(atom) + " overrules the prediction)";
+            }
+            for (const auto& value : changes.overruled_values) {
+                const pddl::FluentValue sensed{
+                    value.function, value.args, belief_.value(value.function, value.args).value_or(0.0), {}};
+                message += " (sensed " + belief_.to_string(sensed) + " overrules the predicted " +
+                           number_text(value.value) + ")";
             }
             e.message = message;
             emit();

@@ -123,7 +123,11 @@ private:
     std::map<std::string, std::string> base_bindings_;
     std::map<std::string, std::string> plan_bindings_;  // a type whose parameters name one object in the plan
     std::map<std::string, std::string> bindings_;
-    std::vector<std::string> observed_since_plan_;
+    BeliefChanges observed_since_plan_;  // what the robot's values changed since the last plan
+    // Atoms and functions the robot's values set during the running action
+    // (from its first command on): they overrule its predicted effects.
+    Sensed sensed_;
+    bool acting_ = false;
     std::vector<std::function<void(const RunEvent&)>> subscribers_;
     RunEvent pending_;
     std::uint64_t sequence_ = 0;

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "core/text.h"
+#include "executor/mission_loader.h"
+#include "executor/planner_source.h"
 #include "pddl/reader.h"
 #include "rules/reader.h"
 #include "usecase/robot_profile.h"
@@ -142,6 +144,52 @@ std::vector<std::string> command_lines(const std::vector<RunEvent>& events) {
         if (event.kind == EventKind::command_sent) out.push_back(event.command);
     }
     return out;
+}
+
+UseCaseRun::UseCaseRun(const std::string& use_case, const std::string& scenario_file,
+                       const std::string& problem, RunOptions options) {
+    auto loaded = load_mission(EXAMPLES + "usecases/" + use_case + ".yaml", problem);
+    if (!loaded.ok()) throw std::runtime_error(format_diagnostics(loaded.diagnostics()));
+    mission = std::move(loaded->mission);
+    robot::sim::Scenario scenario;
+    if (!scenario_file.empty()) {
+        auto read = robot::sim::read_scenario_file(EXAMPLES + "scenarios/" + scenario_file);
+        if (!read.ok()) throw std::runtime_error(format_diagnostics(read.diagnostics()));
+        scenario = std::move(read).value();
+    }
+    robot = std::make_unique<robot::sim::SimulatedRobot>(clock, std::move(scenario), &robot_out);
+    link = std::make_unique<robot::SimLink>(*robot);
+    auto source = ReplannerSource::create(mission);
+    if (!source.ok()) throw std::runtime_error(format_diagnostics(source.diagnostics()));
+    planner = std::move(source).value();
+    execution = std::make_unique<Execution>(mission, *planner, *link, clock, std::move(options));
+    execution->subscribe([this](const RunEvent& event) {
+        events.push_back(event);
+        if (event.kind == EventKind::facts_changed) {
+            for (const auto& fact : event.added) robot->observe_fact(fact);
+        }
+    });
+}
+
+const RunEvent* UseCaseRun::first(EventKind kind) const {
+    for (const auto& event : events) {
+        if (event.kind == kind) return &event;
+    }
+    return nullptr;
+}
+
+std::vector<const RunEvent*> UseCaseRun::all(EventKind kind) const {
+    std::vector<const RunEvent*> out;
+    for (const auto& event : events) {
+        if (event.kind == kind) out.push_back(&event);
+    }
+    return out;
+}
+
+bool UseCaseRun::holds(const std::string& predicate, const std::vector<std::string>& args) const {
+    pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
+    for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
+    return execution->belief().holds(atom);
 }
 
 }  // namespace optio::executor::testing

@@ -5,12 +5,16 @@
 
 #include <map>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "executor/executor.h"
 #include "executor/mission.h"
 #include "executor/plan_source.h"
+#include "robot/clock.h"
+#include "robot/sim/simulated_robot.h"
+#include "robot/sim_link.h"
 
 namespace optio::executor::testing {
 
@@ -33,5 +37,27 @@ struct Fixture {
 
 // "name(arg, arg)" per command the robot received, in order.
 [[nodiscard]] std::vector<std::string> command_lines(const std::vector<RunEvent>& events);
+
+inline const std::string EXAMPLES = std::string(OPTIO_SOURCE_DIR) + "/examples/";
+
+// An example use case (examples/usecases/<use_case>.yaml) planned by the
+// embedded planner and run on the simulated robot in virtual time with a
+// scenario of examples/scenarios ("" for none). Every event is kept.
+struct UseCaseRun {
+    UseCaseRun(const std::string& use_case, const std::string& scenario_file, const std::string& problem = {},
+               RunOptions options = {});
+    [[nodiscard]] std::vector<std::string> commands() const { return command_lines(events); }
+    [[nodiscard]] const RunEvent* first(EventKind kind) const;
+    [[nodiscard]] std::vector<const RunEvent*> all(EventKind kind) const;
+    [[nodiscard]] bool holds(const std::string& predicate, const std::vector<std::string>& args) const;
+    Mission mission;
+    robot::VirtualClock clock;
+    std::ostringstream robot_out;
+    std::unique_ptr<robot::sim::SimulatedRobot> robot;
+    std::unique_ptr<robot::SimLink> link;
+    std::unique_ptr<PlanSource> planner;
+    std::unique_ptr<Execution> execution;
+    std::vector<RunEvent> events;
+};
 
 }  // namespace optio::executor::testing

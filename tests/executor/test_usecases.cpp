@@ -10,8 +10,6 @@
 #include "executor/executor.h"
 #include "executor/mission_loader.h"
 #include "executor/planner_source.h"
-#include "robot/sim/simulated_robot.h"
-#include "robot/sim_link.h"
 #include "support.h"
 
 using namespace optio;
@@ -19,56 +17,8 @@ using namespace optio::executor;
 
 namespace {
 
-const std::string EXAMPLES = std::string(OPTIO_SOURCE_DIR) + "/examples/";
-
-struct UseCaseRun {
-    UseCaseRun(const std::string& use_case, const std::string& scenario_file,
-               const std::string& problem = {}) {
-        auto loaded = load_mission(EXAMPLES + "usecases/" + use_case + ".yaml", problem);
-        if (!loaded.ok()) throw std::runtime_error(format_diagnostics(loaded.diagnostics()));
-        mission = std::move(loaded->mission);
-        robot::sim::Scenario scenario;
-        if (!scenario_file.empty()) {
-            auto read = robot::sim::read_scenario_file(EXAMPLES + "scenarios/" + scenario_file);
-            if (!read.ok()) throw std::runtime_error(format_diagnostics(read.diagnostics()));
-            scenario = std::move(read).value();
-        }
-        robot = std::make_unique<robot::sim::SimulatedRobot>(clock, std::move(scenario), &robot_out);
-        link = std::make_unique<robot::SimLink>(*robot);
-        auto source = ReplannerSource::create(mission);
-        if (!source.ok()) throw std::runtime_error(format_diagnostics(source.diagnostics()));
-        planner = std::move(source).value();
-        execution = std::make_unique<Execution>(mission, *planner, *link, clock);
-        execution->subscribe([this](const RunEvent& event) {
-            events.push_back(event);
-            if (event.kind == EventKind::facts_changed) {
-                for (const auto& fact : event.added) robot->observe_fact(fact);
-            }
-        });
-    }
-    [[nodiscard]] std::vector<std::string> commands() const {
-        return optio::executor::testing::command_lines(events);
-    }
-    [[nodiscard]] const RunEvent* first(EventKind kind) const {
-        for (const auto& event : events) {
-            if (event.kind == kind) return &event;
-        }
-        return nullptr;
-    }
-    [[nodiscard]] bool holds(const std::string& predicate, const std::vector<std::string>& args) const {
-        pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
-        for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
-        return execution->belief().holds(atom);
-    }
-    Mission mission;
-    robot::VirtualClock clock;
-    std::ostringstream robot_out;
-    std::unique_ptr<robot::sim::SimulatedRobot> robot;
-    std::unique_ptr<robot::SimLink> link;
-    std::unique_ptr<PlanSource> planner;
-    std::unique_ptr<Execution> execution;
-    std::vector<RunEvent> events;
-};
+using optio::executor::testing::EXAMPLES;
+using optio::executor::testing::UseCaseRun;
 
 bool starts_with(const std::string& text, const std::string& prefix) {
     return text.rfind(prefix, 0) == 0;
