@@ -18,6 +18,16 @@ const char* to_string(ParameterKind kind) {
     return "text";
 }
 
+const char* to_string(Reporting reporting) {
+    return reporting == Reporting::event ? "event" : "level";
+}
+
+std::optional<Reporting> parse_reporting(std::string_view text) {
+    if (text == "level") return Reporting::level;
+    if (text == "event") return Reporting::event;
+    return std::nullopt;
+}
+
 namespace {
 
 std::string_view trim(std::string_view text) {

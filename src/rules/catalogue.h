@@ -55,11 +55,23 @@ struct ValueType {
 // Number of a numeric value; nullopt when not a number.
 [[nodiscard]] std::optional<double> parse_number(std::string_view value);
 
+// How the robot's reports of a variable are read (the Variables catalogue's
+// optional `report` column). A level is a state the robot repeats: the rules
+// react when its value changes, a repeated value is dropped. An event is an
+// occurrence or an answer (a detection, a "no"): every report is evaluated,
+// also a value equal to the last one. The default is level.
+enum class Reporting { level, event };
+
+[[nodiscard]] const char* to_string(Reporting reporting);
+// "level" or "event"; nullopt otherwise.
+[[nodiscard]] std::optional<Reporting> parse_reporting(std::string_view text);
+
 struct VariableSpec {
     std::string name;
     ValueType type;
     std::string description;
     SourceSpan span;
+    Reporting reporting = Reporting::level;
 };
 
 struct SpeechEntry {

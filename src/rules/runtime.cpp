@@ -240,7 +240,7 @@ Result<Observation> observe(const RuleSet& rules, const VariableValue& update, c
         return Result<Observation>(std::move(d));
     }
     Observation observation;
-    if (environment.only_on_change) {
+    if (environment.only_on_change && spec->reporting == Reporting::level) {
         auto previous = environment.variables.find(update.name);
         if (previous != environment.variables.end() && previous->second == update.value) return observation;
     }

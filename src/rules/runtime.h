@@ -24,8 +24,10 @@
 //
 // Low to high (observe):
 //   * an update of variable V is checked against V's declared type;
-//   * when `previous` holds the same value for V, nothing fires (robots repeat
-//     values; rules react to changes);
+//   * when V is a level (VariableSpec::reporting, the default) and
+//     `variables` holds the same value for V, nothing fires (robots repeat
+//     states; rules react to changes). When V is an event every update is
+//     evaluated, also a repeated value (a second "no" is a second answer);
 //   * otherwise every rule with a condition on V whose conditions all hold
 //     fires, in file order, and its effects are returned in order. A condition
 //     on another variable uses its value in `variables` (false when unknown);
@@ -94,7 +96,8 @@ struct VariableValue {
 struct Environment {
     std::map<std::string, std::string> variables;  // current values, before the update
     std::map<std::string, std::string> bindings;   // plan context: "patient" -> "patient01"
-    // Set to false to fire on every update, also when the value repeats.
+    // Set to false to evaluate every update of every variable, also a
+    // repeated value of a level (VariableSpec::reporting).
     bool only_on_change = true;
 };
 

@@ -343,6 +343,22 @@ public:
                 continue;
             }
             spec.type = *parsed;
+            // Optional column: old catalogues without it read as levels.
+            if (std::string report = cell(table, r, "report"); !report.empty()) {
+                auto reporting = rules::parse_reporting(to_lower(report));
+                if (!reporting) {
+                    Diagnostic& d =
+                        out_.error("profile.bad-report", span(table, r, "report"),
+                                   "unknown report '" + report + "' for variable '" + spec.name + "'");
+                    d.notes.push_back(
+                        "report is 'level' (evaluated on change, the default) or 'event' "
+                        "(every report evaluated)");
+                    if (auto near = closest_match(to_lower(report), {"level", "event"}); !near.empty())
+                        d.notes.push_back("did you mean '" + near + "'?");
+                    continue;
+                }
+                spec.reporting = *reporting;
+            }
             catalogue.variables.push_back(std::move(spec));
         }
     }

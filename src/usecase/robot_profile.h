@@ -2,7 +2,7 @@
 // (format: docs/robot-profile.md):
 //   robot.yaml        name, description, link settings (timeouts per command)
 //   LowActions.csv    name, parameters, description
-//   Variables.csv     name, type, description   (bool|int|float|string|enum(a|b))
+//   Variables.csv     name, type, description, report (optional: level|event)
 //   Speech.csv        id, type, text             (optional)
 //   Animations.csv    name, description          (optional)
 // The catalogues become a rules::Catalogue, which the rule checker and the
@@ -13,7 +13,8 @@
 // profile.unknown-key, profile.expected-mapping, profile.expected-scalar,
 // profile.missing-key, profile.bad-duration, profile.unknown-command-timeout,
 // profile.missing-column, profile.empty-name, profile.bad-name,
-// profile.duplicate-entry, profile.unknown-type, profile.bad-parameter, and
+// profile.duplicate-entry, profile.unknown-type, profile.bad-parameter,
+// profile.bad-report, and
 // the csv.* codes of csv.h.
 #pragma once
 

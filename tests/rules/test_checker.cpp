@@ -68,7 +68,7 @@ TEST(RulesChecker, DynamicSpeechArgumentsSilenceUnusedSpeechInfos) {
     DiagnosticList list = check_file("figure7_paper.rules");  // say(?speech)
     std::vector<std::string> infos = codes(list, Severity::info);
     EXPECT_EQ(std::count(infos.begin(), infos.end(), "profile.unused-speech-type"), 0);
-    EXPECT_EQ(std::count(infos.begin(), infos.end(), "profile.unused-low-action"), 12);
+    EXPECT_EQ(std::count(infos.begin(), infos.end(), "profile.unused-low-action"), 14);
 }
 
 TEST(RulesChecker, ShadowedVariantIsAWarning) {
