@@ -9,7 +9,9 @@
 // Monitoring: at each safe point (between actions) the rest of the plan is
 // simulated on the belief; when a precondition or a goal no longer holds, a
 // command failed or timed out, or the goals changed, the executor replans from
-// the belief (the plan source keeps its ground task). When no plan exists the
+// the belief (the plan source keeps its ground task while it agrees with the
+// belief). Values the robot reports during an action overrule that action's
+// predicted effects on the same atoms. When no plan exists the
 // run pursues the use case's fallback; when that fails too, the run fails.
 // stop() (SIGINT, the studio) tells the robot to stop and ends the run.
 //

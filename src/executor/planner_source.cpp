@@ -54,7 +54,10 @@ PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
         spec.negated = goals.negative;
         goal = std::move(spec);
     }
-    const auto result = replanner_.plan_from(belief.facts(), belief.fluents(), goal);
+    // The belief is the whole truth: a static atom it no longer holds is false
+    // (the replanner re-grounds), it does not keep its initial truth.
+    const auto result =
+        replanner_.plan_from(belief.facts(), belief.fluents(), goal, planner::StateAtoms::complete);
     return attempt_of(result, since(start));
 }
 

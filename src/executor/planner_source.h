@@ -1,7 +1,9 @@
 // PlanSources backed by the planner module:
 //  - ReplannerSource: the embedded planner's Replanner, grounded once when
 //    made; every call plans from the belief (facts and fluents) with the same
-//    ground task, towards the problem's goal or a GoalSet;
+//    ground task, towards the problem's goal or a GoalSet. The belief is the
+//    whole state: when it contradicts the ground task (an observed change to
+//    a static atom or function) the task is re-grounded from the belief;
 //  - ExternalSource: any PDDL planner binary; each call writes the belief as
 //    a problem's initial state (an external planner cannot keep a ground task).
 #pragma once

@@ -17,13 +17,17 @@
 //   PlanResult r = replanner->plan_from(atoms, fluents);            // problem's goal
 //   PlanResult r2 = replanner->plan_from(atoms, fluents, GoalSpec{...});  // new goal
 //
-//   - `atoms` lists the fluent atoms that are true (closed world); atoms of
-//     static predicates may be omitted: they keep their initial truth.
+//   - `atoms` lists the fluent atoms that are true (closed world); with
+//     StateAtoms::fluent (the default) atoms of static predicates may be
+//     omitted: they keep their initial truth. With StateAtoms::complete (the
+//     executor's belief) `atoms` is the whole state: a static atom true in the
+//     grounding and not listed is false, and the task is re-grounded.
 //   - `fluents` gives numeric values; functions not listed keep the problem's
 //     initial values.
 //   - Re-grounding happens only when the state or goal leaves the grounded
 //     universe: a true fluent atom that grounding found unreachable, a static
-//     atom that was false in the initial state, a static function with a new
+//     atom that was false in the initial state (or, complete, a static atom
+//     true in the initial state that is no longer listed), a static function with a new
 //     value, or a numeric goal on a function the search does not track. Then
 //     the task is re-grounded from that state (and goal) once, and kept for
 //     the next calls. statistics().regroundings counts these.
@@ -151,13 +155,20 @@ struct GoalSpec {
 // Internal to replanner.cpp: the grounded universe as hashed lookup tables.
 struct ReplanState;
 
+// What Replanner::plan_from's `atoms` lists.
+enum class StateAtoms {
+    fluent,    // the true fluent atoms; an unlisted static atom keeps its initial truth
+    complete,  // every true atom, static ones too: an unlisted atom is false
+};
+
 class Replanner {
 public:
     [[nodiscard]] static Result<Replanner> create(const pddl::Domain& domain, const pddl::Problem& problem,
                                                   PlanOptions options = {});
     [[nodiscard]] PlanResult plan_from(const std::vector<pddl::GroundAtom>& atoms,
                                        const std::vector<pddl::FluentValue>& fluents,
-                                       const std::optional<GoalSpec>& goal = std::nullopt);
+                                       const std::optional<GoalSpec>& goal = std::nullopt,
+                                       StateAtoms listed = StateAtoms::fluent);
     [[nodiscard]] const GroundTask& task() const { return *task_; }
     [[nodiscard]] std::size_t regroundings() const { return regroundings_; }
     // How often the search's goal-dependent parts were built: once per

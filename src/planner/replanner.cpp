@@ -180,17 +180,32 @@ struct ReplanState {
 
     // `p` (a copy of the base problem, formulas at their base size) with
     // `atoms`/`fluents` as its initial state and `goal` (if any) as its goal.
-    void restate(pddl::Problem& p, const pddl::Problem& base, const std::vector<pddl::GroundAtom>& atoms,
-                 const std::vector<pddl::FluentValue>& fluents, const std::optional<GoalSpec>& goal) {
-        // Static atoms the caller did not list keep their initial truth.
+    // Marks in `given` the static atoms true in the base init that `atoms` lists.
+    void mark_given(const std::vector<pddl::GroundAtom>& atoms) {
         given.assign(static_true.size(), 0);
         for (const pddl::GroundAtom& a : atoms) {
             const std::uint32_t entry = static_true.find(a.predicate.value(), a.args);
             if (entry != SymbolTable::NONE) given[entry] = 1;
         }
+    }
+
+    // Whether every static atom true in the base init is listed in `atoms`.
+    bool lists_every_static_atom(const std::vector<pddl::GroundAtom>& atoms) {
+        mark_given(atoms);
+        return std::all_of(static_init.begin(), static_init.end(),
+                           [&](const auto& item) { return given[item.second] != 0; });
+    }
+
+    void restate(pddl::Problem& p, const pddl::Problem& base, const std::vector<pddl::GroundAtom>& atoms,
+                 const std::vector<pddl::FluentValue>& fluents, const std::optional<GoalSpec>& goal,
+                 StateAtoms listed) {
         p.init.clear();
-        for (const auto& [atom, entry] : static_init)
-            if (!given[entry]) p.init.push_back(atom);
+        // With StateAtoms::fluent, static atoms the caller did not list keep their initial truth.
+        if (listed == StateAtoms::fluent) {
+            mark_given(atoms);
+            for (const auto& [atom, entry] : static_init)
+                if (!given[entry]) p.init.push_back(atom);
+        }
         p.init.insert(p.init.end(), atoms.begin(), atoms.end());
         p.init_fluents = base.init_fluents;
         for (const pddl::FluentValue& v : fluents) {
@@ -262,7 +277,7 @@ Result<Replanner> Replanner::create(const pddl::Domain& domain, const pddl::Prob
 
 PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
                                 const std::vector<pddl::FluentValue>& fluents,
-                                const std::optional<GoalSpec>& goal) {
+                                const std::optional<GoalSpec>& goal, StateAtoms listed) {
     const auto start = Clock::now();
     const auto deadline = deadline_of(options_, start);
     PlanResult result;
@@ -282,6 +297,9 @@ PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
             case Place::outside: inside = false; break;
         }
     }
+    // A complete state that no longer holds a static atom of the grounding
+    // contradicts the ground task: re-ground from the state.
+    if (inside && listed == StateAtoms::complete && !mapping->lists_every_static_atom(atoms)) inside = false;
     std::vector<double> values = task_->initial_values;
     for (const pddl::FluentValue& v : fluents) {
         if (task_->index.static_function[v.function.index()]) {
@@ -335,7 +353,7 @@ PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
     try {
         if (!inside) {
             pddl::Problem stated = problem_;
-            mapping->restate(stated, problem_, atoms, fluents, goal);
+            mapping->restate(stated, problem_, atoms, fluents, goal, listed);
             GroundingOptions go;
             go.deadline = deadline;
             Result<GroundTask> grounded = ground(*domain_, stated, go);
@@ -356,7 +374,7 @@ PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
             result.statistics.grounding_seconds = std::chrono::duration<double>(Clock::now() - start).count();
         }
         // The validator checks the plan against the lifted problem as stated now.
-        mapping->restate(mapping->stated, problem_, atoms, fluents, goal);
+        mapping->restate(mapping->stated, problem_, atoms, fluents, goal, listed);
         fill_task_statistics(*task_, result.statistics);
         if (goal_impossible) {
             result.status = PlanStatus::unsolvable;

@@ -19,8 +19,9 @@ function allRects(boxes: Map<string, Rect>, labels: Map<string, Rect>) {
 const centre = (r: Rect) => ({ x: r.x + r.width / 2, y: r.y + r.height / 2 });
 
 describe('automatic layout', () => {
-  it('lays out the four shipped examples', () => {
-    expect(examples).toEqual(['announcer.yaml', 'videocall-checkpoint.yaml', 'videocall-hospital.yaml', 'videocall.yaml']);
+  it('lays out the six shipped examples', () => {
+    expect(examples).toEqual(['announcer.yaml', 'reminder.yaml', 'search.yaml', 'videocall-checkpoint.yaml',
+      'videocall-hospital.yaml', 'videocall.yaml']);
   });
 
   for (const name of examples) {

@@ -52,7 +52,8 @@ const corpus = [...yamlFiles('tests/usecase/usecases/'), ...yamlFiles('tests/com
 describe('use case JSON Schema', () => {
   it('finds the shipped examples and the corpus', () => {
     expect(examples.map((e) => e.name)).toEqual(
-      ['announcer.yaml', 'videocall-checkpoint.yaml', 'videocall-hospital.yaml', 'videocall.yaml']);
+      ['announcer.yaml', 'reminder.yaml', 'search.yaml', 'videocall-checkpoint.yaml', 'videocall-hospital.yaml',
+        'videocall.yaml']);
     expect(corpus.length).toBeGreaterThan(40);
   });
 
