@@ -187,9 +187,34 @@ std::vector<const RunEvent*> UseCaseRun::all(EventKind kind) const {
 }
 
 bool UseCaseRun::holds(const std::string& predicate, const std::vector<std::string>& args) const {
+    return execution->belief().holds(atom_of(mission, predicate, args));
+}
+
+pddl::GroundAtom atom_of(const Mission& mission, const std::string& predicate,
+                         const std::vector<std::string>& args) {
     pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
     for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
-    return execution->belief().holds(atom);
+    return atom;
+}
+
+std::vector<std::string> step_trace(const std::vector<RunEvent>& events) {
+    std::vector<std::string> out;
+    for (const auto& event : events) {
+        switch (event.kind) {
+            case EventKind::action_done: out.push_back(event.action); break;
+            case EventKind::divergence: out.push_back("divergence: " + event.reason); break;
+            case EventKind::replan: out.push_back("replan"); break;
+            case EventKind::fallback: out.push_back("fallback"); break;
+            case EventKind::facts_changed:
+                if (event.source != "observation") break;
+                for (const auto& fact : event.added) out.push_back("observed +" + fact);
+                for (const auto& fact : event.deleted) out.push_back("observed -" + fact);
+                for (const auto& value : event.values) out.push_back("observed " + value);
+                break;
+            default: break;
+        }
+    }
+    return out;
 }
 
 }  // namespace optio::executor::testing

@@ -38,6 +38,15 @@ struct Fixture {
 // "name(arg, arg)" per command the robot received, in order.
 [[nodiscard]] std::vector<std::string> command_lines(const std::vector<RunEvent>& events);
 
+// The run step by step, for asserting traces: the action of every action_done,
+// "observed +(fact)" / "observed -(fact)" / "observed (f) = v" for what the
+// low-to-high rules changed, "divergence: <reason>", "replan", "fallback".
+[[nodiscard]] std::vector<std::string> step_trace(const std::vector<RunEvent>& events);
+
+// (predicate args...) over the mission's objects.
+[[nodiscard]] pddl::GroundAtom atom_of(const Mission& mission, const std::string& predicate,
+                                       const std::vector<std::string>& args);
+
 inline const std::string EXAMPLES = std::string(OPTIO_SOURCE_DIR) + "/examples/";
 
 // An example use case (examples/usecases/<use_case>.yaml) planned by the

@@ -32,26 +32,22 @@ TEST(EventVariables, AReminderTheResidentRefusesTwiceEndsWithTheNurseCalled) {
     EXPECT_EQ(observed, (std::vector<std::string>{"(refusals resident01) = 1", "(refusals resident01) = 2"}));
 
     // Step by step: remind and wait, again after the first "no", the nurse after the second.
-    std::vector<std::string> trace;
-    for (const auto& event : run.events) {
-        if (event.kind == EventKind::action_done) trace.push_back(event.action);
-        if (event.kind == EventKind::divergence) trace.push_back("divergence");
-        if (event.kind == EventKind::replan) trace.push_back("replan");
-    }
     const std::vector<std::string> expected = {
         "(move charging_base room_101)",
         "(remind_medication room_101 resident01)",
+        "observed (refusals resident01) = 1",
         "(wait_confirmation room_101 resident01)",
-        "divergence",
+        "divergence: goal (attended resident01) would not hold at the end of the plan",
         "replan",
         "(remind_medication room_101 resident01)",
+        "observed (refusals resident01) = 2",
         "(wait_confirmation room_101 resident01)",
-        "divergence",
+        "divergence: goal (attended resident01) would not hold at the end of the plan",
         "replan",
         "(call_nurse room_101 resident01)",
         "(move room_101 charging_base)",
     };
-    EXPECT_EQ(trace, expected);
+    EXPECT_EQ(optio::executor::testing::step_trace(run.events), expected);
     EXPECT_EQ(result.replans, 2);
     const auto commands = run.commands();
     EXPECT_EQ(std::count(commands.begin(), commands.end(), "call_staff(\"nurse\")"), 1);

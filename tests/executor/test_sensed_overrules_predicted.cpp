@@ -11,16 +11,10 @@
 
 using namespace optio;
 using namespace optio::executor;
+using optio::executor::testing::atom_of;
 using optio::executor::testing::UseCaseRun;
 
 namespace {
-
-pddl::GroundAtom atom_of(const Mission& mission, const std::string& predicate,
-                         const std::vector<std::string>& args) {
-    pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
-    for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
-    return atom;
-}
 
 std::vector<std::string> actions_done(const UseCaseRun& run) {
     std::vector<std::string> out;

@@ -12,18 +12,9 @@
 
 using namespace optio;
 using namespace optio::executor;
+using optio::executor::testing::atom_of;
+using optio::executor::testing::step_trace;
 using optio::executor::testing::UseCaseRun;
-
-namespace {
-
-pddl::GroundAtom atom_of(const Mission& mission, const std::string& predicate,
-                         const std::vector<std::string>& args) {
-    pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
-    for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
-    return atom;
-}
-
-}  // namespace
 
 TEST(StaticAtomsObserved, ThePlanFollowsADeletedStaticAtom) {
     UseCaseRun run("search", "");
@@ -64,32 +55,23 @@ TEST(StaticAtomsObserved, ASearchFoundInTheLastHallDetectsOncePerHallAndReplansO
     ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
     EXPECT_EQ(result.replans, 2);
 
-    std::vector<std::string> trace;
-    for (const auto& event : run.events) {
-        if (event.kind == EventKind::action_done) trace.push_back(event.action);
-        if (event.kind == EventKind::facts_changed && event.source == "observation") {
-            for (const auto& fact : event.deleted) trace.push_back("observed -" + fact);
-        }
-        if (event.kind == EventKind::divergence) trace.push_back("divergence");
-        if (event.kind == EventKind::replan) trace.push_back("replan");
-    }
     const std::vector<std::string> expected = {
         "(move charging_base hall_01)",
         "observed -(maybe_in resident07 hall_01)",
         "(look_for hall_01 resident07)",
-        "divergence",
+        "divergence: step 2 (call_person hall_01 resident07): (maybe_in resident07 hall_01) does not hold",
         "replan",
         "(move hall_01 hall_02)",
         "observed -(maybe_in resident07 hall_02)",
         "(look_for hall_02 resident07)",
-        "divergence",
+        "divergence: step 2 (call_person hall_02 resident07): (maybe_in resident07 hall_02) does not hold",
         "replan",
         "(move hall_02 hall_03)",
         "(look_for hall_03 resident07)",
         "(call_person hall_03 resident07)",
         "(move hall_03 charging_base)",
     };
-    EXPECT_EQ(trace, expected);
+    EXPECT_EQ(step_trace(run.events), expected);
     const auto commands = run.commands();
     EXPECT_EQ(std::count(commands.begin(), commands.end(), "detect_person()"), 3) << "one detection per hall";
     EXPECT_TRUE(run.holds("person_called", {"resident07"}));
