@@ -403,6 +403,7 @@ bool Execution::make_plan() {
             for (const auto& [name, object] : plan_bindings_) bindings_[name] = object;
             observed_since_plan_ = {};
             goals_changed_ = false;
+            fresh_plan_ = true;
             const bool first = !planned_once_;
             if (!first) ++result_.replans;
             planned_once_ = true;
@@ -446,6 +447,13 @@ std::string Execution::check_rest_of_plan() {
     const auto missing = goal_set_explain(goals_, future);
     if (!missing.empty()) return "goal " + missing + " would not hold at the end of the plan";
     return {};
+}
+
+bool Execution::replan_loop(const std::string& divergence) const {
+    // The plan was just made from this very belief and already fails where the
+    // last one did: the planner does not follow the belief, and asking again
+    // gives the same plan.
+    return fresh_plan_ && observed_since_plan_.empty() && !goals_changed_ && divergence == last_divergence_;
 }
 
 void Execution::bind(const pddl::PlanStep& step) {
@@ -651,6 +659,13 @@ RunResult Execution::run() {
             for (const auto& value : observed_since_plan_.fluents)
                 e.values.push_back(belief_.to_string(value));
             emit();
+            if (replan_loop(divergence)) {
+                return finish(RunStatus::failed,
+                              "replan loop: the new plan fails where the last one did, at " + divergence +
+                                  ", with nothing done or observed in between; the planner does not follow "
+                                  "the belief there");
+            }
+            last_divergence_ = divergence;
             need_plan = true;
             continue;
         }
@@ -659,6 +674,7 @@ RunResult Execution::run() {
         }
         const auto step = plan_.steps[cursor_];
         std::string reason;
+        fresh_plan_ = false;
         const auto outcome = execute(step, reason);
         acting_ = false;
         if (outcome == ActionOutcome::stopped) return finish(RunStatus::stopped, stop_reason_);

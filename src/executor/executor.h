@@ -11,7 +11,9 @@
 // command failed or timed out, or the goals changed, the executor replans from
 // the belief (the plan source keeps its ground task while it agrees with the
 // belief). Values the robot reports during an action overrule that action's
-// predicted effects on the same atoms. When no plan exists the
+// predicted effects on the same atoms. A new plan that fails at once for the
+// reason the last one failed, with nothing done or observed in between, is a
+// replan loop: the run fails at once, naming the atom. When no plan exists the
 // run pursues the use case's fallback; when that fails too, the run fails.
 // stop() (SIGINT, the studio) tells the robot to stop and ends the run.
 //
@@ -100,6 +102,7 @@ private:
     void observe(const robot::VariableUpdate& update, std::chrono::steady_clock::time_point arrived);
     bool make_plan();
     std::string check_rest_of_plan();
+    [[nodiscard]] bool replan_loop(const std::string& divergence) const;
     ActionOutcome execute(const pddl::PlanStep& step, std::string& reason);
     bool wait_while_stuck();
     RunResult finish(RunStatus status, std::string reason);
@@ -130,6 +133,9 @@ private:
     // (from its first command on): they overrule its predicted effects.
     Sensed sensed_;
     bool acting_ = false;
+    // Replan loops: a plan not yet acted on, and the reason of the last divergence.
+    bool fresh_plan_ = false;
+    std::string last_divergence_;
     std::vector<std::function<void(const RunEvent&)>> subscribers_;
     RunEvent pending_;
     std::uint64_t sequence_ = 0;
