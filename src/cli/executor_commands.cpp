@@ -2,11 +2,14 @@
 // `optio runs list|show`: the run history. Exit codes: ok when the goals are
 // reached, run_fallback when the run ended in the fallback, run_failed when it
 // could not continue, interrupted on SIGINT/SIGTERM, input_error for bad input.
+#include <algorithm>
 #include <atomic>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <pthread.h>
@@ -162,7 +165,9 @@ ExitCode run_command(const RunArgs& args) {
             }
             scenario = std::move(read).value();
         }
-        sim = std::make_unique<robot::sim::SimulatedRobot>(*clock, std::move(scenario), &std::cout);
+        // -q silences the simulated robot's lines too.
+        sim = std::make_unique<robot::sim::SimulatedRobot>(*clock, std::move(scenario),
+                                                           args.quiet ? nullptr : &std::cout);
         link = std::make_unique<robot::SimLink>(*sim);
     } else if (robot::is_remote_link(args.robot)) {
         if (!args.scenario.empty()) {
@@ -257,6 +262,24 @@ nlohmann::ordered_json run_json(const executor::RunRecord& run) {
             {"optio_version", run.optio_version}};
 }
 
+// Rows as aligned columns: each column as wide as its widest cell, two spaces
+// apart, nothing after the last cell.
+void print_columns(std::ostream& out, const std::vector<std::vector<std::string>>& rows) {
+    std::vector<std::size_t> widths;
+    for (const auto& row : rows) {
+        if (widths.size() < row.size()) widths.resize(row.size(), 0);
+        for (std::size_t c = 0; c < row.size(); ++c) widths[c] = std::max(widths[c], row[c].size());
+    }
+    for (const auto& row : rows) {
+        std::string line;
+        for (std::size_t c = 0; c < row.size(); ++c) {
+            line += row[c];
+            if (c + 1 < row.size()) line += std::string(widths[c] - row[c].size() + 2, ' ');
+        }
+        out << line << "\n";
+    }
+}
+
 ExitCode runs_list(const RunsArgs& args) {
     auto history = executor::RunHistory::open(args.history);
     if (!history.ok()) {
@@ -274,14 +297,14 @@ ExitCode runs_list(const RunsArgs& args) {
         std::cout << "no runs recorded in " << args.history << "\n";
         return ExitCode::ok;
     }
-    std::cout << std::left << std::setw(5) << "ID" << std::setw(22) << "STARTED" << std::setw(18) << "STATUS"
-              << std::setw(24) << "USE CASE / PROBLEM"
-              << "ACTIONS REPLANS\n";
+    std::vector<std::vector<std::string>> rows = {
+        {"ID", "STARTED", "STATUS", "USE CASE / PROBLEM", "ACTIONS", "REPLANS"}};
     for (const auto& run : runs) {
-        std::cout << std::left << std::setw(5) << run.id << std::setw(22) << run.started_at << std::setw(18)
-                  << run.status << std::setw(24) << (run.use_case + " / " + run.problem) << std::setw(8)
-                  << run.actions << run.replans << "\n";
+        rows.push_back({std::to_string(run.id), run.started_at, run.status,
+                        run.use_case + " / " + run.problem, std::to_string(run.actions),
+                        std::to_string(run.replans)});
     }
+    print_columns(std::cout, rows);
     return ExitCode::ok;
 }
 
@@ -330,8 +353,9 @@ void register_executor_commands(CLI::App& app, Context& context) {
     run->add_option("input", run_args->input, "Use case file (.yaml) or bundle folder from `optio compile`")
         ->required();
     run->add_option("--problem", run_args->problem, "Problem to run (default: the first)");
-    run->add_option("--robot", run_args->robot,
-                    "sim (default), mqtt://host[:port]/robot, mqtts://..., process:COMMAND, or ice:HOST:PORT");
+    run->add_option(
+        "--robot", run_args->robot,
+        "sim (default), mqtt://host[:port]/robot, mqtts://..., process:COMMAND, or ice:HOST:PORT");
     run->add_option("--robot-profile", run_args->robot_profile,
                     "Robot profile folder (default: the use case's)");
     run->add_option("--scenario", run_args->scenario,

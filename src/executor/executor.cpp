@@ -367,15 +367,15 @@ std::vector<std::string> Execution::plan_text() const {
 
 bool Execution::make_plan() {
     while (true) {
-        if (planned_once_ && result_.replans >= options_.max_replans) {
-            const std::string why = "gave up after " + std::to_string(result_.replans) + " replans";
+        if (planned_once_ && replans_for_goals_ >= options_.max_replans) {
+            const std::string why = "gave up after " + std::to_string(replans_for_goals_) + " replans";
             if (on_fallback_ || !mission_.fallback) {
                 finish(RunStatus::failed, why);
                 return false;
             }
             on_fallback_ = true;
             goals_ = *mission_.fallback;
-            result_.replans = 0;
+            replans_for_goals_ = 0;  // a new budget for the fallback; result_.replans counts them all
             auto& e = event(EventKind::fallback, "pursuing the fallback: " + why);
             e.reason = why;
             emit();
@@ -405,7 +405,10 @@ bool Execution::make_plan() {
             goals_changed_ = false;
             fresh_plan_ = true;
             const bool first = !planned_once_;
-            if (!first) ++result_.replans;
+            if (!first) {
+                ++result_.replans;
+                ++replans_for_goals_;
+            }
             planned_once_ = true;
             auto& e = event(first ? EventKind::plan : EventKind::replan,
                             std::string(first ? "plan" : "replan") + " for the " + goals_.label + ": " +

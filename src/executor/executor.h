@@ -52,7 +52,7 @@ enum class RunStatus { running, goals_reached, fallback_reached, failed, stopped
 
 struct RunOptions {
     std::string run_id = "run";           // prefix of command ids: "run-1", "run-2", ...
-    int max_replans = 25;                 // then the fallback, then failure
+    int max_replans = 25;                 // per goal set: then the fallback (25 more), then failure
     robot::Millis stuck_timeout{60'000};  // how long to wait for a stuck robot
 };
 
@@ -61,7 +61,7 @@ struct RunResult {
     std::string reason;
     int actions_done = 0;
     int commands_sent = 0;
-    int replans = 0;
+    int replans = 0;  // every replan of the run, also those towards the fallback
 };
 
 class Execution {
@@ -119,6 +119,7 @@ private:
     Belief belief_;
     GoalSet goals_;
     bool on_fallback_ = false;
+    int replans_for_goals_ = 0;  // replans towards the current goal set (RunOptions::max_replans)
     pddl::Plan plan_;
     std::size_t cursor_ = 0;
     bool planned_once_ = false;

@@ -235,3 +235,59 @@ TEST(Cli, NoPlanEndsInTheFallbackWithItsExitCode) {
     EXPECT_EQ(wait_for(child.pid, std::chrono::seconds(60)), 30) << read_file(dir.path("out.txt"));
     EXPECT_NE(read_file(dir.path("out.txt")).find("pursuing the fallback"), std::string::npos);
 }
+
+TEST(Cli, QuietSilencesTheSimulatedRobotToo) {
+    BundleDir dir;
+    const auto child =
+        spawn({"run", dir.path("bundle"), "--virtual-time", "-q", "--no-history"}, dir.path("out.txt"));
+    ASSERT_EQ(wait_for(child.pid, std::chrono::seconds(60)), 0) << read_file(dir.path("out.txt"));
+    const auto output = read_file(dir.path("out.txt"));
+    EXPECT_EQ(output.find("robot: "), std::string::npos) << output;
+    EXPECT_EQ(output.find("MOVE TO"), std::string::npos) << output;
+}
+
+TEST(Cli, RunsListAlignsItsColumnsAndCountsReplansAcrossTheFallback) {
+    BundleDir dir;
+    const std::string examples = std::string(OPTIO_SOURCE_DIR) + "/examples/";
+    // One replan for the goals (the first "no"), then the budget of 1 is spent:
+    // the second "no" leads to the fallback, planned by a second replan.
+    const auto reminder = spawn({"run", examples + "usecases/reminder.yaml", "--scenario",
+                                 examples + "scenarios/reminder-refuses-twice.yaml", "--max-replans", "1",
+                                 "--virtual-time", "-q", "--history", dir.path("runs.sqlite")},
+                                dir.path("reminder.txt"));
+    ASSERT_EQ(wait_for(reminder.pid, std::chrono::seconds(60)), 30) << read_file(dir.path("reminder.txt"));
+    // A use case and problem longer than any fixed column width.
+    const auto checkpoint =
+        spawn({"run", examples + "usecases/videocall-checkpoint.yaml", "--problem", "person_left_during_call",
+               "--virtual-time", "-q", "--history", dir.path("runs.sqlite")},
+              dir.path("checkpoint.txt"));
+    ASSERT_EQ(wait_for(checkpoint.pid, std::chrono::seconds(60)), 0) << read_file(dir.path("checkpoint.txt"));
+
+    auto history = RunHistory::open(dir.path("runs.sqlite"));
+    ASSERT_TRUE(history.ok());
+    const auto runs = (*history)->list();
+    ASSERT_EQ(runs.size(), 2u);
+    const auto& fallback = runs[0].use_case == "reminder" ? runs[0] : runs[1];
+    EXPECT_EQ(fallback.status, "fallback-reached");
+    EXPECT_EQ(fallback.replans, 2) << "the replan towards the fallback counts too";
+
+    const auto list = spawn({"runs", "list", "--history", dir.path("runs.sqlite")}, dir.path("list.txt"));
+    ASSERT_EQ(wait_for(list.pid, std::chrono::seconds(30)), 0);
+    std::istringstream lines(read_file(dir.path("list.txt")));
+    std::vector<std::string> rows;
+    for (std::string line; std::getline(lines, line);) rows.push_back(line);
+    ASSERT_EQ(rows.size(), 3u) << read_file(dir.path("list.txt"));
+    // Every column starts where its header does, however long the cells.
+    for (const std::string header : {"STARTED", "STATUS", "USE CASE / PROBLEM", "ACTIONS", "REPLANS"}) {
+        const auto column = rows[0].find(header);
+        ASSERT_NE(column, std::string::npos) << header;
+        for (std::size_t r = 1; r < rows.size(); ++r) {
+            ASSERT_GT(rows[r].size(), column) << rows[r];
+            EXPECT_EQ(rows[r][column - 1], ' ') << header << " in: " << rows[r];
+            EXPECT_NE(rows[r][column], ' ') << header << " in: " << rows[r];
+        }
+    }
+    EXPECT_NE(read_file(dir.path("list.txt")).find("reminder / morning"), std::string::npos);
+    EXPECT_NE(read_file(dir.path("list.txt")).find("videocall-checkpoint / person_left_during_call"),
+              std::string::npos);
+}
