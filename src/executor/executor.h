@@ -4,7 +4,8 @@
 //   plan from the belief -> for each action: check its precondition, expand
 //   it into low-level commands (rules runtime), send them one by one (unique
 //   ids, done/failed, per-command timeout), apply its effects on success;
-//   merge observed facts (low-to-high rules) whenever a variable changes.
+//   merge observed facts (low-to-high rules) whenever a level variable changes
+//   or an event variable is reported (rules::Reporting).
 //
 // Monitoring: at each safe point (between actions) the rest of the plan is
 // simulated on the belief; when a precondition or a goal no longer holds, a
