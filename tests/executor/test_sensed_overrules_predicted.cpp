@@ -99,3 +99,28 @@ TEST(SensedOverrulesPredicted, ARefusalDuringTheActionDivergesAndReplans) {
     EXPECT_TRUE(run.holds("attended", {"resident01"}));
     EXPECT_TRUE(run.holds("robot_at", {"charging_base"}));
 }
+
+TEST(SensedOverrulesPredicted, ASensedFunctionKeepsItsValue) {
+    const auto mission = optio::executor::testing::fixture_mission("announcer");
+    Belief belief(*mission.domain, *mission.problem);
+    const auto battery = *mission.domain->find_function("battery_level");
+    const pddl::PlanStep move{
+        *mission.domain->find_action("move"),
+        {*mission.problem->find_object("charging_base"), *mission.problem->find_object("hall_announce")},
+        {}};
+    // The robot reports 42 % while it moves; the move predicts 5 % less than before.
+    belief.set(battery, {}, 42.0);
+    Sensed sensed;
+    sensed.note(battery, {});
+    const auto changes = belief.apply(move, sensed);
+    EXPECT_EQ(belief.value(battery, {}), 42.0);
+    ASSERT_EQ(changes.overruled_values.size(), 1u);
+    EXPECT_EQ(belief.to_string(changes.overruled_values.front()), "(battery_level) = 37");
+    EXPECT_TRUE(changes.fluents.empty());
+    EXPECT_EQ(changes.added.size(), 1u) << "the move's other effects apply";
+
+    Belief predicted(*mission.domain, *mission.problem);
+    predicted.set(battery, {}, 42.0);
+    predicted.apply(move);
+    EXPECT_EQ(predicted.value(battery, {}), 37.0);
+}
