@@ -50,6 +50,9 @@ struct RunEvent {
     std::vector<std::string> added;    // facts_changed, divergence: facts made true
     std::vector<std::string> deleted;  // facts made false
     std::vector<std::string> values;   // "(battery_level) = 15"
+    // facts_changed from an action: the atoms and functions whose predicted
+    // effect a value sensed during the action overruled, as they stand now.
+    std::vector<std::string> overruled;
     std::string variable;
     std::string value;
     std::string reason;  // failures, divergences, no plan, run_finished status

@@ -596,6 +596,39 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
     return ActionOutcome::done;
 }
 
+void Execution::report_effects(const std::string& action, const BeliefChanges& changes) {
+    auto& e = event(EventKind::facts_changed, "");
+    e.source = "action";
+    e.action = action;
+    std::string message = "effects";
+    for (const auto& atom : changes.added) {
+        e.added.push_back(belief_.to_string(atom));
+        message += " +" + e.added.back();
+    }
+    for (const auto& atom : changes.deleted) {
+        e.deleted.push_back(belief_.to_string(atom));
+        message += " -" + e.deleted.back();
+    }
+    for (const auto& value : changes.fluents) {
+        e.values.push_back(belief_.to_string(value));
+        message += " " + e.values.back();
+    }
+    for (const auto& atom : changes.overruled) {
+        e.overruled.push_back(belief_.to_string(atom));
+        message += std::string(" (sensed ") + (belief_.holds(atom) ? "+" : "-") + e.overruled.back() +
+                   " overrules the prediction)";
+    }
+    for (const auto& value : changes.overruled_values) {
+        const pddl::FluentValue sensed{
+            value.function, value.args, belief_.value(value.function, value.args).value_or(0.0), {}};
+        e.overruled.push_back(belief_.to_string(sensed));
+        message +=
+            " (sensed " + e.overruled.back() + " overrules the predicted " + number_text(value.value) + ")";
+    }
+    e.message = message;
+    emit();
+}
+
 RunResult Execution::finish(RunStatus status, std::string reason) {
     result_.status = status;
     result_.reason = std::move(reason);
@@ -703,36 +736,7 @@ RunResult Execution::run() {
             e.step = static_cast<int>(cursor_);
             emit();
         }
-        if (!changes.empty()) {
-            auto& e = event(EventKind::facts_changed, "");
-            e.source = "action";
-            e.action = text;
-            std::string message = "effects";
-            for (const auto& atom : changes.added) {
-                e.added.push_back(belief_.to_string(atom));
-                message += " +" + e.added.back();
-            }
-            for (const auto& atom : changes.deleted) {
-                e.deleted.push_back(belief_.to_string(atom));
-                message += " -" + e.deleted.back();
-            }
-            for (const auto& value : changes.fluents) {
-                e.values.push_back(belief_.to_string(value));
-                message += " " + e.values.back();
-            }
-            for (const auto& atom : changes.overruled) {
-                message += std::string(" (sensed ") + (belief_.holds(atom) ? "+" : "-") +
-                           belief_.to_string(atom) + " overrules the prediction)";
-            }
-            for (const auto& value : changes.overruled_values) {
-                const pddl::FluentValue sensed{
-                    value.function, value.args, belief_.value(value.function, value.args).value_or(0.0), {}};
-                message += " (sensed " + belief_.to_string(sensed) + " overrules the predicted " +
-                           number_text(value.value) + ")";
-            }
-            e.message = message;
-            emit();
-        }
+        if (!changes.empty()) report_effects(text, changes);
         ++cursor_;
     }
 }

@@ -107,6 +107,8 @@ private:
     ActionOutcome execute(const pddl::PlanStep& step, std::string& reason);
     bool wait_while_stuck();
     RunResult finish(RunStatus status, std::string reason);
+    // The facts_changed event of a completed action.
+    void report_effects(const std::string& action, const BeliefChanges& changes);
     RunEvent& event(EventKind kind, std::string message);
     void emit();
     void bind(const pddl::PlanStep& step);

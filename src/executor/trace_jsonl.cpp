@@ -39,6 +39,7 @@ std::string event_to_json(const RunEvent& event) {
     put(json, "added", event.added);
     put(json, "deleted", event.deleted);
     put(json, "values", event.values);
+    put(json, "overruled", event.overruled);
     put(json, "variable", event.variable);
     put(json, "value", event.value);
     put(json, "reason", event.reason);
@@ -89,7 +90,9 @@ void ProgressPrinter::print(const RunEvent& event) {
         case EventKind::action_started: out_ << at << " " << event.message << "\n"; break;
         case EventKind::command_sent: out_ << at << "     -> " << event.command << "\n"; break;
         case EventKind::facts_changed:
-            if (verbose_ || event.source == "observation") out_ << at << "     " << event.message << "\n";
+            // Effects are shown with -v, or when the sensed world overruled the prediction.
+            if (verbose_ || event.source == "observation" || !event.overruled.empty())
+                out_ << at << "     " << event.message << "\n";
             break;
         case EventKind::variable_update:
             if (verbose_) out_ << at << "     " << event.message << "\n";

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "executor/trace_jsonl.h"
 #include "support.h"
 
 using namespace optio;
@@ -72,6 +73,9 @@ TEST(SensedOverrulesPredicted, ARefusalDuringTheActionDivergesAndReplans) {
     }
     ASSERT_NE(effects, nullptr);
     EXPECT_EQ(std::count(effects->added.begin(), effects->added.end(), "(attended resident01)"), 0);
+    EXPECT_EQ(effects->overruled, std::vector<std::string>{"(attended resident01)"});
+    EXPECT_NE(event_to_json(*effects).find(R"J("overruled":["(attended resident01)"])J"), std::string::npos)
+        << event_to_json(*effects);
     EXPECT_NE(effects->message.find("(sensed -(attended resident01) overrules the prediction)"),
               std::string::npos)
         << effects->message;
