@@ -321,10 +321,10 @@ void Execution::observe(const robot::VariableUpdate& update, std::chrono::steady
             }
             continue;
         }
-        const auto text = belief_.to_string(atom);
+        if (acting_) sensed_.note(atom);
         if (fact.add ? belief_.add(atom) : belief_.remove(atom)) {
-            (fact.add ? changed.added : changed.deleted).push_back(text);
-            observed_since_plan_.push_back((fact.add ? "+" : "-") + text);
+            (fact.add ? changed.added : changed.deleted).push_back(belief_.to_string(atom));
+            (fact.add ? observed_since_plan_.added : observed_since_plan_.deleted).push_back(atom);
         }
     }
     for (const auto& change : observation->functions) {
@@ -336,9 +336,10 @@ void Execution::observe(const robot::VariableUpdate& update, std::chrono::steady
         if (change.op == rules::EffectKind::increase) value = current + change.value;
         if (change.op == rules::EffectKind::decrease) value = current - change.value;
         belief_.set(function, resolved->second, value);
-        const auto text = belief_.to_string(pddl::FluentValue{function, resolved->second, value, {}});
-        changed.values.push_back(text);
-        observed_since_plan_.push_back(text);
+        if (acting_) sensed_.note(function, resolved->second);
+        pddl::FluentValue fluent{function, resolved->second, value, {}};
+        changed.values.push_back(belief_.to_string(fluent));
+        observed_since_plan_.fluents.push_back(std::move(fluent));
     }
     if (!changed.added.empty() || !changed.deleted.empty() || !changed.values.empty()) {
         std::string message = "observed";
@@ -367,15 +368,15 @@ std::vector<std::string> Execution::plan_text() const {
 
 bool Execution::make_plan() {
     while (true) {
-        if (planned_once_ && result_.replans >= options_.max_replans) {
-            const std::string why = "gave up after " + std::to_string(result_.replans) + " replans";
+        if (planned_once_ && replans_for_goals_ >= options_.max_replans) {
+            const std::string why = "gave up after " + std::to_string(replans_for_goals_) + " replans";
             if (on_fallback_ || !mission_.fallback) {
                 finish(RunStatus::failed, why);
                 return false;
             }
             on_fallback_ = true;
             goals_ = *mission_.fallback;
-            result_.replans = 0;
+            replans_for_goals_ = 0;  // a new budget for the fallback; result_.replans counts them all
             auto& e = event(EventKind::fallback, "pursuing the fallback: " + why);
             e.reason = why;
             emit();
@@ -402,10 +403,14 @@ bool Execution::make_plan() {
             }
             bindings_ = base_bindings_;
             for (const auto& [name, object] : plan_bindings_) bindings_[name] = object;
-            observed_since_plan_.clear();
+            observed_since_plan_ = {};
             goals_changed_ = false;
+            fresh_plan_ = true;
             const bool first = !planned_once_;
-            if (!first) ++result_.replans;
+            if (!first) {
+                ++result_.replans;
+                ++replans_for_goals_;
+            }
             planned_once_ = true;
             auto& e = event(first ? EventKind::plan : EventKind::replan,
                             std::string(first ? "plan" : "replan") + " for the " + goals_.label + ": " +
@@ -448,6 +453,13 @@ std::string Execution::check_rest_of_plan() {
     const auto missing = goal_set_explain(goals_, future);
     if (!missing.empty()) return "goal " + missing + " would not hold at the end of the plan";
     return {};
+}
+
+bool Execution::replan_loop(const std::string& divergence) const {
+    // The plan was just made from this very belief and already fails where the
+    // last one did: the planner does not follow the belief, and asking again
+    // gives the same plan.
+    return fresh_plan_ && observed_since_plan_.empty() && !goals_changed_ && divergence == last_divergence_;
 }
 
 void Execution::bind(const pddl::PlanStep& step) {
@@ -516,6 +528,7 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
         e.step = static_cast<int>(cursor_);
         emit();
     }
+    sensed_.clear();
     for (const auto& command : commands) {
         const auto command_string = command_text(command.name, command.args);
         const int retries = mission_.link.retries_for(command.name);
@@ -557,6 +570,7 @@ Execution::ActionOutcome Execution::send_command(const rules::Command& command,
         update_arrived_.reset();
     }
     ++result_.commands_sent;
+    acting_ = true;  // from the first command on, the robot's values overrule the prediction
     try {
         link_.send(robot::LowCommand{id, command.name, command.args});
     } catch (const std::exception& error) {
@@ -625,6 +639,39 @@ void Execution::alert(const std::string& message, const std::string& action, con
     link_.report_alert(robot::RunAlert{options_.run_id, message, action, reason});
 }
 
+void Execution::report_effects(const std::string& action, const BeliefChanges& changes) {
+    auto& e = event(EventKind::facts_changed, "");
+    e.source = "action";
+    e.action = action;
+    std::string message = "effects";
+    for (const auto& atom : changes.added) {
+        e.added.push_back(belief_.to_string(atom));
+        message += " +" + e.added.back();
+    }
+    for (const auto& atom : changes.deleted) {
+        e.deleted.push_back(belief_.to_string(atom));
+        message += " -" + e.deleted.back();
+    }
+    for (const auto& value : changes.fluents) {
+        e.values.push_back(belief_.to_string(value));
+        message += " " + e.values.back();
+    }
+    for (const auto& atom : changes.overruled) {
+        e.overruled.push_back(belief_.to_string(atom));
+        message += std::string(" (sensed ") + (belief_.holds(atom) ? "+" : "-") + e.overruled.back() +
+                   " overrules the prediction)";
+    }
+    for (const auto& value : changes.overruled_values) {
+        const pddl::FluentValue sensed{
+            value.function, value.args, belief_.value(value.function, value.args).value_or(0.0), {}};
+        e.overruled.push_back(belief_.to_string(sensed));
+        message +=
+            " (sensed " + e.overruled.back() + " overrules the predicted " + number_text(value.value) + ")";
+    }
+    e.message = message;
+    emit();
+}
+
 RunResult Execution::finish(RunStatus status, std::string reason) {
     result_.status = status;
     result_.reason = std::move(reason);
@@ -685,21 +732,23 @@ RunResult Execution::run() {
         if (!divergence.empty()) {
             auto& e = event(EventKind::divergence, "divergence: " + divergence);
             e.reason = divergence;
-            for (const auto& fact : observed_since_plan_) {
-                if (!fact.empty() && fact.front() == '+')
-                    e.added.push_back(fact.substr(1));
-                else if (!fact.empty() && fact.front() == '-')
-                    e.deleted.push_back(fact.substr(1));
-                else
-                    e.values.push_back(fact);
+            for (const auto& atom : observed_since_plan_.added) {
+                e.added.push_back(belief_.to_string(atom));
+                if (mission_.event_predicates.count(mission_.domain->predicate(atom.predicate).name) != 0)
+                    e.message += " (exogenous event " + e.added.back() + ")";
             }
-            for (const auto& fact : e.added) {
-                const auto open = fact.find_first_not_of('(');
-                const auto name = fact.substr(open, fact.find_first_of(" )", open) - open);
-                if (mission_.event_predicates.count(name) != 0)
-                    e.message += " (exogenous event " + fact + ")";
-            }
+            for (const auto& atom : observed_since_plan_.deleted)
+                e.deleted.push_back(belief_.to_string(atom));
+            for (const auto& value : observed_since_plan_.fluents)
+                e.values.push_back(belief_.to_string(value));
             emit();
+            if (replan_loop(divergence)) {
+                return finish(RunStatus::failed,
+                              "replan loop: the new plan fails where the last one did, at " + divergence +
+                                  ", with nothing done or observed in between; the planner does not follow "
+                                  "the belief there");
+            }
+            last_divergence_ = divergence;
             need_plan = true;
             continue;
         }
@@ -708,7 +757,9 @@ RunResult Execution::run() {
         }
         const auto step = plan_.steps[cursor_];
         std::string reason;
+        fresh_plan_ = false;
         const auto outcome = execute(step, reason);
+        acting_ = false;
         if (outcome == ActionOutcome::stopped) return finish(RunStatus::stopped, stop_reason_);
         const auto text = belief_.to_string(step);
         if (outcome == ActionOutcome::failed) {
@@ -730,7 +781,10 @@ RunResult Execution::run() {
             need_plan = true;
             continue;
         }
-        const auto changes = belief_.apply(step);
+        const auto changes = belief_.apply(step, sensed_);
+        // A predicted effect the robot's values contradicted counts as observed.
+        for (const auto& atom : changes.overruled)
+            (belief_.holds(atom) ? observed_since_plan_.added : observed_since_plan_.deleted).push_back(atom);
         ++result_.actions_done;
         {
             auto& e = event(EventKind::action_done, "done: " + text);
@@ -738,26 +792,7 @@ RunResult Execution::run() {
             e.step = static_cast<int>(cursor_);
             emit();
         }
-        if (!changes.empty()) {
-            auto& e = event(EventKind::facts_changed, "");
-            e.source = "action";
-            e.action = text;
-            std::string message = "effects";
-            for (const auto& atom : changes.added) {
-                e.added.push_back(belief_.to_string(atom));
-                message += " +" + e.added.back();
-            }
-            for (const auto& atom : changes.deleted) {
-                e.deleted.push_back(belief_.to_string(atom));
-                message += " -" + e.deleted.back();
-            }
-            for (const auto& value : changes.fluents) {
-                e.values.push_back(belief_.to_string(value));
-                message += " " + e.values.back();
-            }
-            e.message = message;
-            emit();
-        }
+        if (!changes.empty()) report_effects(text, changes);
         ++cursor_;
     }
 }

@@ -4,12 +4,17 @@
 //   plan from the belief -> for each action: check its precondition, expand
 //   it into low-level commands (rules runtime), send them one by one (unique
 //   ids, done/failed, per-command timeout), apply its effects on success;
-//   merge observed facts (low-to-high rules) whenever a variable changes.
+//   merge observed facts (low-to-high rules) whenever a level variable changes
+//   or an event variable is reported (rules::Reporting).
 //
 // Monitoring: at each safe point (between actions) the rest of the plan is
 // simulated on the belief; when a precondition or a goal no longer holds, a
 // command failed or timed out, or the goals changed, the executor replans from
-// the belief (the plan source keeps its ground task). When no plan exists the
+// the belief (the plan source keeps its ground task while it agrees with the
+// belief). Values the robot reports during an action overrule that action's
+// predicted effects on the same atoms. A new plan that fails at once for the
+// reason the last one failed, with nothing done or observed in between, is a
+// replan loop: the run fails at once, naming the atom. When no plan exists the
 // run pursues the use case's fallback; when that fails too, the run fails.
 // stop() (SIGINT, the studio) tells the robot to stop and ends the run.
 //
@@ -48,7 +53,7 @@ enum class RunStatus { running, goals_reached, fallback_reached, failed, stopped
 
 struct RunOptions {
     std::string run_id = "run";           // prefix of command ids: "run-1", "run-2", ...
-    int max_replans = 25;                 // then the fallback, then failure
+    int max_replans = 25;                 // per goal set: then the fallback (25 more), then failure
     robot::Millis stuck_timeout{60'000};  // how long to wait for a stuck robot
 };
 
@@ -57,7 +62,7 @@ struct RunResult {
     std::string reason;
     int actions_done = 0;
     int commands_sent = 0;
-    int replans = 0;
+    int replans = 0;  // every replan of the run, also those towards the fallback
 };
 
 class Execution {
@@ -98,6 +103,7 @@ private:
     void observe(const robot::VariableUpdate& update, std::chrono::steady_clock::time_point arrived);
     bool make_plan();
     std::string check_rest_of_plan();
+    [[nodiscard]] bool replan_loop(const std::string& divergence) const;
     ActionOutcome execute(const pddl::PlanStep& step, std::string& reason);
     ActionOutcome send_command(const rules::Command& command, const std::string& command_string,
                                const std::string& text, std::string& reason);
@@ -106,6 +112,8 @@ private:
     void alert(const std::string& message, const std::string& action = {}, const std::string& reason = {});
     bool wait_while_stuck();
     RunResult finish(RunStatus status, std::string reason);
+    // The facts_changed event of a completed action.
+    void report_effects(const std::string& action, const BeliefChanges& changes);
     RunEvent& event(EventKind kind, std::string message);
     void emit();
     void bind(const pddl::PlanStep& step);
@@ -119,6 +127,7 @@ private:
     Belief belief_;
     GoalSet goals_;
     bool on_fallback_ = false;
+    int replans_for_goals_ = 0;  // replans towards the current goal set (RunOptions::max_replans)
     pddl::Plan plan_;
     std::size_t cursor_ = 0;
     bool planned_once_ = false;
@@ -128,7 +137,14 @@ private:
     std::map<std::string, std::string> base_bindings_;
     std::map<std::string, std::string> plan_bindings_;  // a type whose parameters name one object in the plan
     std::map<std::string, std::string> bindings_;
-    std::vector<std::string> observed_since_plan_;
+    BeliefChanges observed_since_plan_;  // what the robot's values changed since the last plan
+    // Atoms and functions the robot's values set during the running action
+    // (from its first command on): they overrule its predicted effects.
+    Sensed sensed_;
+    bool acting_ = false;
+    // Replan loops: a plan not yet acted on, and the reason of the last divergence.
+    bool fresh_plan_ = false;
+    std::string last_divergence_;
     std::vector<std::function<void(const RunEvent&)>> subscribers_;
     RunEvent pending_;
     std::uint64_t sequence_ = 0;

@@ -72,11 +72,17 @@ PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
         spec.negated = goals.negative;
         goal = std::move(spec);
     }
-    if (excluded_task_.atoms.empty())
-        return attempt_of(replanner_.plan_from(belief.facts(), belief.fluents(), goal), since(start));
+    // The belief is the whole truth: a static atom it no longer holds is false
+    // (the replanner re-grounds), it does not keep its initial truth.
+    if (excluded_task_.atoms.empty()) {
+        return attempt_of(
+            replanner_.plan_from(belief.facts(), belief.fluents(), goal, planner::StateAtoms::complete),
+            since(start));
+    }
     auto facts = belief.facts();
     facts.insert(facts.end(), excluded_task_.atoms.begin(), excluded_task_.atoms.end());
-    return attempt_of(replanner_.plan_from(facts, belief.fluents(), goal), since(start));
+    return attempt_of(replanner_.plan_from(facts, belief.fluents(), goal, planner::StateAtoms::complete),
+                      since(start));
 }
 
 ExternalSource::ExternalSource(const Mission& mission, planner::ExternalPlannerConfig config,

@@ -7,6 +7,8 @@
 #include <stdexcept>
 
 #include "core/text.h"
+#include "executor/mission_loader.h"
+#include "executor/planner_source.h"
 #include "pddl/reader.h"
 #include "rules/reader.h"
 #include "usecase/robot_profile.h"
@@ -140,6 +142,77 @@ std::vector<std::string> command_lines(const std::vector<RunEvent>& events) {
     std::vector<std::string> out;
     for (const auto& event : events) {
         if (event.kind == EventKind::command_sent) out.push_back(event.command);
+    }
+    return out;
+}
+
+UseCaseRun::UseCaseRun(const std::string& use_case, const std::string& scenario_file,
+                       const std::string& problem, RunOptions options) {
+    auto loaded = load_mission(EXAMPLES + "usecases/" + use_case + ".yaml", problem);
+    if (!loaded.ok()) throw std::runtime_error(format_diagnostics(loaded.diagnostics()));
+    mission = std::move(loaded->mission);
+    robot::sim::Scenario scenario;
+    if (!scenario_file.empty()) {
+        auto read = robot::sim::read_scenario_file(EXAMPLES + "scenarios/" + scenario_file);
+        if (!read.ok()) throw std::runtime_error(format_diagnostics(read.diagnostics()));
+        scenario = std::move(read).value();
+    }
+    robot = std::make_unique<robot::sim::SimulatedRobot>(clock, std::move(scenario), &robot_out);
+    link = std::make_unique<robot::SimLink>(*robot);
+    auto source = ReplannerSource::create(mission);
+    if (!source.ok()) throw std::runtime_error(format_diagnostics(source.diagnostics()));
+    planner = std::move(source).value();
+    execution = std::make_unique<Execution>(mission, *planner, *link, clock, std::move(options));
+    execution->subscribe([this](const RunEvent& event) {
+        events.push_back(event);
+        if (event.kind == EventKind::facts_changed) {
+            for (const auto& fact : event.added) robot->observe_fact(fact);
+        }
+    });
+}
+
+const RunEvent* UseCaseRun::first(EventKind kind) const {
+    for (const auto& event : events) {
+        if (event.kind == kind) return &event;
+    }
+    return nullptr;
+}
+
+std::vector<const RunEvent*> UseCaseRun::all(EventKind kind) const {
+    std::vector<const RunEvent*> out;
+    for (const auto& event : events) {
+        if (event.kind == kind) out.push_back(&event);
+    }
+    return out;
+}
+
+bool UseCaseRun::holds(const std::string& predicate, const std::vector<std::string>& args) const {
+    return execution->belief().holds(atom_of(mission, predicate, args));
+}
+
+pddl::GroundAtom atom_of(const Mission& mission, const std::string& predicate,
+                         const std::vector<std::string>& args) {
+    pddl::GroundAtom atom{*mission.domain->find_predicate(predicate), {}, {}};
+    for (const auto& arg : args) atom.args.push_back(*mission.problem->find_object(arg));
+    return atom;
+}
+
+std::vector<std::string> step_trace(const std::vector<RunEvent>& events) {
+    std::vector<std::string> out;
+    for (const auto& event : events) {
+        switch (event.kind) {
+            case EventKind::action_done: out.push_back(event.action); break;
+            case EventKind::divergence: out.push_back("divergence: " + event.reason); break;
+            case EventKind::replan: out.push_back("replan"); break;
+            case EventKind::fallback: out.push_back("fallback"); break;
+            case EventKind::facts_changed:
+                if (event.source != "observation") break;
+                for (const auto& fact : event.added) out.push_back("observed +" + fact);
+                for (const auto& fact : event.deleted) out.push_back("observed -" + fact);
+                for (const auto& value : event.values) out.push_back("observed " + value);
+                break;
+            default: break;
+        }
     }
     return out;
 }
