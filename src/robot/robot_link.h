@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -49,6 +50,22 @@ struct MalformedMessage {
 };
 
 using RobotEvent = std::variant<CommandResult, VariableUpdate, RobotStatus, MalformedMessage>;
+
+// The longest variable value a link delivers (docs/robot-protocol.md,
+// "Limits"). A longer one is refused: the link reports a MalformedMessage
+// (reason ending in [robot.value-too-large]) and never a VariableUpdate, so
+// it is neither stored nor copied whole into a trace.
+inline constexpr std::size_t MAX_VARIABLE_VALUE_BYTES = 64 * 1024;
+
+// `update` as the event a link delivers: itself, or its refusal when too long.
+inline RobotEvent checked_update(VariableUpdate update) {
+    if (update.value.size() <= MAX_VARIABLE_VALUE_BYTES) return update;
+    return MalformedMessage{update.name + " = " + update.value.substr(0, 64) + "... (" +
+                                std::to_string(update.value.size()) + " bytes)",
+                            "variable " + update.name + ": value of " + std::to_string(update.value.size()) +
+                                " bytes is over the limit of " + std::to_string(MAX_VARIABLE_VALUE_BYTES) +
+                                " bytes [robot.value-too-large]"};
+}
 
 class RobotLink {
 public:

@@ -5,7 +5,15 @@
 namespace optio::robot {
 
 void SimLink::set_event_handler(std::function<void(const RobotEvent&)> handler) {
-    robot_.set_sink(std::move(handler));
+    // Values the scenario or a test sets are held to the same limit as a real robot's.
+    robot_.set_sink([handler = std::move(handler)](const RobotEvent& event) {
+        if (!handler) return;
+        if (const auto* update = std::get_if<VariableUpdate>(&event)) {
+            handler(checked_update(*update));
+        } else {
+            handler(event);
+        }
+    });
 }
 
 void SimLink::connect() {

@@ -14,6 +14,7 @@
 #include <thread>
 
 #include "robot/ice/ice_support.h"
+#include "robot/wire/protocol.h"
 #endif
 
 namespace optio::robot::ice {
@@ -111,7 +112,7 @@ public:
     void on_variable(VariableUpdate update);
     void on_status(const RoboCompOptio::Status& status);
     void on_not_understood(std::string raw, std::string reason) {
-        emit(MalformedMessage{std::move(raw), std::move(reason)});
+        emit(MalformedMessage{wire::clip_raw(raw), std::move(reason)});
     }
 
 private:
@@ -427,7 +428,7 @@ void IceLink::Impl::on_variable(VariableUpdate update) {
             return;
         last = {update.value, update.timestamp_ms};
     }
-    emit(update);
+    emit(checked_update(std::move(update)));
 }
 
 void IceLink::Impl::on_status(const RoboCompOptio::Status& status) {

@@ -61,7 +61,9 @@ void MqttLink::send(const LowCommand& command) {
 
 void MqttLink::stop() {
     if (!client_) return;
-    client_->publish(topics_.cmd, wire::encode(wire::StopRequest{}), false);
+    // Confirmed, so a run that ends (or aborts) right after stop() has handed the stop to the broker.
+    client_->publish_confirmed(topics_.cmd, wire::encode(wire::StopRequest{}), false,
+                               std::min(settings_.connect_timeout, Millis(2000)));
 }
 
 void MqttLink::disconnect() {
@@ -123,7 +125,7 @@ void MqttLink::remember_finished(const std::string& id) {
 void MqttLink::handle(const std::string& topic, std::string_view payload) {
     auto decoded = wire::decode(payload, topic);
     if (!decoded) {
-        emit(MalformedMessage{std::string(payload), wire::describe_error(decoded.diagnostics())});
+        emit(MalformedMessage{wire::clip_raw(payload), wire::describe_error(decoded.diagnostics())});
         return;
     }
     wire::Message& message = decoded.value();
@@ -132,7 +134,7 @@ void MqttLink::handle(const std::string& topic, std::string_view payload) {
                              (topic == topics_.vars && type == "variable") ||
                              (topic == topics_.status && type == "status");
     if (!right_topic) {
-        emit(MalformedMessage{std::string(payload),
+        emit(MalformedMessage{wire::clip_raw(payload),
                               "unexpected '" + type + "' message on " + topic + " [robot.wire.wrong-topic]"});
         return;
     }
@@ -151,8 +153,8 @@ void MqttLink::handle(const std::string& topic, std::string_view payload) {
             }
         }
         if (unknown)
-            emit(MalformedMessage{std::string(payload), "result for unknown command id '" + result->id +
-                                                            "' [robot.wire.unknown-id]"});
+            emit(MalformedMessage{wire::clip_raw(payload), "result for unknown command id '" + result->id +
+                                                               "' [robot.wire.unknown-id]"});
         if (deliver) emit(*result);
         return;
     }

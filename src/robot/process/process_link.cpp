@@ -27,6 +27,9 @@ std::string join(const std::vector<std::string>& argv) {
 }
 
 // Reads lines from a descriptor until EOF; returns false at EOF or error.
+// Lines of a bridge's output. A line longer than wire::MAX_MESSAGE_BYTES is
+// cut there (decode() then refuses it as too large) and the rest of it, up to
+// its newline, is skipped, so a bridge cannot grow the buffer without bound.
 class LineReader {
 public:
     explicit LineReader(int fd) : fd_(fd) {}
@@ -34,16 +37,31 @@ public:
         while (true) {
             const auto newline = buffer_.find('\n');
             if (newline != std::string::npos) {
+                if (skipping_) {
+                    skipping_ = false;
+                    buffer_.erase(0, newline + 1);
+                    continue;
+                }
                 line = buffer_.substr(0, newline);
                 buffer_.erase(0, newline + 1);
                 if (!line.empty() && line.back() == '\r') line.pop_back();
                 return true;
             }
+            if (buffer_.size() > wire::MAX_MESSAGE_BYTES) {
+                const bool report = !skipping_;
+                skipping_ = true;
+                if (report) {
+                    line = std::move(buffer_);
+                    buffer_.clear();
+                    return true;
+                }
+                buffer_.clear();
+            }
             char chunk[4096];
             const ssize_t n = ::read(fd_, chunk, sizeof chunk);
             if (n < 0 && errno == EINTR) continue;
             if (n <= 0) {
-                if (buffer_.empty()) return false;
+                if (buffer_.empty() || skipping_) return false;
                 line = std::move(buffer_);  // a last line without newline still counts
                 buffer_.clear();
                 return true;
@@ -55,6 +73,7 @@ public:
 private:
     int fd_;
     std::string buffer_;
+    bool skipping_ = false;  // inside an overlong line, until its newline
 };
 
 }  // namespace
@@ -219,7 +238,7 @@ void ProcessLink::read_stdout() {
         if (line.find_first_not_of(" \t") == std::string::npos) continue;
         auto decoded = wire::decode(line, "bridge stdout");
         if (!decoded) {
-            emit(MalformedMessage{line, wire::describe_error(decoded.diagnostics())});
+            emit(MalformedMessage{wire::clip_raw(line), wire::describe_error(decoded.diagnostics())});
             continue;
         }
         wire::Message& message = decoded.value();
@@ -233,8 +252,8 @@ void ProcessLink::read_stdout() {
             if (known) {
                 emit(*result);
             } else {
-                emit(MalformedMessage{
-                    line, "result for unknown command id '" + result->id + "' [robot.wire.unknown-id]"});
+                emit(MalformedMessage{wire::clip_raw(line), "result for unknown command id '" + result->id +
+                                                                "' [robot.wire.unknown-id]"});
             }
         } else if (auto* update = std::get_if<VariableUpdate>(&message)) {
             emit(*update);
@@ -246,8 +265,9 @@ void ProcessLink::read_stdout() {
             hello_.notify_all();
             emit(RobotStatus{status->state, status->detail});
         } else {
-            emit(MalformedMessage{line, "unexpected '" + wire::message_type(message) +
-                                            "' message from the bridge [robot.wire.wrong-direction]"});
+            emit(MalformedMessage{wire::clip_raw(line),
+                                  "unexpected '" + wire::message_type(message) +
+                                      "' message from the bridge [robot.wire.wrong-direction]"});
         }
     }
     child_exited();

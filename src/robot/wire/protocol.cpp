@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
+
 namespace optio::robot::wire {
 namespace {
 
@@ -100,7 +102,15 @@ private:
 
 // Variables arrive as JSON strings, numbers or booleans; the link carries text.
 std::string value_text(const json& value, const Reader& reader) {
-    if (value.is_string()) return value.get<std::string>();
+    if (value.is_string()) {
+        if (value.get_ref<const std::string&>().size() > MAX_VALUE_BYTES)
+            fail("robot.wire.value-too-large",
+                 reader.context() + ": value of " +
+                     std::to_string(value.get_ref<const std::string&>().size()) +
+                     " bytes is over the limit of " + std::to_string(MAX_VALUE_BYTES) + " bytes",
+                 reader.element());
+        return value.get<std::string>();
+    }
     if (value.is_boolean()) return value.get<bool>() ? "true" : "false";
     if (value.is_number()) return value.dump();
     fail("robot.wire.wrong-type",
@@ -262,30 +272,44 @@ std::string encode(const Message& message) {
             }
         },
         message);
-    return out.dump();
+    return out.dump(-1, ' ', false, json::error_handler_t::replace);
 }
 
 Result<Message> decode(std::string_view text, std::string_view where) {
+    const std::string file(where);
+    if (text.size() > MAX_MESSAGE_BYTES) {
+        Diagnostic diagnostic;
+        diagnostic.code = "robot.wire.too-large";
+        diagnostic.span = SourceSpan{file, 1, 1};
+        diagnostic.message = "message of " + std::to_string(text.size()) + " bytes is over the limit of " +
+                             std::to_string(MAX_MESSAGE_BYTES) + " bytes";
+        return diagnostic;
+    }
+    auto parsed = parse_json_text(text, file, "robot.wire.invalid-json");
+    if (!parsed.ok()) return parsed.diagnostics();
     Diagnostic diagnostic;
-    diagnostic.span.file = std::string(where);
-    diagnostic.span.line = 1;
-    diagnostic.span.column = 1;
+    diagnostic.span = SourceSpan{file, 1, 1};
     try {
-        return read_message(json::parse(text.begin(), text.end()));
-    } catch (const json::parse_error& error) {
-        diagnostic.code = "robot.wire.invalid-json";
-        // nlohmann's byte position is 1-based past the offending character.
-        diagnostic.span.column = static_cast<std::uint32_t>(error.byte == 0 ? 1 : error.byte);
-        std::string what = error.what();
-        const auto colon = what.find("parse error");
-        diagnostic.message = "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon));
+        return read_message(parsed.value());
     } catch (const WireError& error) {
         diagnostic.code = error.code;
         diagnostic.message = error.message;
         diagnostic.element = error.element;
+    } catch (const nlohmann::json::exception& error) {
+        // read_message checks every type before reading it; this is the last net.
+        diagnostic.code = "robot.wire.bad-value";
+        diagnostic.message = std::string("message: unreadable value (") + error.what() + ")";
     }
     diagnostic.source_line = std::string(text.substr(0, 200));
     return diagnostic;
+}
+
+std::string clip_raw(std::string_view raw) {
+    if (raw.size() <= MAX_RAW_IN_REPORT) return std::string(raw);
+    std::size_t cut = MAX_RAW_IN_REPORT;
+    // Never cut a UTF-8 sequence in two.
+    while (cut > 0 && (static_cast<unsigned char>(raw[cut]) & 0xC0) == 0x80) --cut;
+    return std::string(raw.substr(0, cut)) + "... (" + std::to_string(raw.size()) + " bytes)";
 }
 
 std::string describe_error(const DiagnosticList& diagnostics) {

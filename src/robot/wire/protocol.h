@@ -5,6 +5,7 @@
 // type, unsupported version) so a link can log it and drop the message.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -17,6 +18,13 @@
 namespace optio::robot::wire {
 
 inline constexpr int PROTOCOL_VERSION = 1;
+
+// Limits (docs/robot-protocol.md, "Limits"): a message longer than this is
+// refused unread; a variable value longer than MAX_VALUE_BYTES is refused;
+// a refused message is quoted in reports up to MAX_RAW_IN_REPORT bytes.
+inline constexpr std::size_t MAX_MESSAGE_BYTES = 512 * 1024;  // a 64 KiB value escaped (6x) still fits
+inline constexpr std::size_t MAX_VALUE_BYTES = MAX_VARIABLE_VALUE_BYTES;
+inline constexpr std::size_t MAX_RAW_IN_REPORT = 512;
 
 // Controller -> robot: stop whatever is running (no reply is required).
 struct StopRequest {
@@ -46,8 +54,14 @@ using Message =
 // `where` names the channel in diagnostics ("optio/clarc1/result", "bridge stdout").
 // Diagnostic codes: robot.wire.invalid-json, robot.wire.not-an-object,
 // robot.wire.unsupported-version, robot.wire.unknown-type, robot.wire.missing-field,
-// robot.wire.wrong-type, robot.wire.bad-value.
+// robot.wire.wrong-type, robot.wire.bad-value, robot.wire.too-large,
+// robot.wire.value-too-large. Never throws: invalid JSON, numbers out of
+// double range (1e999) and nesting deeper than JSON_MAX_DEPTH are all
+// robot.wire.invalid-json at the column where reading stopped.
 [[nodiscard]] Result<Message> decode(std::string_view text, std::string_view where);
+
+// `raw` for MalformedMessage::raw: at most MAX_RAW_IN_REPORT bytes and the full length.
+[[nodiscard]] std::string clip_raw(std::string_view raw);
 
 // One line for MalformedMessage::reason and logs: "message [code]".
 [[nodiscard]] std::string describe_error(const DiagnosticList& diagnostics);

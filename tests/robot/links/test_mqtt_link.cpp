@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 
 #include "broker.h"
+#include "link_checks.h"
 #include "robot/mqtt/mqtt_client.h"
 #include "robot/mqtt/mqtt_link.h"
 #include "robot/mqtt/robot_endpoint.h"
@@ -17,68 +18,6 @@ namespace {
 using namespace std::chrono_literals;
 using mqtt::MqttLink;
 using mqtt::RobotEndpoint;
-
-mqtt::MqttSettings settings_for(const Broker& broker, const std::string& robot) {
-    auto settings = mqtt::parse_mqtt_url(broker.url(robot));
-    return settings.value();
-}
-
-// A raw client for injecting and observing payloads on any topic.
-class RawClient {
-public:
-    RawClient(const Broker& broker, std::vector<std::string> subscriptions)
-        : client_(settings_for(broker, "raw"),
-                  "raw-" + std::to_string(::getpid()) + std::to_string(counter_++), std::move(subscriptions),
-                  std::nullopt) {
-        client_.on_message([this](const std::string& topic, std::string_view payload) {
-            std::lock_guard lock(mutex_);
-            received_.emplace_back(topic, std::string(payload));
-        });
-        client_.start();
-    }
-    void publish(const std::string& topic, const std::string& payload, bool retain = false) {
-        client_.publish(topic, payload, retain);
-    }
-    std::vector<std::pair<std::string, std::string>> received() {
-        std::lock_guard lock(mutex_);
-        return received_;
-    }
-
-private:
-    static inline int counter_ = 0;
-    mqtt::MqttClient client_;
-    std::mutex mutex_;
-    std::vector<std::pair<std::string, std::string>> received_;
-};
-
-struct OverTheBroker : ::testing::Test {
-    // Declared first, destroyed last: the links deliver into these until they stop.
-    EventLog events;
-    std::vector<std::string> endpoint_log;
-    std::mutex log_mutex;
-    Broker broker{false};
-    EchoRobot robot;
-    RobotEndpoint endpoint{settings_for(broker, "clarc1"), robot};
-    MqttLink link{settings_for(broker, "clarc1")};
-
-    void SetUp() override {
-        endpoint.set_log([this](const std::string& line) {
-            std::lock_guard lock(log_mutex);
-            endpoint_log.push_back(line);
-        });
-        endpoint.start();
-        link.set_event_handler(events.handler());
-        link.connect();
-    }
-    bool endpoint_logged(const std::string& part) {
-        return wait_until([&] {
-            std::lock_guard lock(log_mutex);
-            for (const auto& line : endpoint_log)
-                if (line.find(part) != std::string::npos) return true;
-            return false;
-        });
-    }
-};
 
 TEST_F(OverTheBroker, CommandRoundTripThroughTheBroker) {
     link.send(LowCommand{"c1", "move", {"hall01"}});

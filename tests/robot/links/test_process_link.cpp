@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "broker.h"
+#include "link_checks.h"
 #include "robot/process/process_link.h"
 
 namespace optio::robot::testing {
@@ -17,14 +18,6 @@ using process::ProcessOptions;
 
 const std::string EXAMPLE_BRIDGE = std::string(OPTIO_SOURCE_DIR) + "/examples/bridges/jsonl_bridge.py";
 const std::string HELLO = R"({"v":1,"type":"status","robot":"t","state":"online"})";
-
-ProcessOptions shell(const std::string& script) {
-    ProcessOptions options;
-    options.argv = {"/bin/sh", "-c", script};
-    options.hello_timeout = 5s;
-    options.exit_grace = 1s;
-    return options;
-}
 
 TEST(ProcessLink, RoundTripWithTheExampleBridge) {
     EventLog events;  // outlives the link, which delivers into it
