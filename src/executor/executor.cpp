@@ -585,7 +585,8 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
 RunResult Execution::finish(RunStatus status, std::string reason) {
     result_.status = status;
     result_.reason = std::move(reason);
-    if (status == RunStatus::stopped) {
+    // A run that ends without its goals leaves nothing running on the robot.
+    if (status == RunStatus::stopped || status == RunStatus::failed) {
         try {
             link_.stop();
         } catch (const std::exception&) {
@@ -606,6 +607,29 @@ RunResult Execution::finish(RunStatus status, std::string reason) {
 }
 
 RunResult Execution::run() {
+    // Whatever escapes the loop (a subscriber's disk error, a link that throws)
+    // ends the run as failed, and finish() tells the robot to stop first.
+    try {
+        return run_loop();
+    } catch (const std::exception& error) {
+        return abort_run(std::string("the executor aborted: ") + error.what());
+    } catch (...) {
+        return abort_run("the executor aborted on an unknown error");
+    }
+}
+
+RunResult Execution::abort_run(std::string reason) {
+    try {
+        return finish(RunStatus::failed, reason);
+    } catch (...) {
+        // A subscriber failed again while reporting the end; the robot was told to stop already.
+        result_.status = RunStatus::failed;
+        result_.reason = std::move(reason);
+        return result_;
+    }
+}
+
+RunResult Execution::run_loop() {
     link_.set_event_handler([this](const robot::RobotEvent& robot_event) {
         push(Input{robot_event, std::chrono::steady_clock::now()});
     });

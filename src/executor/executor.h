@@ -11,7 +11,8 @@
 // command failed or timed out, or the goals changed, the executor replans from
 // the belief (the plan source keeps its ground task). When no plan exists the
 // run pursues the use case's fallback; when that fails too, the run fails.
-// stop() (SIGINT, the studio) tells the robot to stop and ends the run.
+// stop() (SIGINT, the studio) tells the robot to stop and ends the run. A run
+// that fails, or aborts on an exception, tells the robot to stop too.
 //
 // Threads: run() blocks on the caller's thread and calls subscribers there;
 // inject() and request_stop() may be called from any thread. With a virtual
@@ -101,6 +102,8 @@ private:
     ActionOutcome execute(const pddl::PlanStep& step, std::string& reason);
     bool wait_while_stuck();
     RunResult finish(RunStatus status, std::string reason);
+    RunResult run_loop();
+    RunResult abort_run(std::string reason);
     RunEvent& event(EventKind kind, std::string message);
     void emit();
     void bind(const pddl::PlanStep& step);

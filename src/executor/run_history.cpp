@@ -163,6 +163,28 @@ std::int64_t RunHistory::begin(const RunRecord& run) {
 }
 
 void RunHistory::record(std::int64_t run, const RunEvent& event) {
+    // The run's counts grow with its events, in the same transaction, so a
+    // run killed or interrupted keeps what it did; finish() writes the final ones.
+    const char* counter = event.kind == EventKind::action_done    ? "actions"
+                          : event.kind == EventKind::command_sent ? "commands"
+                          : event.kind == EventKind::replan       ? "replans"
+                                                                  : nullptr;
+    if (counter == nullptr) return insert_event(run, event);
+    exec("BEGIN IMMEDIATE");
+    try {
+        insert_event(run, event);
+        Statement update(
+            db_, (std::string("UPDATE runs SET ") + counter + " = " + counter + " + 1 WHERE id = ?").c_str());
+        update.bind(1, run);
+        update.step();
+        exec("COMMIT");
+    } catch (...) {
+        sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+        throw;
+    }
+}
+
+void RunHistory::insert_event(std::int64_t run, const RunEvent& event) {
     Statement insert(
         db_,
         "INSERT OR REPLACE INTO events(run_id, seq, t_ms, kind, message, data) VALUES(?, ?, ?, ?, ?, ?)");

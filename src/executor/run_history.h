@@ -2,7 +2,9 @@
 // `.optio/runs.sqlite` in the project folder). WAL journal and one small
 // transaction per event, so a run killed at any moment leaves its record and
 // every event before the kill; a run without an end shows as "running" until
-// `optio runs list` finds that its process is gone ("interrupted").
+// `optio runs list` finds that its process is gone ("interrupted"). The
+// counts (actions done, commands sent, replans) grow with each event, so an
+// interrupted run shows what it did.
 //
 // Tables: runs(id, use_case, problem, robot, planner, started_at, finished_at,
 // status, reason, actions, commands, replans, trace_file, pid, optio_version)
@@ -70,6 +72,7 @@ public:
 private:
     RunHistory(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
     void exec(const char* sql) const;
+    void insert_event(std::int64_t run, const RunEvent& event);
     sqlite3* db_;
     std::string path_;
 };
