@@ -13,6 +13,7 @@
 #include <signal.h>
 
 #include "cli/commands.h"
+#include "cli/sim_repertoire.h"
 #include "core/diagnostic.h"
 #include "core/version.h"
 #include "executor/executor.h"
@@ -163,6 +164,7 @@ ExitCode run_command(const RunArgs& args) {
             scenario = std::move(read).value();
         }
         sim = std::make_unique<robot::sim::SimulatedRobot>(*clock, std::move(scenario), &std::cout);
+        sim->set_repertoire(sim_repertoire(mission.catalogue));
         link = std::make_unique<robot::SimLink>(*sim);
     } else if (robot::is_remote_link(args.robot)) {
         if (!args.scenario.empty()) {
@@ -267,7 +269,7 @@ ExitCode runs_list(const RunsArgs& args) {
     if (args.json) {
         auto list = nlohmann::ordered_json::array();
         for (const auto& run : runs) list.push_back(run_json(run));
-        std::cout << list.dump(2) << "\n";
+        std::cout << list.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
         return ExitCode::ok;
     }
     if (runs.empty()) {
@@ -300,9 +302,19 @@ ExitCode runs_show(const RunsArgs& args) {
     if (args.json) {
         auto json = run_json(*run);
         auto list = nlohmann::ordered_json::array();
-        for (const auto& event : events) list.push_back(nlohmann::ordered_json::parse(event.json));
+        for (const auto& event : events) {
+            // The history file may have been damaged or edited: an unreadable event is shown as
+            // its text, with the reason, instead of ending the command.
+            auto parsed = nlohmann::ordered_json::parse(event.json, nullptr, false);
+            if (parsed.is_discarded()) {
+                parsed = nlohmann::ordered_json{{"seq", event.sequence},
+                                                {"unreadable", "not valid JSON in the run history"},
+                                                {"data", event.json}};
+            }
+            list.push_back(std::move(parsed));
+        }
         json["trace"] = list;
-        std::cout << json.dump(2) << "\n";
+        std::cout << json.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) << "\n";
         return ExitCode::ok;
     }
     std::cout << "run " << run->id << ": " << run->use_case << " / " << run->problem << "\n"

@@ -11,6 +11,7 @@
 #include <signal.h>
 
 #include "cli/commands.h"
+#include "cli/sim_repertoire.h"
 #include "core/diagnostic.h"
 #include "robot/clock.h"
 #include "robot/ice/ice_agent.h"
@@ -55,14 +56,6 @@ std::string command_text(const robot::LowCommand& command) {
     return text + ")";
 }
 
-// "" when the profile's LowActions catalogue has this action with this many
-// arguments, else the reason the robot refuses it (as the example bridges say).
-std::string check_against_catalogue(const rules::Catalogue& catalogue, const robot::LowCommand& command) {
-    const auto* spec = catalogue.find_low_action(command.name);
-    if (spec && spec->parameters.size() == command.args.size()) return "";
-    return "this robot has no low-level action " + command.name + "/" + std::to_string(command.args.size());
-}
-
 sigset_t block_stop_signals() {
     // Block the stop signals before any thread starts, then wait for them with sigwait.
     sigset_t stop_signals;
@@ -88,14 +81,15 @@ ExitCode run_sim_over_ice(const SimOptions& options, const usecase::RobotProfile
     sigset_t stop_signals = block_stop_signals();
     robot::SystemClock clock;
     robot::sim::SimulatedRobot simulated(clock, std::move(scenario), options.quiet ? nullptr : &std::cout);
+    simulated.set_repertoire(sim_repertoire(profile.catalogue));
     robot::SimLink sim_link(simulated);
     robot::ice::AgentOptions agent_options;
     agent_options.endpoints = endpoints.value();
     agent_options.robot = options.name.empty() ? profile.name : options.name;
     agent_options.heartbeat = robot::Millis(options.heartbeat_ms);
     agent_options.log_file = options.log_file;
-    agent_options.check = [catalogue = profile.catalogue](const robot::LowCommand& command) {
-        return check_against_catalogue(catalogue, command);
+    agent_options.check = [&simulated](const robot::LowCommand& command) {
+        return simulated.refusal(command);
     };
     std::unique_ptr<robot::ice::IceAgent> agent;
     try {
@@ -145,6 +139,7 @@ ExitCode run_sim(const SimOptions& options) {
 
     robot::SystemClock clock;
     robot::sim::SimulatedRobot simulated(clock, scenario, options.quiet ? nullptr : &std::cout);
+    simulated.set_repertoire(sim_repertoire(profile->catalogue));
     robot::SimLink sim_link(simulated);
     robot::mqtt::EndpointOptions endpoint_options;
     endpoint_options.heartbeat = robot::mqtt::Millis(options.heartbeat_ms);
@@ -199,7 +194,7 @@ ExitCode run_robots(const RobotsOptions& options) {
             if (!entry.malformed.empty()) item["malformed"] = entry.malformed;
             out.push_back(item);
         }
-        std::cout << out.dump(2) << "\n";
+        std::cout << out.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
         return ExitCode::ok;
     }
     std::size_t online = 0;

@@ -52,7 +52,8 @@ std::optional<std::vector<std::string>> parse_args(std::string_view text) {
 
 class Reader {
 public:
-    Reader(std::string file, std::string_view text) : file_(std::move(file)), text_(text) {}
+    Reader(std::string file, std::string_view text, bool empty_is_error)
+        : file_(std::move(file)), text_(text), empty_is_error_(empty_is_error) {}
 
     Result<Scenario> read() {
         Scenario scenario;
@@ -66,12 +67,20 @@ public:
                 line_of(text_, span.line);
             return diagnostics_;
         }
-        if (root.IsNull()) return scenario;  // an empty scenario: nothing happens
+        if (root.IsNull()) {
+            if (!empty_is_error_) return scenario;  // no scenario text: nothing happens
+            // An empty file is most likely a mistake (a wrong path, a save that failed).
+            diagnostics_.error(
+                "scenario.empty", SourceSpan{file_, 1, 1},
+                "the scenario file is empty; give at least a 'name' (see docs/scenario-format.md)");
+            return diagnostics_;
+        }
         if (!root.IsMap()) {
             error("scenario.not-a-map", root, "a scenario is a map with keys such as 'events' and 'faults'");
             return diagnostics_;
         }
-        check_keys(root, {"name", "description", "durations", "variables", "events", "faults"}, "scenario");
+        check_keys(root, {"name", "description", "durations", "variables", "world", "events", "faults"},
+                   "scenario");
         if (root["name"]) scenario.name = scalar(root["name"]);
         if (root["description"]) scenario.description = scalar(root["description"]);
         if (const auto durations = root["durations"]) {
@@ -97,6 +106,7 @@ public:
                     scenario.variables.emplace_back(scalar(entry.first), scalar(entry.second));
             }
         }
+        if (const auto world = root["world"]) read_world(world, scenario);
         if (const auto events = root["events"]) {
             if (!events.IsSequence()) {
                 error("scenario.events", events, "'events' is a list; each item has 'when' and what happens");
@@ -116,6 +126,26 @@ public:
     }
 
 private:
+    // world: {point: [charging_base, hall01], patient: [patient01]}
+    void read_world(const YAML::Node& world, Scenario& scenario) {
+        if (!world.IsMap()) {
+            error("scenario.world", world,
+                  "'world' maps low-level action parameter names to the values this world knows");
+            return;
+        }
+        for (const auto& entry : world) {
+            const auto parameter = scalar(entry.first);
+            if (!entry.second.IsSequence()) {
+                error("scenario.world", entry.second,
+                      "'" + parameter +
+                          "' needs a list of the values this world knows, such as [hall01, hall02]");
+                continue;
+            }
+            auto& known = scenario.world[parameter];
+            for (const auto& value : entry.second) known.insert(scalar(value));
+        }
+    }
+
     void read_event(const YAML::Node& item, Scenario& scenario) {
         if (!item.IsMap()) {
             error("scenario.event", item, "an event is a map with 'when' and 'set', 'stuck' or 'malformed'");
@@ -250,8 +280,11 @@ private:
         const auto text = scalar(node);
         const auto parsed = parse_duration(text);
         if (!parsed) {
-            error("scenario.duration", node,
-                  "expected a duration such as 250ms, 2s or 1.5s (got '" + text + "')");
+            auto& diagnostic =
+                error("scenario.duration", node,
+                      "expected a duration such as 250ms, 2s or 1.5s, at most 7 days (got '" + text + "')");
+            diagnostic.notes.push_back("the longest duration is " + std::to_string(MAX_DURATION.count()) +
+                                       " ms (7 days)");
             return Millis{0};
         }
         return *parsed;
@@ -292,6 +325,7 @@ private:
 
     std::string file_;
     std::string_view text_;
+    bool empty_is_error_ = false;
     DiagnosticList diagnostics_;
 };
 
@@ -373,11 +407,14 @@ std::optional<Millis> parse_duration(std::string_view text) {
     } else {
         return std::nullopt;
     }
-    return Millis{static_cast<Millis::rep>(value * factor + 0.5)};
+    // Bounded before the conversion: a double beyond the range of Millis::rep has no defined cast.
+    const double ms = value * factor;
+    if (!(ms <= static_cast<double>(MAX_DURATION.count()))) return std::nullopt;
+    return Millis{static_cast<Millis::rep>(ms + 0.5)};
 }
 
 Result<Scenario> read_scenario(std::string_view text, const std::string& file) {
-    return Reader(file, text).read();
+    return Reader(file, text, false).read();
 }
 
 Result<Scenario> read_scenario_file(const std::string& path) {
@@ -390,7 +427,8 @@ Result<Scenario> read_scenario_file(const std::string& path) {
     }
     std::ostringstream buffer;
     buffer << in.rdbuf();
-    return read_scenario(buffer.str(), path);
+    const std::string text = buffer.str();
+    return Reader(path, text, true).read();
 }
 
 }  // namespace optio::robot::sim

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -69,18 +70,29 @@ struct Scenario {
     Millis default_duration{100};
     std::map<std::string, Millis> durations;                     // per low-level command name
     std::vector<std::pair<std::string, std::string>> variables;  // published on connect
+    // What the simulated world knows, by low-level action parameter name
+    // ("point" -> {charging_base, hall01}); a command argument for a listed
+    // parameter must be one of these. Parameters not listed take anything.
+    std::map<std::string, std::set<std::string>> world;
     std::vector<ScenarioEvent> events;
     std::vector<CommandFault> faults;
 
     [[nodiscard]] Millis duration_of(const std::string& command) const;
 };
 
-// Durations: "250ms", "2s", "1.5s", "1m" or a bare number of milliseconds.
+// The longest duration a scenario may give (7 days).
+inline constexpr Millis MAX_DURATION{7LL * 24 * 3600 * 1000};
+
+// Durations: "250ms", "2s", "1.5s", "1m" or a bare number of milliseconds;
+// nullopt when malformed or longer than MAX_DURATION.
 [[nodiscard]] std::optional<Millis> parse_duration(std::string_view text);
 
 // "( Call_Cancelled  patient01 )" -> "(call_cancelled patient01)", so facts compare as text.
 [[nodiscard]] std::string normalise_fact(std::string_view text);
 
+// An empty text is an empty scenario (nothing happens); an empty or
+// comment-only *file* is an error (scenario.empty at file:1:1), since a
+// scenario file given on purpose that says nothing is most likely a mistake.
 [[nodiscard]] Result<Scenario> read_scenario(std::string_view text, const std::string& file = "<scenario>");
 [[nodiscard]] Result<Scenario> read_scenario_file(const std::string& path);
 

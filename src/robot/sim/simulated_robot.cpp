@@ -1,5 +1,6 @@
 #include "robot/sim/simulated_robot.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <utility>
 
@@ -27,6 +28,42 @@ SimulatedRobot::~SimulatedRobot() {
 void SimulatedRobot::set_sink(Sink sink) {
     std::lock_guard lock(mutex_);
     sink_ = std::move(sink);
+}
+
+void SimulatedRobot::set_repertoire(std::vector<ActionSignature> actions) {
+    std::lock_guard lock(mutex_);
+    repertoire_ = std::move(actions);
+}
+
+std::string SimulatedRobot::refusal(const LowCommand& command) const {
+    std::lock_guard lock(mutex_);
+    return refusal_locked(command);
+}
+
+std::string SimulatedRobot::refusal_locked(const LowCommand& command) const {
+    if (repertoire_.empty()) return {};
+    const auto action = std::find_if(repertoire_.begin(), repertoire_.end(),
+                                     [&](const ActionSignature& a) { return a.name == command.name; });
+    if (action == repertoire_.end() || action->parameters.size() != command.args.size())
+        return "this robot has no low-level action " + command.name + "/" +
+               std::to_string(command.args.size());
+    for (std::size_t i = 0; i < command.args.size(); ++i) {
+        const auto& parameter = action->parameters[i];
+        const auto known = scenario_.world.find(parameter);
+        if (known == scenario_.world.end() || known->second.count(command.args[i]) != 0) continue;
+        std::string names;
+        std::size_t shown = 0;
+        for (const auto& name : known->second) {
+            if (++shown > 10) {
+                names += ", ...";
+                break;
+            }
+            names += (names.empty() ? "" : ", ") + name;
+        }
+        return command.name + ": " + parameter + " '" + command.args[i] +
+               "' is not known to this simulated world (known: " + names + ")";
+    }
+    return {};
 }
 
 void SimulatedRobot::start() {
@@ -65,52 +102,61 @@ void SimulatedRobot::execute(const LowCommand& command) {
         std::lock_guard lock(mutex_);
         if (shut_down_) return;
         const Millis now = clock_.now();
-        history_.push_back(ExecutedCommand{command, now, now, CommandOutcome::accepted, {}});
-        const std::size_t index = history_.size() - 1;
-        if (command.name == "print" && !command.args.empty()) {
-            print_line(command.args.front());
+        if (auto reason = refusal_locked(command); !reason.empty()) {
+            print_line("refused " + command_text(command) + ": " + reason);
+            refused_.push_back(ExecutedCommand{command, now, now, CommandOutcome::failed, reason});
+            pending.emplace_back(CommandResult{command.id, CommandOutcome::failed, std::move(reason)});
         } else {
-            print_line(command_text(command));
+            run_locked(command, now, pending);
         }
-        pending.emplace_back(CommandResult{command.id, CommandOutcome::accepted, {}});
-
-        Running running;
-        running.history_index = index;
-        std::string failure;
-        for (std::size_t f = 0; f < scenario_.faults.size(); ++f) {
-            const auto& fault = scenario_.faults[f];
-            if (!fault.command.matches(command)) continue;
-            const int seen = ++fault_counts_[f];
-            if (fault.never_answer) running.answer = false;
-            if (seen <= fault.fail_times && failure.empty()) failure = fault.reason;
-        }
-        if (stuck_) running.answer = false;
-        for (std::size_t e = 0; e < scenario_.events.size(); ++e) {
-            const auto& event = scenario_.events[e];
-            if (event.when.kind != TriggerKind::during_command) continue;
-            if (!event.when.command.matches(command)) continue;
-            if (++pattern_counts_[e] != event.when.occurrence) continue;
-            timers_.push_back(clock_.call_at(now + event.when.delay, [this, e] {
-                Pending later;
-                {
-                    std::lock_guard inner(mutex_);
-                    if (shut_down_ || fired_[e]) return;
-                    fired_[e] = true;
-                    fire(scenario_.events[e], later);
-                }
-                emit(later);
-            }));
-        }
-        history_[index].reason = failure;
-        if (running.answer) {
-            const auto id = command.id;
-            running.timer =
-                clock_.call_at(now + scenario_.duration_of(command.name), [this, id] { finish(id); });
-            timers_.push_back(running.timer);
-        }
-        running_[command.id] = running;
     }
     emit(pending);
+}
+
+void SimulatedRobot::run_locked(const LowCommand& command, Millis now, Pending& pending) {
+    history_.push_back(ExecutedCommand{command, now, now, CommandOutcome::accepted, {}});
+    const std::size_t index = history_.size() - 1;
+    if (command.name == "print" && !command.args.empty()) {
+        print_line(command.args.front());
+    } else {
+        print_line(command_text(command));
+    }
+    pending.emplace_back(CommandResult{command.id, CommandOutcome::accepted, {}});
+
+    Running running;
+    running.history_index = index;
+    std::string failure;
+    for (std::size_t f = 0; f < scenario_.faults.size(); ++f) {
+        const auto& fault = scenario_.faults[f];
+        if (!fault.command.matches(command)) continue;
+        const int seen = ++fault_counts_[f];
+        if (fault.never_answer) running.answer = false;
+        if (seen <= fault.fail_times && failure.empty()) failure = fault.reason;
+    }
+    if (stuck_) running.answer = false;
+    for (std::size_t e = 0; e < scenario_.events.size(); ++e) {
+        const auto& event = scenario_.events[e];
+        if (event.when.kind != TriggerKind::during_command) continue;
+        if (!event.when.command.matches(command)) continue;
+        if (++pattern_counts_[e] != event.when.occurrence) continue;
+        timers_.push_back(clock_.call_at(now + event.when.delay, [this, e] {
+            Pending later;
+            {
+                std::lock_guard inner(mutex_);
+                if (shut_down_ || fired_[e]) return;
+                fired_[e] = true;
+                fire(scenario_.events[e], later);
+            }
+            emit(later);
+        }));
+    }
+    history_[index].reason = failure;
+    if (running.answer) {
+        const auto id = command.id;
+        running.timer = clock_.call_at(now + scenario_.duration_of(command.name), [this, id] { finish(id); });
+        timers_.push_back(running.timer);
+    }
+    running_[command.id] = running;
 }
 
 void SimulatedRobot::finish(const std::string& id) {
@@ -248,6 +294,11 @@ std::string SimulatedRobot::stamp() const {
 std::vector<ExecutedCommand> SimulatedRobot::history() const {
     std::lock_guard lock(mutex_);
     return history_;
+}
+
+std::vector<ExecutedCommand> SimulatedRobot::refused() const {
+    std::lock_guard lock(mutex_);
+    return refused_;
 }
 
 std::map<std::string, std::string> SimulatedRobot::variables() const {

@@ -27,6 +27,13 @@ struct ExecutedCommand {
     std::string reason;
 };
 
+// A low-level action of the robot's profile (LowActions.csv): its name and
+// the names of its parameters, in order.
+struct ActionSignature {
+    std::string name;
+    std::vector<std::string> parameters;
+};
+
 class SimulatedRobot {
 public:
     using Sink = std::function<void(const RobotEvent&)>;
@@ -38,6 +45,14 @@ public:
     ~SimulatedRobot();
 
     void set_sink(Sink sink);
+    // The actions this robot can do. When set, a command is refused (a failed
+    // result with the reason, nothing runs) unless its name is one of them,
+    // it has as many arguments as the action has parameters, and each
+    // argument for a parameter the scenario's `world` lists is one it knows.
+    // Empty (the default): every command runs.
+    void set_repertoire(std::vector<ActionSignature> actions);
+    // Why this robot refuses `command`, or "" when it would run it.
+    [[nodiscard]] std::string refusal(const LowCommand& command) const;
     // Publishes the scenario's initial variables and arms its timed events.
     void start();
     void execute(const LowCommand& command);
@@ -51,6 +66,8 @@ public:
     void shutdown();
 
     [[nodiscard]] std::vector<ExecutedCommand> history() const;
+    // Commands refused by the repertoire check, never run (outcome failed, with the reason).
+    [[nodiscard]] std::vector<ExecutedCommand> refused() const;
     [[nodiscard]] std::map<std::string, std::string> variables() const;
     [[nodiscard]] bool stuck() const;
     [[nodiscard]] const Scenario& scenario() const { return scenario_; }
@@ -63,6 +80,8 @@ private:
     };
     using Pending = std::vector<RobotEvent>;
     void finish(const std::string& id);
+    [[nodiscard]] std::string refusal_locked(const LowCommand& command) const;
+    void run_locked(const LowCommand& command, Millis now, Pending& pending);
     void fire(const ScenarioEvent& event, Pending& out);
     void emit(Pending& events);
     void print_line(const std::string& text);
@@ -77,6 +96,8 @@ private:
     bool shut_down_ = false;
     std::map<std::string, std::string> variables_;
     std::vector<ExecutedCommand> history_;
+    std::vector<ExecutedCommand> refused_;
+    std::vector<ActionSignature> repertoire_;
     std::map<std::string, Running> running_;     // by command id
     std::map<std::size_t, int> pattern_counts_;  // event index -> matching commands seen
     std::map<std::size_t, int> fault_counts_;    // fault index -> matching commands seen

@@ -1,0 +1,1 @@
+# nothing here: a scenario file given on purpose must say something
