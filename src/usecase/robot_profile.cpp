@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/broker_url.h"
 #include "core/file.h"
 #include "core/text.h"
 #include "rules/checker.h"
@@ -156,6 +157,16 @@ private:
         return parsed;
     }
 
+    // The MQTT link reads link.mqtt_url when it connects; checked here so a bad one is found by `optio
+    // check`.
+    void check_mqtt_url(const YAML::Node& value) {
+        std::string problem;
+        if (split_broker_url(value.Scalar(), problem)) return;
+        Diagnostic& d = error("profile.bad-mqtt-url", value.Mark(),
+                              "bad MQTT URL '" + value.Scalar() + "' for 'mqtt_url': " + problem);
+        d.notes.push_back("expected mqtt://[user[:password]@]host[:port][/robot] or mqtts://...");
+    }
+
     void link(const YAML::Node& node, LinkSettings& link) {
         if (node.IsNull()) return;
         if (!node.IsMap()) {
@@ -184,6 +195,7 @@ private:
                     }
                 }
             } else if (value.IsScalar()) {
+                if (key == "mqtt_url") check_mqtt_url(value);
                 link.options[key] = value.Scalar();
             } else {
                 error("profile.expected-scalar", value.Mark(),

@@ -13,7 +13,7 @@
 // profile.unknown-key, profile.expected-mapping, profile.expected-scalar,
 // profile.missing-key, profile.bad-duration, profile.unknown-command-timeout,
 // profile.missing-column, profile.empty-name, profile.bad-name,
-// profile.duplicate-entry, profile.unknown-type, profile.bad-parameter, and
+// profile.duplicate-entry, profile.unknown-type, profile.bad-parameter, profile.bad-mqtt-url, and
 // the csv.* codes of csv.h.
 #pragma once
 

@@ -7,6 +7,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "core/broker_url.h"
+
 namespace optio::robot::mqtt {
 namespace {
 
@@ -19,65 +21,6 @@ Diagnostic url_error(std::string_view url, std::string message) {
     diagnostic.message = "bad MQTT URL '" + std::string(url) + "': " + std::move(message);
     diagnostic.notes.push_back("expected mqtt://[user[:password]@]host[:port][/robot] or mqtts://...");
     return diagnostic;
-}
-
-// Parts the URL states explicitly, so they can be laid over a profile.
-struct UrlParts {
-    bool tls = false;
-    std::string host;
-    std::optional<int> port;
-    std::string robot;
-    std::optional<std::string> username, password;
-};
-
-std::optional<UrlParts> split_url(std::string_view url, std::string& error) {
-    UrlParts parts;
-    const auto scheme_end = url.find("://");
-    if (scheme_end == std::string_view::npos) {
-        error = "missing scheme";
-        return std::nullopt;
-    }
-    const std::string_view scheme = url.substr(0, scheme_end);
-    if (scheme == "mqtts" || scheme == "ssl") {
-        parts.tls = true;
-    } else if (scheme != "mqtt" && scheme != "tcp") {
-        error = "unknown scheme '" + std::string(scheme) + "'";
-        return std::nullopt;
-    }
-    std::string_view rest = url.substr(scheme_end + 3);
-    const auto slash = rest.find('/');
-    std::string_view authority = rest.substr(0, slash);
-    if (slash != std::string_view::npos) {
-        parts.robot = std::string(rest.substr(slash + 1));
-        if (parts.robot.find_first_of("/+#") != std::string::npos) {
-            error = "robot name '" + parts.robot + "' must not contain '/', '+' or '#'";
-            return std::nullopt;
-        }
-    }
-    if (const auto at = authority.rfind('@'); at != std::string_view::npos) {
-        const std::string_view user = authority.substr(0, at);
-        const auto colon = user.find(':');
-        parts.username = std::string(user.substr(0, colon));
-        if (colon != std::string_view::npos) parts.password = std::string(user.substr(colon + 1));
-        authority = authority.substr(at + 1);
-    }
-    const auto colon = authority.rfind(':');
-    parts.host = std::string(authority.substr(0, colon));
-    if (colon != std::string_view::npos) {
-        const std::string_view port_text = authority.substr(colon + 1);
-        int port = 0;
-        const auto [end, ec] = std::from_chars(port_text.data(), port_text.data() + port_text.size(), port);
-        if (ec != std::errc() || end != port_text.data() + port_text.size() || port <= 0 || port > 65535) {
-            error = "port '" + std::string(port_text) + "' is not a number between 1 and 65535";
-            return std::nullopt;
-        }
-        parts.port = port;
-    }
-    if (parts.host.empty()) {
-        error = "missing host";
-        return std::nullopt;
-    }
-    return parts;
 }
 
 Diagnostic yaml_error(const std::string& file, const YAML::Mark& mark, std::string code,
@@ -178,7 +121,7 @@ Topics topics_for(const std::string& robot) {
 
 Result<MqttSettings> apply_mqtt_url(MqttSettings base, std::string_view url) {
     std::string error;
-    const auto parts = split_url(url, error);
+    const auto parts = split_broker_url(url, error);
     if (!parts) return url_error(url, error);
     base.host = parts->host;
     if (parts->tls) base.tls.enabled = true;
