@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <charconv>
+#include <cmath>
 #include <set>
 
 #include <yaml-cpp/yaml.h>
@@ -101,14 +102,28 @@ bool is_name(std::string_view text) {
     });
 }
 
+// A decimal number ("15", "-0.5", "2e3"); nullopt for anything else,
+// including "inf", "nan", hexadecimal and numbers out of double range.
 std::optional<double> to_number(std::string_view text) {
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
     if (text.empty()) return std::nullopt;
-    std::string copy(text);
-    char* end = nullptr;
-    double value = std::strtod(copy.c_str(), &end);
-    if (end != copy.c_str() + copy.size()) return std::nullopt;
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+        return std::nullopt;
     return value;
 }
+
+// True for text that reads as a number but does not fit a double ("1e999").
+bool out_of_range_number(std::string_view text) {
+    if (!text.empty() && text.front() == '+') text.remove_prefix(1);
+    double value = 0;
+    const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+    return error == std::errc::result_out_of_range && end == text.data() + text.size();
+}
+
+constexpr const char* OUT_OF_RANGE =
+    " is out of range (a number must be finite, at most about 1.8e308 in magnitude)";
 
 SourceSpan shifted(const SourceSpan& at, std::uint32_t offset) {
     SourceSpan span = at;
@@ -149,6 +164,8 @@ NumericTerm term_from(const Sexp& node, bool allow_number) {
     NumericTerm term;
     if (node.atom) {
         auto number = to_number(node.text);
+        if (!number && out_of_range_number(node.text))
+            throw SexpError{node.offset, "'" + node.text + "'" + OUT_OF_RANGE};
         if (!number)
             throw SexpError{node.offset, "expected a number or a function term such as (battery_level)"};
         if (!allow_number) throw SexpError{node.offset, "expected a function term such as (battery_level)"};
@@ -535,7 +552,9 @@ private:
         auto number = to_number(*text);
         if (!number) {
             error("usecase.wrong-type", content_span(*node),
-                  "'" + key + "' must be a number, found '" + *text + "'", element);
+                  "'" + key + "' must be a number, found '" + *text + "'" +
+                      (out_of_range_number(*text) ? std::string(", which") + OUT_OF_RANGE : std::string()),
+                  element);
             return 0.0;
         }
         return *number;

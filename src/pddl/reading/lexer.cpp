@@ -137,6 +137,10 @@ void Lexer::advance() {
         const char* begin = current_.text.data();
         const char* end = begin + current_.text.size();
         auto [ptr, ec] = std::from_chars(begin, end, current_.number);
+        if (ec == std::errc::result_out_of_range && ptr == end)
+            fail("pddl.invalid-number", start, current_.column,
+                 "'" + std::string(current_.text) +
+                     "' is out of range (a number must be finite, at most about 1.8e308 in magnitude)");
         if (ec != std::errc() || ptr != end)
             fail("pddl.invalid-number", start, current_.column,
                  "'" + std::string(current_.text) + "' is not a number");

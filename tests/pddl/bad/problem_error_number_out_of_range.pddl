@@ -1,0 +1,7 @@
+(define (problem base-1)
+  (:domain base)
+  (:objects hall kitchen - room r1 - robot)
+  (:init (at r1 base) (connected base hall) (connected hall kitchen)
+         (= (battery r1) 1e999) (= (total-cost) 0))
+  (:goal (and (at r1 kitchen)))
+  (:metric minimize (total-cost)))
