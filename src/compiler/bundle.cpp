@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -9,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <openssl/evp.h>
 
+#include "core/json_text.h"
 #include "pddl/writer.h"
 #include "rules/writer.h"
 
@@ -81,14 +83,21 @@ Result<std::vector<SourceFile>> read_manifest_sources(std::string_view manifest_
         d.element = element;
         return Result<std::vector<SourceFile>>(std::move(diagnostics));
     };
-    const nlohmann::json root = nlohmann::json::parse(manifest_text, nullptr, false);
-    if (root.is_discarded() || !root.is_object()) return fail("manifest.json is not a JSON object", "");
+    auto parsed = parse_json_text(manifest_text, file, "compiler.bundle-manifest");
+    if (!parsed.ok()) {
+        // Located where reading stopped (line, column), out-of-range numbers included.
+        Diagnostic located = parsed.diagnostics().items().front();
+        located.message = "manifest.json is not a JSON object (" + located.message + ")";
+        return Result<std::vector<SourceFile>>(std::move(located));
+    }
+    const nlohmann::json& root = parsed.value();
+    if (!root.is_object()) return fail("manifest.json is not a JSON object", "");
     const auto version_field = root.find("manifest_version");
-    int version = 1;
+    std::int64_t version = 1;
     if (version_field != root.end()) {
         if (!version_field->is_number_integer())
             return fail("manifest_version must be an integer", "manifest_version");
-        version = version_field->get<int>();
+        version = version_field->get<std::int64_t>();
     }
     if (version < 1 || version > MANIFEST_VERSION) {
         return fail("manifest_version " + std::to_string(version) +

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/file.h"
+#include "core/json_text.h"
 #include "core/text.h"
 #include "pddl/reader.h"
 #include "rules/reader.h"
@@ -69,6 +70,38 @@ void merge_rules(Mission& mission, const rules::RuleSet& high_to_low, const rule
     for (const auto& rule : low_to_high.high_to_low) mission.rules.high_to_low.push_back(rule);
 }
 
+// "" when every field the loader reads has the type it expects, else what is wrong.
+std::string manifest_shape_error(const nlohmann::json& manifest) {
+    if (!manifest.is_object()) return "manifest.json must be a JSON object";
+    const auto string_or_absent = [](const nlohmann::json& object, const char* key) {
+        const auto it = object.find(key);
+        return it == object.end() || it->is_string();
+    };
+    if (!string_or_absent(manifest, "use_case")) return "'use_case' must be a string";
+    const std::pair<const char*, std::vector<const char*>> lists[] = {
+        {"problems", {"name", "file"}}, {"actions", {"kind", "action"}}, {"predicates", {"predicate"}}};
+    for (const auto& [list, keys] : lists) {
+        const auto it = manifest.find(list);
+        if (it == manifest.end()) continue;
+        if (!it->is_array()) return std::string("'") + list + "' must be a list";
+        for (std::size_t i = 0; i < it->size(); ++i) {
+            const auto& entry = (*it)[i];
+            const std::string where = std::string(list) + "[" + std::to_string(i) + "]";
+            if (!entry.is_object()) return where + " must be an object";
+            for (const char* key : keys) {
+                if (!string_or_absent(entry, key)) return where + "." + key + " must be a string";
+            }
+        }
+    }
+    if (const auto fallback = manifest.find("fallback"); fallback != manifest.end()) {
+        if (!fallback->is_array()) return "'fallback' must be a list of facts";
+        for (const auto& fact : *fallback) {
+            if (!fact.is_string()) return "'fallback' must be a list of facts (strings)";
+        }
+    }
+    return {};
+}
+
 Result<LoadedMission> load_bundle_folder(const std::string& folder, const std::string& problem_name,
                                          const std::string& robot_override) {
     const auto manifest_path = (fs::path(folder) / "manifest.json").string();
@@ -76,13 +109,11 @@ Result<LoadedMission> load_bundle_folder(const std::string& folder, const std::s
     auto manifest_text =
         read_text_file(manifest_path, "executor.bundle-incomplete", "the bundle's manifest.json");
     if (!manifest_text.ok()) return manifest_text.diagnostics();
-    nlohmann::json manifest;
-    try {
-        manifest = nlohmann::json::parse(manifest_text.value());
-    } catch (const nlohmann::json::exception& failure) {
-        return error_at("executor.bundle-manifest", manifest_path,
-                        std::string("malformed manifest: ") + failure.what());
-    }
+    auto parsed = parse_json_text(manifest_text.value(), manifest_path, "executor.bundle-manifest");
+    if (!parsed.ok()) return parsed.diagnostics();
+    const nlohmann::json& manifest = parsed.value();
+    if (const auto shape = manifest_shape_error(manifest); !shape.empty())
+        return error_at("executor.bundle-manifest", manifest_path, "malformed manifest: " + shape);
     auto domain = pddl::read_domain_file((fs::path(folder) / "domain.pddl").string());
     if (!domain.ok()) return domain.diagnostics();
     auto shared_domain = std::make_shared<pddl::Domain>(std::move(domain).value());
