@@ -13,7 +13,7 @@ foreach(source ${fuzzer_sources})
   add_executable(${target} ${source})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${target} PRIVATE optio_pddl optio_rules optio_usecase)
+  target_link_libraries(${target} PRIVATE optio_pddl optio_rules optio_usecase optio_robot)
   list(APPEND OPTIO_FUZZ_TARGETS ${target})
 endforeach()
 # `cmake --build build-fuzz --target fuzz_all` builds every fuzzer and nothing else.
