@@ -16,7 +16,8 @@
 // reason the last one failed, with nothing done or observed in between, is a
 // replan loop: the run fails at once, naming the atom. When no plan exists the
 // run pursues the use case's fallback; when that fails too, the run fails.
-// stop() (SIGINT, the studio) tells the robot to stop and ends the run.
+// stop() (SIGINT, the studio) tells the robot to stop and ends the run. A run
+// that fails, or aborts on an exception, tells the robot to stop too.
 //
 // Threads: run() blocks on the caller's thread and calls subscribers there;
 // inject() and request_stop() may be called from any thread. With a virtual
@@ -114,6 +115,8 @@ private:
     RunResult finish(RunStatus status, std::string reason);
     // The facts_changed event of a completed action.
     void report_effects(const std::string& action, const BeliefChanges& changes);
+    RunResult run_loop();
+    RunResult abort_run(std::string reason);
     RunEvent& event(EventKind kind, std::string message);
     void emit();
     void bind(const pddl::PlanStep& step);

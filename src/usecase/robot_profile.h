@@ -14,7 +14,7 @@
 // profile.missing-key, profile.bad-duration, profile.unknown-command-timeout,
 // profile.missing-column, profile.empty-name, profile.bad-name,
 // profile.duplicate-entry, profile.unknown-type, profile.bad-parameter,
-// profile.bad-report, and
+// profile.bad-report, profile.bad-mqtt-url, profile.bad-retries, and
 // the csv.* codes of csv.h.
 #pragma once
 
