@@ -24,6 +24,7 @@ enum class EventKind {
     command_done,
     command_failed,
     command_timeout,
+    command_cancelled,  // preemption: the plan no longer holds while the command runs
     variable_update,
     facts_changed,  // from an action's effects or from low-to-high rules
     divergence,     // the belief no longer supports the rest of the plan

@@ -49,6 +49,7 @@ const char* to_string(EventKind kind) {
         case EventKind::command_done: return "command_done";
         case EventKind::command_failed: return "command_failed";
         case EventKind::command_timeout: return "command_timeout";
+        case EventKind::command_cancelled: return "command_cancelled";
         case EventKind::variable_update: return "variable_update";
         case EventKind::facts_changed: return "facts_changed";
         case EventKind::divergence: return "divergence";
@@ -439,10 +440,36 @@ bool Execution::make_plan() {
     }
 }
 
+void Execution::report_divergence(const std::string& divergence) {
+    auto& e = event(EventKind::divergence, "divergence: " + divergence);
+    e.reason = divergence;
+    for (const auto& atom : observed_since_plan_.added) {
+        e.added.push_back(belief_.to_string(atom));
+        if (mission_.event_predicates.count(mission_.domain->predicate(atom.predicate).name) != 0)
+            e.message += " (exogenous event " + e.added.back() + ")";
+    }
+    for (const auto& atom : observed_since_plan_.deleted) e.deleted.push_back(belief_.to_string(atom));
+    for (const auto& value : observed_since_plan_.fluents) e.values.push_back(belief_.to_string(value));
+    emit();
+}
+
 std::string Execution::check_rest_of_plan() {
+    return check_plan_from(cursor_, false);
+}
+
+// While step `cursor_` runs: does the plan after it still hold, with its
+// predicted effects? Its own preconditions were met when it started, and what
+// it senses is its result, not a reason to cancel it.
+std::string Execution::check_plan_after_running_step() {
+    return check_plan_from(cursor_, true);
+}
+
+std::string Execution::check_plan_from(std::size_t first, bool first_is_running) {
     if (goals_changed_) return "the goals changed";
     Belief future = belief_;
-    for (std::size_t i = cursor_; i < plan_.steps.size(); ++i) {
+    std::size_t i = first;
+    if (first_is_running && i < plan_.steps.size()) future.apply(plan_.steps[i++]);
+    for (; i < plan_.steps.size(); ++i) {
         const auto& step = plan_.steps[i];
         if (!future.applicable(step)) {
             return "step " + std::to_string(i) + " " + future.to_string(step) + ": " +
@@ -535,7 +562,7 @@ Execution::ActionOutcome Execution::execute(const pddl::PlanStep& step, std::str
         for (int attempt = 0;; ++attempt) {
             const auto sent = send_command(command, command_string, text, reason);
             if (sent != ActionOutcome::failed) {
-                if (sent == ActionOutcome::stopped) return sent;
+                if (sent == ActionOutcome::stopped || sent == ActionOutcome::cancelled) return sent;
                 break;
             }
             if (attempt >= retries) return ActionOutcome::failed;
@@ -583,8 +610,15 @@ Execution::ActionOutcome Execution::send_command(const rules::Command& command,
         return ActionOutcome::failed;
     }
     const auto deadline = clock_.now() + mission_.link.timeout_for(command.name);
+    std::string cancelling;  // why the running command was cancelled, once it is
     while (!awaited_result_) {
         auto input = wait_next(deadline);
+        if (!input && !cancelling.empty()) {
+            awaited_id_.clear();
+            reason = cancelling + " (the robot did not confirm the cancel of " + command_string +
+                     " within its timeout)";
+            return ActionOutcome::cancelled;
+        }
         if (!input) {
             reason = command_string + " timed out after " +
                      std::to_string(mission_.link.timeout_for(command.name).count()) + " ms";
@@ -602,8 +636,28 @@ Execution::ActionOutcome Execution::send_command(const rules::Command& command,
             awaited_id_.clear();
             return ActionOutcome::stopped;
         }
+        if (cancelling.empty() && !awaited_result_) {
+            // Preemption: the world changed under a long command (a call cancelled during a
+            // 180 s move). Cancel it, then wait for the robot to confirm, or for its timeout.
+            cancelling = check_plan_after_running_step();
+            if (!cancelling.empty()) {
+                auto& e =
+                    event(EventKind::command_cancelled, "cancelling " + command_string + ": " + cancelling);
+                e.command_id = id;
+                e.command = command_string;
+                e.reason = cancelling;
+                emit();
+                link_.cancel(id);
+            }
+        }
     }
     awaited_id_.clear();
+    // Done all the same (the robot finished first): the action happened, and the check
+    // between actions replans. Stopped: the action did not happen.
+    if (!cancelling.empty() && awaited_result_->outcome != robot::CommandOutcome::done) {
+        reason = cancelling;
+        return ActionOutcome::cancelled;
+    }
     if (awaited_result_->outcome == robot::CommandOutcome::failed) {
         reason = command_string + " failed" +
                  (awaited_result_->reason.empty() ? "" : ": " + awaited_result_->reason);
@@ -754,18 +808,7 @@ RunResult Execution::run_loop() {
         }
         const auto divergence = check_rest_of_plan();
         if (!divergence.empty()) {
-            auto& e = event(EventKind::divergence, "divergence: " + divergence);
-            e.reason = divergence;
-            for (const auto& atom : observed_since_plan_.added) {
-                e.added.push_back(belief_.to_string(atom));
-                if (mission_.event_predicates.count(mission_.domain->predicate(atom.predicate).name) != 0)
-                    e.message += " (exogenous event " + e.added.back() + ")";
-            }
-            for (const auto& atom : observed_since_plan_.deleted)
-                e.deleted.push_back(belief_.to_string(atom));
-            for (const auto& value : observed_since_plan_.fluents)
-                e.values.push_back(belief_.to_string(value));
-            emit();
+            report_divergence(divergence);
             if (replan_loop(divergence)) {
                 return finish(RunStatus::failed,
                               "replan loop: the new plan fails where the last one did, at " + divergence +
@@ -785,6 +828,13 @@ RunResult Execution::run_loop() {
         const auto outcome = execute(step, reason);
         acting_ = false;
         if (outcome == ActionOutcome::stopped) return finish(RunStatus::stopped, stop_reason_);
+        if (outcome == ActionOutcome::cancelled) {
+            // Not a failure of the action: the plan no longer holds. Replan from what is observed.
+            report_divergence(reason);
+            last_divergence_ = reason;
+            need_plan = true;
+            continue;
+        }
         const auto text = belief_.to_string(step);
         if (outcome == ActionOutcome::failed) {
             auto& e =

@@ -95,7 +95,7 @@ private:
         std::variant<robot::RobotEvent, StopRequest> what;
         std::chrono::steady_clock::time_point arrived;
     };
-    enum class ActionOutcome { done, failed, stopped };
+    enum class ActionOutcome { done, failed, stopped, cancelled };
 
     void push(Input input);
     std::optional<Input> wait_next(robot::Millis deadline);
@@ -104,6 +104,9 @@ private:
     void observe(const robot::VariableUpdate& update, std::chrono::steady_clock::time_point arrived);
     bool make_plan();
     std::string check_rest_of_plan();
+    void report_divergence(const std::string& divergence);
+    std::string check_plan_after_running_step();
+    std::string check_plan_from(std::size_t first, bool first_is_running);
     [[nodiscard]] bool replan_loop(const std::string& divergence) const;
     ActionOutcome execute(const pddl::PlanStep& step, std::string& reason);
     ActionOutcome send_command(const rules::Command& command, const std::string& command_string,

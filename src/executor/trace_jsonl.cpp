@@ -81,6 +81,7 @@ void ProgressPrinter::print(const RunEvent& event) {
         case EventKind::run_finished:
         case EventKind::action_failed:
         case EventKind::command_failed:
+        case EventKind::command_cancelled:
         case EventKind::command_timeout: out_ << at << " " << event.message << "\n"; break;
         case EventKind::plan:
         case EventKind::replan:

@@ -85,6 +85,13 @@ public:
     virtual void connect() = 0;  // throws std::runtime_error with a clear message when unreachable
     virtual void send(const LowCommand& command) = 0;
     virtual void stop() = 0;  // ask the robot to stop whatever it is doing
+    // Ask the robot to stop this running command; it answers the command's
+    // result (failed, "stopped") when it has. Links without a per-command
+    // cancel stop whatever runs, which is the same while one command runs.
+    virtual void cancel(const std::string& command_id) {
+        (void)command_id;
+        stop();
+    }
     virtual void disconnect() = 0;
     // Best effort, never throws: links with a place for alerts (MQTT: optio/<robot>/alert) publish them.
     virtual void report_alert(const RunAlert& alert) { (void)alert; }

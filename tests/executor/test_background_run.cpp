@@ -45,10 +45,11 @@ TEST(BackgroundRun, StreamsEventsTakesInjectedValuesAndStops) {
     ASSERT_EQ(seen.back().command, "move(\"hall_announce\")");
     EXPECT_FALSE(run.finished());
 
-    run.inject({"person_detected", "true", 0});
-    follow(run, seen,
-           [](const RunEvent& e) { return e.kind == EventKind::facts_changed && e.source == "observation"; });
-    EXPECT_EQ(seen.back().added, std::vector<std::string>{"(door_blocked)"});
+    // An injected value that leaves the plan valid: taken into the belief, the move goes on.
+    run.inject({"battery_level", "80", 0});
+    follow(run, seen, [](const RunEvent& e) { return e.kind == EventKind::variable_update; });
+    EXPECT_EQ(seen.back().variable, "battery_level");
+    EXPECT_FALSE(run.finished());
 
     run.stop("stopped from the studio");
     const auto result = run.wait();
@@ -57,6 +58,34 @@ TEST(BackgroundRun, StreamsEventsTakesInjectedValuesAndStops) {
     follow(run, seen, [](const RunEvent& e) { return e.kind == EventKind::run_finished; });
     EXPECT_EQ(seen.back().kind, EventKind::run_finished);
     EXPECT_TRUE(run.finished());
+    const auto history = sim.history();
+    ASSERT_EQ(history.size(), 2u);
+    EXPECT_EQ(history[1].reason, "stopped");
+}
+
+TEST(BackgroundRun, AnInjectedValueThatBreaksThePlanCancelsTheRunningCommand) {
+    const auto mission = optio::executor::testing::fixture_mission("announcer");
+    robot::SystemClock clock;
+    auto scenario = robot::sim::read_scenario("durations: {default: 5ms, move: 60s}\n");
+    ASSERT_TRUE(scenario.ok());
+    robot::sim::SimulatedRobot sim(clock, std::move(scenario).value());
+    robot::SimLink link(sim);
+    optio::executor::testing::BreadthFirstSource planner;
+    BackgroundRun run(mission, planner, link, clock);
+    run.start();
+    std::vector<RunEvent> seen;
+    follow(run, seen, [](const RunEvent& e) {
+        return e.kind == EventKind::command_sent && e.command == "move(\"hall_announce\")";
+    });
+    ASSERT_FALSE(seen.empty());
+    // The door is blocked during the 60 s move: the move is cancelled at once (preemption),
+    // the robot confirms it stopped, and the run replans from the belief (here: no plan).
+    run.inject({"person_detected", "true", 0});
+    follow(run, seen, [](const RunEvent& e) { return e.kind == EventKind::command_cancelled; });
+    EXPECT_EQ(seen.back().command, "move(\"hall_announce\")");
+    EXPECT_NE(seen.back().reason.find("(door_blocked)"), std::string::npos) << seen.back().reason;
+    const auto result = run.wait();
+    EXPECT_EQ(result.status, RunStatus::failed);
     const auto history = sim.history();
     ASSERT_EQ(history.size(), 2u);
     EXPECT_EQ(history[1].reason, "stopped");

@@ -92,6 +92,7 @@ TEST(ExecutorLoop, AnnouncerRunsToCompletionWithFigure11Commands) {
 TEST(ExecutorLoop, FailingCommandTriggersReplanning) {
     Harness h(fixture_mission("announcer"),
               "faults:\n  - command: move(hall_announce)\n    fail: 1\n    reason: door closed\n");
+    h.mission.link.command_retries.clear();  // no retries: the failure ends the action at once
     const auto result = h.execution.run();
     EXPECT_EQ(result.status, RunStatus::goals_reached) << result.reason;
     EXPECT_EQ(result.replans, 1);
@@ -144,10 +145,14 @@ TEST(ExecutorLoop, LowBatteryMakesTheRobotGoAndCharge) {
     EXPECT_EQ(divergence->values, std::vector<std::string>{"(battery_level) = 25"});
     const auto* replan = h.first(EventKind::replan);
     ASSERT_NE(replan, nullptr);
+    // The sound was cut short (preemption: the plan no longer held while it played), so it is played again.
+    const auto* cancelled = h.first(EventKind::command_cancelled);
+    ASSERT_NE(cancelled, nullptr);
+    EXPECT_EQ(cancelled->command, "playSound()");
     EXPECT_EQ(replan->plan,
               (std::vector<std::string>{"(move hall_announce charging_base)", "(charge)",
-                                        "(move charging_base hall_announce)", "(say_menu hall_announce)",
-                                        "(move hall_announce charging_base)"}));
+                                        "(move charging_base hall_announce)", "(play_sound hall_announce)",
+                                        "(say_menu hall_announce)", "(move hall_announce charging_base)"}));
     EXPECT_EQ(h.execution.belief().value(*h.mission.domain->find_function("battery_level"), {}), 90.0);
 }
 

@@ -77,10 +77,13 @@ TEST(ReplanLoop, APlanThatFailsAgainForTheSameReasonStopsTheRunNamingTheAtom) {
 }
 
 TEST(ReplanLoop, ARetriedCommandIsNoLoop) {
-    // A command that fails twice with the same reason, then works: each retry
-    // sends commands again, so it is not a loop.
+    // A command that fails twice with the same reason, then works: the CLARC
+    // profile retries a move twice (the failure policy), so the same plan goes
+    // on; nothing is taken for a loop.
     UseCaseRun run("announcer", "command-failures.yaml");
     const auto result = run.execution->run();
     ASSERT_EQ(result.status, RunStatus::goals_reached) << result.reason;
-    EXPECT_GE(result.replans, 2);
+    EXPECT_EQ(result.replans, 0);
+    const auto commands = optio::executor::testing::command_lines(run.events);
+    EXPECT_EQ(std::count(commands.begin(), commands.end(), "move(\"hall_announce\")"), 3);
 }

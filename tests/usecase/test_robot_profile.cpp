@@ -104,6 +104,25 @@ TEST(RobotProfile, MinimalProfileDetails) {
               scratch.file("Variables.csv") + ":3:1");
 }
 
+TEST(RobotProfile, RetriesPerCommandWithADefaultAndABackOff) {
+    ProfileTexts texts;
+    texts.folder = "studio";
+    texts.robot_yaml =
+        "name: r\nlink:\n  default_retries: 1\n  retries:\n    move: 3\n  retry_backoff: 250ms\n";
+    texts.low_actions = "name,parameters\nmove,point\nsay,speech\n";
+    texts.variables = "name,type\nx,int\n";
+    auto result = read_robot_profile(texts);
+    ASSERT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
+    EXPECT_EQ(result->link.retries_for("move"), 3);
+    EXPECT_EQ(result->link.retries_for("say"), 1);
+    EXPECT_EQ(result->link.retry_backoff, 250ms);
+    texts.robot_yaml = "name: r\n";
+    auto defaults = read_robot_profile(texts);
+    ASSERT_TRUE(defaults.ok());
+    EXPECT_EQ(defaults->link.retries_for("move"), 0);  // the documented default: no retry
+    EXPECT_EQ(defaults->link.retry_backoff, 1s);
+}
+
 TEST(RobotProfile, FromTextsWithoutFolder) {
     ProfileTexts texts;
     texts.folder = "studio";
@@ -205,6 +224,10 @@ INSTANTIATE_TEST_SUITE_P(
                    "'soon' is not a duration"},
         BadProfile{"profile_error_unknown_command_timeout", "robot.yaml", "profile.unknown-command-timeout",
                    4, 5, "'moves', which is not in LowActions.csv"},
+        BadProfile{"profile_error_unknown_command_retries", "robot.yaml", "profile.unknown-command-retries",
+                   4, 5, "retries for 'moves', which is not in LowActions.csv"},
+        BadProfile{"profile_error_bad_retries", "robot.yaml", "profile.bad-retries", 3, 20,
+                   "'11' is not a retry count for 'default_retries': write a whole number from 0 to 10"},
         BadProfile{"profile_error_missing_name", "robot.yaml", "profile.missing-key", 1, 1, "no 'name:'"},
         BadProfile{"profile_error_empty_value", "robot.yaml", "profile.expected-scalar", 2, 1,
                    "'description' has no value"},

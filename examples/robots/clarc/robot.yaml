@@ -17,3 +17,8 @@ link:
     identify_person: 60s
     request_disinfection: 600s
     print: 2s
+  # Failure policy (docs/executor.md): a failed move is tried twice more,
+  # after 2 s and 4 s, before the executor gives that move up for the run.
+  retries:
+    move: 2
+  retry_backoff: 2s

@@ -66,6 +66,12 @@ void MqttLink::stop() {
                                std::min(settings_.connect_timeout, Millis(2000)));
 }
 
+// The protocol's stop, naming the command: the robot stops it and answers its result.
+void MqttLink::cancel(const std::string& command_id) {
+    if (!client_) return;
+    client_->publish(topics_.cmd, wire::encode(wire::StopRequest{command_id}), false);
+}
+
 void MqttLink::report_alert(const RunAlert& alert) {
     if (!client_) return;
     try {

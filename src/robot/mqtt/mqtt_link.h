@@ -35,6 +35,7 @@ public:
     void stop() override;
     void disconnect() override;
     void report_alert(const RunAlert& alert) override;
+    void cancel(const std::string& command_id) override;
     [[nodiscard]] std::string describe() const override { return settings_.describe(); }
 
     [[nodiscard]] std::size_t pending() const;  // commands without done/failed yet

@@ -324,6 +324,11 @@ void ProcessLink::stop() {
     write_line(wire::encode(wire::StopRequest{}));
 }
 
+// The protocol's stop, naming the command (docs/robot-protocol.md, "Cancelling a command").
+void ProcessLink::cancel(const std::string& command_id) {
+    write_line(wire::encode(wire::StopRequest{command_id}));
+}
+
 void ProcessLink::disconnect() {
     if (pid_ <= 0) return;
     closing_ = true;

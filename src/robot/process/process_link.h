@@ -51,6 +51,7 @@ public:
     void connect() override;
     void send(const LowCommand& command) override;
     void stop() override;
+    void cancel(const std::string& command_id) override;
     void disconnect() override;
     [[nodiscard]] std::string describe() const override;
 

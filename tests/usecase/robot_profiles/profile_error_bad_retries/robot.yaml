@@ -1,0 +1,3 @@
+name: r
+link:
+  default_retries: 11

@@ -1,0 +1,4 @@
+name: r
+link:
+  retries:
+    moves: 2
