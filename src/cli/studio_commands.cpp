@@ -1,4 +1,5 @@
-// `optio studio [PROJECT_DIR] [--port 8080] [--host 127.0.0.1] [--token T] [--web-dir DIR]`
+// `optio studio [PROJECT_DIR] [--port 8080] [--host 127.0.0.1] [--token T] [--web-dir DIR]
+//               [--allow-origin URL]...`
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -23,6 +24,7 @@ struct StudioArguments {
     std::string token;
     std::string web_dir;
     int threads = 32;
+    std::vector<std::string> allowed_origins;
 };
 
 // The folders above the running binary (build/src/cli/optio -> the repository).
@@ -54,6 +56,7 @@ int run_studio(const StudioArguments& args) {
     options.port = args.port;
     options.token = args.token;
     options.threads = args.threads;
+    options.allowed_origins = args.allowed_origins;
     options.project_dir =
         args.project_dir.empty() ? find_beside("examples", "usecases") : fs::path(args.project_dir);
     if (options.project_dir.empty()) {
@@ -119,7 +122,12 @@ void register_studio_commands(CLI::App& app, Context& context) {
     studio->add_option("--token", args->token,
                        "Access token for the API (generated when bound beyond loopback)");
     studio->add_option("--web-dir", args->web_dir, "The built web app (default: web/dist beside the binary)");
-    studio->add_option("--threads", args->threads, "HTTP worker threads")
+    studio->add_option("--allow-origin", args->allowed_origins,
+                       "Let pages of this origin (scheme://host[:port]) change the project and read the API; "
+                       "repeatable (default: only the studio's own pages)");
+    studio
+        ->add_option("--threads", args->threads,
+                     "HTTP threads started up front (more start on demand, one per open connection)")
         ->check(CLI::Range(4, 512))
         ->capture_default_str();
     studio->callback([args, &context] { context.set(static_cast<ExitCode>(run_studio(*args))); });

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -33,11 +34,14 @@ struct HttpResponse {
     int status = 200;
     // "; charset=utf-8" is part of every type on purpose: it also keeps
     // cpp-httplib from brotli-compressing bodies on each request.
+    // Empty: no Content-Type (a 204 has no body).
     std::string content_type = "application/json; charset=utf-8";
     std::string body;
     std::vector<std::pair<std::string, std::string>> headers;
-    // Set for /api/events: the adapter streams server-sent events instead of `body`.
+    // Set for /api/events: the adapter streams server-sent events instead of `body`,
+    // and holds `stream_slot` (the client's share of the stream limits) while it does.
     bool event_stream = false;
+    std::shared_ptr<void> stream_slot;
 };
 
 }  // namespace optio::server

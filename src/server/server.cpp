@@ -2,6 +2,8 @@
 
 #include <atomic>
 #include <chrono>
+#include <limits>
+#include <optional>
 #include <random>
 #include <thread>
 
@@ -10,6 +12,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "server/connections.h"
 #include "server/studio_api.h"
 
 namespace optio::server {
@@ -68,24 +71,84 @@ std::string generate_token() {
     return token;
 }
 
+namespace {
+
+// The length a request's headers announce: 0 for none, nullopt when unreadable.
+std::optional<std::size_t> announced_length(const httplib::Request& request) {
+    if (request.has_header("Transfer-Encoding")) return std::numeric_limits<std::size_t>::max();
+    const std::string length = request.get_header_value("Content-Length");
+    if (length.empty()) return 0;
+    if (length.size() > 18 || length.find_first_not_of("0123456789") != std::string::npos)
+        return std::nullopt;
+    return static_cast<std::size_t>(std::stoull(length));
+}
+
+bool reads_body(const std::string& method) {
+    return method == "POST" || method == "PUT" || method == "PATCH" || method == "DELETE";
+}
+
+}  // namespace
+
 struct StudioServer::Impl {
     ServerOptions options;
     std::unique_ptr<StudioApi> api;
-    httplib::Server http;
+    std::unique_ptr<GuardedServer> http;
     std::thread thread;
     int port = 0;
     std::atomic<bool> stopping{false};
 
-    void answer(const httplib::Request& request, httplib::Response& response) {
-        HttpResponse out = api->handle(to_request(request));
+    // Runs once the request line and headers are read, before cpp-httplib reads
+    // any body: requests without one are answered here, and so is every
+    // request refused on its headers alone (the body is never read, the
+    // connection is closed after the answer).
+    httplib::Server::HandlerResponse screen(const httplib::Request& request, httplib::Response& response) {
+        GuardedServer::headers_read();
+        const auto length = announced_length(request);
+        if (!length) {
+            GuardedServer::close_after_answer();
+            send(error_json(400, "studio.bad-length", "Content-Length is not a number of bytes"), response);
+            return httplib::Server::HandlerResponse::Handled;
+        }
+        const HttpRequest head = to_request(request);
+        if (*length == 0 || !reads_body(request.method)) {
+            drop_body(*length);
+            send(api->handle(head), response);
+            return httplib::Server::HandlerResponse::Handled;
+        }
+        if (auto refused = api->screen(head)) {
+            drop_body(*length);
+            send(std::move(*refused), response);
+            return httplib::Server::HandlerResponse::Handled;
+        }
+        return httplib::Server::HandlerResponse::Unhandled;
+    }
+
+    // A body that will not be used: read and dropped up to twice the largest
+    // accepted, so the client hears the answer; larger, it is left unread and
+    // the connection closed after the answer.
+    static void drop_body(std::size_t length) {
+        constexpr std::size_t DROPPED_AT_MOST = 16 * 1024 * 1024;
+        if (length == 0) return;
+        if (length > DROPPED_AT_MOST || !GuardedServer::skip_body(length))
+            GuardedServer::close_after_answer();
+    }
+
+    static HttpResponse error_json(int status, const std::string& code, const std::string& message) {
+        HttpResponse out;
+        out.status = status;
+        out.body = R"({"error":{"code":")" + code + R"(","message":")" + message + R"("}})";
+        return out;
+    }
+
+    void send(HttpResponse out, httplib::Response& response) {
         response.status = out.status;
         for (const auto& [key, value] : out.headers) response.set_header(key, value);
         if (out.event_stream) {
-            stream_events(response);
+            stream_events(response, std::move(out.stream_slot));
             return;
         }
         if (out.body.empty()) {
-            response.set_content("", out.content_type);
+            if (!out.content_type.empty()) response.set_content("", out.content_type);
             return;
         }
         // A content provider with a known length is never compressed by
@@ -99,7 +162,7 @@ struct StudioServer::Impl {
             });
     }
 
-    void stream_events(httplib::Response& response) {
+    void stream_events(httplib::Response& response, std::shared_ptr<void> slot) {
         auto subscription = api->events().subscribe();
         response.set_header("Cache-Control", "no-cache");
         response.set_header("X-Accel-Buffering", "no");
@@ -117,7 +180,8 @@ struct StudioServer::Impl {
                 const std::string chunk = event ? format_sse(*event) : std::string(": keep-alive\n\n");
                 return sink.write(chunk.data(), chunk.size());
             },
-            [this, subscription](bool) { api->events().unsubscribe(subscription); });
+            // The slot (the client's share of the stream limits) goes with the stream.
+            [this, subscription, slot = std::move(slot)](bool) { api->events().unsubscribe(subscription); });
     }
 };
 
@@ -134,8 +198,24 @@ StudioServer::~StudioServer() {
 
 Result<int> StudioServer::bind() {
     auto& o = impl_->options;
+    ApiOptions api_options;
+    api_options.project_dir = o.project_dir;
+    api_options.web_dir = o.web_dir;
+    api_options.token = o.token;
+    for (const auto& origin : o.allowed_origins) {
+        const auto normal = normalise_origin(origin);
+        if (!normal) {
+            Diagnostic d;
+            d.code = "studio.bad-origin";
+            d.message = "--allow-origin '" + origin +
+                        "': expected scheme://host[:port], such as http://localhost:5173";
+            return d;
+        }
+        api_options.allowed_origins.push_back(*normal);
+    }
+    api_options.max_streams_per_client = static_cast<std::size_t>(std::max(1, o.max_streams_per_client));
+    api_options.max_streams = static_cast<std::size_t>(std::max(1, o.max_streams));
     try {
-        ApiOptions api_options{o.project_dir, o.web_dir, o.token, true};
         impl_->api = std::make_unique<StudioApi>(api_options);
     } catch (const std::exception& error) {
         Diagnostic d;
@@ -144,37 +224,52 @@ Result<int> StudioServer::bind() {
         d.message = error.what();
         return d;
     }
-    const int threads = std::max(4, o.threads);
-    impl_->http.new_task_queue = [threads] {
-        return new httplib::ThreadPool(static_cast<std::size_t>(threads));
-    };
-    impl_->http.set_payload_max_length(8 * 1024 * 1024);
+    ConnectionLimits limits;
+    limits.per_client = static_cast<std::size_t>(std::max(1, o.max_connections_per_client));
+    limits.total = static_cast<std::size_t>(std::max(1, o.max_connections));
+    limits.header_timeout = std::chrono::seconds(std::max(1, o.header_timeout_seconds));
+    limits.body_timeout = std::chrono::seconds(std::max(1, o.body_timeout_seconds));
+    limits.keep_alive_timeout = std::chrono::seconds(std::max(1, o.keep_alive_timeout_seconds));
+    impl_->http = std::make_unique<GuardedServer>(limits);
+    auto& http = *impl_->http;
+    const auto ready = static_cast<std::size_t>(std::max(4, o.threads));
+    // Refusals beyond the connection cap need a thread too, briefly: a few more than the cap.
+    const std::size_t most = limits.total + 16;
+    http.new_task_queue = [ready, most] { return new ConnectionThreads(ready, most); };
+    http.set_payload_max_length(8 * 1024 * 1024);
     // Headers and body go out in separate writes: without this, Nagle plus delayed ACK adds ~40 ms.
-    impl_->http.set_tcp_nodelay(true);
-    impl_->http.set_keep_alive_max_count(1000);
-    impl_->http.set_read_timeout(30, 0);
+    http.set_tcp_nodelay(true);
+    http.set_keep_alive_max_count(1000);
+    http.set_pre_routing_handler([this](const httplib::Request& request, httplib::Response& response) {
+        return impl_->screen(request, response);
+    });
+    // Requests with a body, read by cpp-httplib after screen() let them through.
     auto handler = [this](const httplib::Request& request, httplib::Response& response) {
-        impl_->answer(request, response);
+        impl_->send(impl_->api->handle(to_request(request)), response);
     };
     const std::string any = R"(/.*)";
-    impl_->http.Get(any, handler);
-    impl_->http.Post(any, handler);
-    impl_->http.Put(any, handler);
-    impl_->http.Delete(any, handler);
-    impl_->http.Patch(any, handler);
-    impl_->http.set_exception_handler(
-        [](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
-            response.status = 500;
-            response.set_content(R"({"error":{"code":"studio.internal-error","message":"internal error"}})",
-                                 "application/json; charset=utf-8");
-        });
-    impl_->http.set_error_handler([](const httplib::Request&, httplib::Response& response) {
-        if (!response.body.empty()) return;
+    http.Post(any, handler);
+    http.Put(any, handler);
+    http.Delete(any, handler);
+    http.Patch(any, handler);
+    http.set_exception_handler([](const httplib::Request&, httplib::Response& response, std::exception_ptr) {
+        response.status = 500;
+        response.set_content(R"({"error":{"code":"studio.internal-error","message":"internal error"}})",
+                             "application/json; charset=utf-8");
+    });
+    http.set_error_handler([](const httplib::Request&, httplib::Response& response) {
+        if (!response.body.empty() || response.content_length_ > 0 || response.content_provider_) return;
+        std::string code = "studio.bad-request";
+        std::string message = "malformed HTTP request";
         if (response.status == 413) {
-            response.set_content(
-                R"({"error":{"code":"studio.too-large","message":"request body larger than 8 MiB"}})",
-                "application/json; charset=utf-8");
+            code = "studio.too-large";
+            message = "request body larger than 8 MiB";
+        } else if (response.status == 414) {
+            code = "studio.uri-too-long";
+            message = "request target too long";
         }
+        response.set_content(R"({"error":{"code":")" + code + R"(","message":")" + message + R"("}})",
+                             "application/json; charset=utf-8");
     });
     int port = 0;
     if (o.port < 0 || o.port > 65535) {
@@ -184,9 +279,9 @@ Result<int> StudioServer::bind() {
         return d;
     }
     if (o.port == 0) {
-        port = impl_->http.bind_to_any_port(o.host);
+        port = http.bind_to_any_port(o.host);
     } else {
-        port = port_is_free(o.host, o.port) && impl_->http.bind_to_port(o.host, o.port) ? o.port : -1;
+        port = port_is_free(o.host, o.port) && http.bind_to_port(o.host, o.port) ? o.port : -1;
     }
     if (port <= 0) {
         Diagnostic d;
@@ -201,14 +296,14 @@ Result<int> StudioServer::bind() {
 }
 
 void StudioServer::run() {
-    impl_->http.listen_after_bind();
+    impl_->http->listen_after_bind();
 }
 
 void StudioServer::start() {
-    impl_->thread = std::thread([this] { impl_->http.listen_after_bind(); });
+    impl_->thread = std::thread([this] { impl_->http->listen_after_bind(); });
     // listen_after_bind() sets is_running() before it accepts; wait for it with a deadline.
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
-    while (!impl_->http.is_running() && std::chrono::steady_clock::now() < deadline)
+    while (!impl_->http->is_running() && std::chrono::steady_clock::now() < deadline)
         std::this_thread::yield();
 }
 
@@ -216,8 +311,12 @@ void StudioServer::stop() {
     if (!impl_) return;
     impl_->stopping = true;
     if (impl_->api) impl_->api->events().close();
-    if (impl_->http.is_running()) impl_->http.stop();
+    if (impl_->http && impl_->http->is_running()) impl_->http->stop();
     if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+std::size_t StudioServer::open_streams() const {
+    return impl_->api ? impl_->api->streams().taken() : 0;
 }
 
 int StudioServer::port() const {

@@ -1,5 +1,7 @@
 // The studio's request handling, independent of sockets: StudioApi::handle
-// maps one HttpRequest to one HttpResponse. Routes (see docs/api.md):
+// maps one HttpRequest to one HttpResponse. Routes (see docs/api.md), one
+// row each in the route table of studio_api.cpp (method, path pattern, body
+// limit, handler):
 //
 //   GET  /api/info                       version, project, what is available
 //   GET  /api/usecases                   list      POST /api/usecases  create
@@ -12,14 +14,26 @@
 //   GET  /api/events                     server-sent events (streamed by the adapter)
 //   GET  anything else                   the built web app (index.html for app routes)
 //
+// Every request passes the same checks, once, before its route's handler
+// (screen()): a Host header (and a local one when no token is set), the
+// route and method (404, 405 with Allow; OPTIONS answered with 204 and, for
+// configured origins only, CORS headers), the token, the origin of every
+// state-changing request (Origin and Sec-Fetch-Site: same origin or
+// --allow-origin), a declared length and the route's body limit (411, 413),
+// and the exact media type application/json (415).
+//
 // Errors are JSON: {"error": {"code", "message", ...}} with a 4xx status for
 // bad requests (bad JSON names its line and column) and 409 for conflicts.
 #pragma once
 
+#include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
+#include "server/client_quota.h"
 #include "server/events.h"
 #include "server/http.h"
 #include "server/project.h"
@@ -32,24 +46,67 @@ struct ApiOptions {
     std::filesystem::path web_dir;  // the built web app (web/dist); may be missing
     std::string token;              // empty: no token required
     bool check_host = true;         // loopback without token: refuse foreign Host headers (DNS rebinding)
+    // Origins besides the studio's own that may send writes and get CORS
+    // answers ("http://localhost:5173"), as normalise_origin() returns them.
+    std::vector<std::string> allowed_origins;
+    std::size_t max_streams_per_client = 16;  // open /api/events per remote address (429 beyond)
+    std::size_t max_streams = 64;             // open /api/events in all (503 beyond)
 };
+
+// "HTTP://LocalHost:5173/" -> "http://localhost:5173"; nullopt unless the
+// text is scheme://host[:port] with scheme http or https and no path.
+[[nodiscard]] std::optional<std::string> normalise_origin(const std::string& text);
 
 class StudioApi {
 public:
     explicit StudioApi(ApiOptions options);
+    ~StudioApi();
+    StudioApi(const StudioApi&) = delete;
+    StudioApi& operator=(const StudioApi&) = delete;
 
     [[nodiscard]] HttpResponse handle(const HttpRequest& request);
+    // The checks that need only the request line and headers (the body is not
+    // read yet): a response when the request is refused or fully answered
+    // (OPTIONS), nullopt when its route may run. handle() runs them too.
+    [[nodiscard]] std::optional<HttpResponse> screen(const HttpRequest& head) const;
     [[nodiscard]] EventHub& events() { return events_; }
     [[nodiscard]] Project& project() { return project_; }
+    [[nodiscard]] const ClientQuota& streams() const { return streams_; }
+
+    struct Call;
+    struct Route;
 
 private:
-    HttpResponse route(const HttpRequest& request);
+    static const std::vector<Route>& routes();
+    HttpResponse dispatch(const HttpRequest& request);
     HttpResponse serve_static(const HttpRequest& request) const;
+    [[nodiscard]] bool origin_allowed(const std::string& origin) const;
+    void add_cors_headers(const HttpRequest& request, HttpResponse& response) const;
+
+    // Route handlers.
+    HttpResponse info(const Call& call);
+    HttpResponse open_events(const Call& call);
+    HttpResponse list_use_cases(const Call& call);
+    HttpResponse create_use_case(const Call& call);
+    HttpResponse read_use_case(const Call& call);
+    HttpResponse save_use_case(const Call& call);
+    HttpResponse delete_use_case(const Call& call);
+    HttpResponse rename_use_case(const Call& call);
+    HttpResponse bundle_use_case(const Call& call);
+    HttpResponse run_service(const Call& call);
+    HttpResponse list_robots(const Call& call);
+    HttpResponse create_robot(const Call& call);
+    HttpResponse read_robot(const Call& call);
+    HttpResponse delete_robot(const Call& call);
+    HttpResponse rename_robot(const Call& call);
+    HttpResponse write_robot_file(const Call& call);
+    HttpResponse delete_robot_file(const Call& call);
 
     ApiOptions options_;
     Project project_;
     UseCaseService service_;
     EventHub events_;
+    ClientQuota streams_;             // open event streams
     std::filesystem::path web_root_;  // canonical, or empty when absent
 };
 

@@ -7,13 +7,19 @@
 #include <memory>
 #include <string>
 
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <httplib.h>
+#include <netinet/in.h>
 #include <nlohmann/json.hpp>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "server/events.h"
 #include "server/project.h"
 #include "server/server.h"
+#include "server/studio_api.h"
 
 namespace optio::server::testing {
 
@@ -33,6 +39,98 @@ inline std::string read_text(const std::filesystem::path& path) {
     std::ifstream in(path, std::ios::binary);
     return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
+
+// StudioApi without a socket, over a temporary project holding usecases/a.yaml.
+class HandlerTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        root_ = make_temp_dir("optio-studio-handler");
+        write_text(root_ / "usecases" / "a.yaml", "x: 1\n");
+        make_api({});
+    }
+    void TearDown() override {
+        api_.reset();
+        std::filesystem::remove_all(root_);
+    }
+
+    StudioApi& make_api(ApiOptions options) {
+        options.project_dir = root_;
+        if (options.web_dir.empty()) options.web_dir = root_ / "none";
+        api_ = std::make_unique<StudioApi>(options);
+        return *api_;
+    }
+
+    // As the adapter passes it: Host, and Content-Type and Content-Length for a body.
+    static HttpRequest request(std::string method, std::string path, std::string body = "",
+                               std::string type = "application/json") {
+        HttpRequest r;
+        r.method = std::move(method);
+        r.path = std::move(path);
+        r.body = std::move(body);
+        r.headers["host"] = "127.0.0.1:8080";
+        if (!type.empty()) r.headers["content-type"] = std::move(type);
+        if (!r.body.empty()) r.headers["content-length"] = std::to_string(r.body.size());
+        return r;
+    }
+
+    static std::string header(const HttpResponse& response, const std::string& name) {
+        for (const auto& [key, value] : response.headers) {
+            if (key == name) return value;
+        }
+        return {};
+    }
+
+    std::filesystem::path root_;
+    std::unique_ptr<StudioApi> api_;
+};
+
+// A plain TCP connection to the studio from a chosen loopback address
+// (127.0.0.0/8 is all loopback), for requests httplib::Client will not send
+// and for many clients at once.
+class RawConnection {
+public:
+    RawConnection(int port, const std::string& from = "127.0.0.1") {
+        fd_ = ::socket(AF_INET, SOCK_STREAM, 0);
+        sockaddr_in local{};
+        local.sin_family = AF_INET;
+        ::inet_pton(AF_INET, from.c_str(), &local.sin_addr);
+        ::bind(fd_, reinterpret_cast<sockaddr*>(&local), sizeof local);
+        sockaddr_in server{};
+        server.sin_family = AF_INET;
+        server.sin_port = htons(static_cast<uint16_t>(port));
+        ::inet_pton(AF_INET, "127.0.0.1", &server.sin_addr);
+        connected_ = ::connect(fd_, reinterpret_cast<sockaddr*>(&server), sizeof server) == 0;
+    }
+    ~RawConnection() {
+        if (fd_ >= 0) ::close(fd_);
+    }
+    RawConnection(const RawConnection&) = delete;
+    RawConnection& operator=(const RawConnection&) = delete;
+
+    [[nodiscard]] bool connected() const { return connected_; }
+    bool send(const std::string& text) {
+        return ::send(fd_, text.data(), text.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(text.size());
+    }
+    // What arrives until `until` is in it, the peer closes, or `timeout_ms` pass.
+    std::string receive(const std::string& until = "", int timeout_ms = 5000) {
+        std::string got;
+        const auto deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(timeout_ms);
+        while (std::chrono::steady_clock::now() < deadline) {
+            if (!until.empty() && got.find(until) != std::string::npos) break;
+            pollfd fd{fd_, POLLIN, 0};
+            if (::poll(&fd, 1, 50) <= 0) continue;
+            char buffer[4096];
+            const ssize_t n = ::recv(fd_, buffer, sizeof buffer, 0);
+            if (n <= 0) break;
+            got.append(buffer, static_cast<std::size_t>(n));
+        }
+        return got;
+    }
+
+private:
+    int fd_ = -1;
+    bool connected_ = false;
+};
 
 class StudioServerTest : public ::testing::Test {
 protected:

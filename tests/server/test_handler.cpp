@@ -10,26 +10,13 @@ namespace {
 
 using nlohmann::json;
 
-class Handler : public ::testing::Test {
+class Handler : public HandlerTest {
 protected:
-    void SetUp() override {
-        root_ = make_temp_dir("optio-studio-handler");
-        write_text(root_ / "usecases" / "a.yaml", "x: 1\n");
-        api_ = std::make_unique<StudioApi>(ApiOptions{root_, root_ / "none", "", true});
-    }
-    void TearDown() override { std::filesystem::remove_all(root_); }
-
     HttpResponse call(std::string method, std::string path, std::string body = "") {
-        HttpRequest request;
-        request.method = std::move(method);
-        request.path = std::move(path);
-        request.body = std::move(body);
-        request.headers["content-type"] = "application/json";
-        return api_->handle(request);
+        auto r = request(std::move(method), std::move(path), std::move(body));
+        r.headers.erase("content-length");  // a body as the fuzzer gives it: length from the body itself
+        return api_->handle(r);
     }
-
-    std::filesystem::path root_;
-    std::unique_ptr<StudioApi> api_;
 };
 
 TEST_F(Handler, InfoNamesTheProduct) {
