@@ -77,6 +77,7 @@ struct Sandbox {
         optio::server::ApiOptions options;
         options.project_dir = project;
         options.web_dir = web;
+        options.allowed_origins = {"http://localhost:5173"};  // so CORS answers are fuzzed too
         api = std::make_unique<optio::server::StudioApi>(options);
     }
 };

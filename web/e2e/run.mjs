@@ -12,6 +12,7 @@ import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
+import { crossOriginWrites } from './cross_origin.mjs';
 
 process.env.PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD = '1';
 const here = dirname(fileURLToPath(import.meta.url));
@@ -387,6 +388,11 @@ async function main() {
       await second.click(tid('conflict-reload'));
       await waitFor('tab 2 reloaded', async () => (await second.textContent(tid('state-box-in_the_hall'))).includes('In the main hall'));
       await second.close();
+    });
+
+    await step('a page of another origin can change nothing (every write route, every way)', async () => {
+      const { attempts, refused } = await crossOriginWrites({ context, base, project, screenshot });
+      console.log(`     ${attempts} attempts from the foreign page, ${refused} refused by the studio itself`);
     });
 
     assert(pageErrors.length === 0, `errors in the page: ${pageErrors.join('; ')}`);
