@@ -96,7 +96,11 @@ public:
     GuardedStream(socket_t sock, const std::atomic<socket_t>& listening, std::chrono::seconds write_timeout)
         : sock_(sock), listening_(listening), write_timeout_(write_timeout) {}
 
-    void set_deadline(Clock::time_point deadline) { deadline_ = deadline; }
+    void set_deadline(Clock::time_point deadline) {
+        deadline_ = deadline;
+        timed_out_ = false;
+    }
+    [[nodiscard]] bool timed_out() const { return timed_out_; }
     [[nodiscard]] bool has_buffered() const { return offset_ < size_; }
 
     // Waits until the socket is ready for `events`, the deadline passes or the server stops.
@@ -114,7 +118,7 @@ public:
         }
     }
 
-    bool is_readable() const override { return has_buffered() || wait(POLLIN, deadline_); }
+    bool is_readable() const override { return has_buffered() || wait_for_data(); }
 
     bool is_writable() const override {
         if (!wait(POLLOUT, Clock::now() + write_timeout_)) return false;
@@ -127,7 +131,7 @@ public:
 
     ssize_t read(char* ptr, size_t size) override {
         if (!has_buffered()) {
-            if (!wait(POLLIN, deadline_)) return -1;
+            if (!wait_for_data()) return -1;
             ssize_t got = 0;
             do {
                 got = ::recv(sock_, buffer_, sizeof buffer_, 0);
@@ -167,8 +171,15 @@ public:
     socket_t socket() const override { return sock_; }
 
 private:
+    bool wait_for_data() const {
+        if (wait(POLLIN, deadline_)) return true;
+        if (Clock::now() >= deadline_) timed_out_ = true;
+        return false;
+    }
+
     socket_t sock_;
     const std::atomic<socket_t>& listening_;
+    mutable bool timed_out_ = false;
     std::chrono::seconds write_timeout_;
     Clock::time_point deadline_ = Clock::now();
     char buffer_[4096] = {};
@@ -207,10 +218,19 @@ void refuse(socket_t sock, ClientQuota::Refusal why) {
 
 }  // namespace
 
+void GuardedServer::raise_backlog(int backlog) {
+    const socket_t sock = svr_sock_;
+    if (sock != INVALID_SOCKET) ::listen(sock, backlog);  // on a listening socket: a new backlog
+}
+
 void GuardedServer::headers_read() {
     if (current != nullptr && current->stream != nullptr) {
         current->stream->set_deadline(Clock::now() + current->body_timeout);
     }
+}
+
+bool GuardedServer::request_timed_out() {
+    return current != nullptr && current->stream != nullptr && current->stream->timed_out();
 }
 
 void GuardedServer::close_after_answer() {
@@ -253,7 +273,7 @@ bool GuardedServer::process_and_close_socket(socket_t sock) {
         bool closed = false;
         ok = process_request(stream, answered + 1 == keep_alive_max_count_, closed, nullptr);
         ++answered;
-        if (closed || state.close_after_answer) break;
+        if (closed || state.close_after_answer || stream.timed_out()) break;
     }
     current = nullptr;
     ::shutdown(sock, SHUT_RDWR);

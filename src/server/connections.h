@@ -64,6 +64,10 @@ public:
     explicit GuardedServer(ConnectionLimits limits)
         : limits_(limits), connections_(limits.per_client, limits.total) {}
 
+    // After bind: cpp-httplib listens with a backlog of 5, so a burst of
+    // connections waits a second for SYN retransmission; this raises it.
+    void raise_backlog(int backlog);
+
     // Called from a request handler, on the connection's own thread:
     // the headers are in, the body (if any) now has body_timeout to arrive.
     static void headers_read();
@@ -73,6 +77,9 @@ public:
     // body deadline), so a client that only reads once it has sent everything
     // still gets the answer; false if it could not (the connection is closed then).
     static bool skip_body(std::size_t length);
+    // Whether the request being answered on this thread missed its deadline
+    // (its headers or body did not arrive in time): answered 408, then closed.
+    static bool request_timed_out();
 
 private:
     bool process_and_close_socket(socket_t sock) override;

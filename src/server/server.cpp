@@ -261,7 +261,11 @@ Result<int> StudioServer::bind() {
         if (!response.body.empty() || response.content_length_ > 0 || response.content_provider_) return;
         std::string code = "studio.bad-request";
         std::string message = "malformed HTTP request";
-        if (response.status == 413) {
+        if (GuardedServer::request_timed_out()) {
+            response.status = 408;
+            code = "studio.request-timeout";
+            message = "the request's headers or body did not arrive in time";
+        } else if (response.status == 413) {
             code = "studio.too-large";
             message = "request body larger than 8 MiB";
         } else if (response.status == 414) {
@@ -291,6 +295,7 @@ Result<int> StudioServer::bind() {
         d.notes.push_back("choose another port with --port, or --port 0 for any free port");
         return d;
     }
+    http.raise_backlog(SOMAXCONN);
     impl_->port = port;
     return port;
 }

@@ -541,10 +541,11 @@ std::optional<HttpResponse> StudioApi::screen(const HttpRequest& head) const {
         const auto own = normalise_origin("http://" + host);
         if (!origin_header.empty() && !listed && (!origin || origin != own)) {
             return error_response(403, "studio.cross-origin",
-                                  "a page at " + origin_header +
-                                      " may not change this studio; start it with "
-                                      "--allow-origin " +
-                                      origin_header + " to allow that page",
+                                  origin ? "a page at " + *origin +
+                                               " may not change this studio; start it with --allow-origin " +
+                                               *origin + " to allow that page"
+                                         : "a page without an origin of its own (Origin: " + origin_header +
+                                               ") may not change this studio",
                                   {{"origin", origin_header}});
         }
         const std::string site = lower(trim(head.header("sec-fetch-site")));

@@ -131,6 +131,7 @@ protected:
         auto o = StudioServerTest::options();
         o.max_connections_per_client = 4;
         o.header_timeout_seconds = 1;
+        o.body_timeout_seconds = 1;
         return o;
     }
 };
@@ -156,14 +157,27 @@ TEST_F(TightLimits, HalfSentHeadersAreCutOffAtTheirDeadline) {
     RawConnection slow(port_, "127.0.0.7");
     ASSERT_TRUE(slow.send("GET /api/info HTTP/1.1\r\nHost: 127.0.0.1\r\n"));
     // Trickle a header line now and then: each read is quick, the whole is not.
-    for (int i = 0; i < 3; ++i) {
+    std::string got;
+    for (int i = 0; i < 3 && got.empty(); ++i) {
         ASSERT_TRUE(slow.send("X-Slow: " + std::to_string(i) + "\r\n"));
-        (void)slow.receive("never", 400);
+        got += slow.receive("never", 400);
     }
-    // Closed by the server (1 s deadline) long before this 10 s safety bound.
+    // Answered 408 at the 1 s deadline and closed, long before this 10 s safety bound.
     const auto start = std::chrono::steady_clock::now();
-    EXPECT_EQ(slow.receive("never", 10000), "");
+    got += slow.receive("never", 10000);
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(9));
+    EXPECT_EQ(status_line(got), "HTTP/1.1 408 Request Timeout") << got;
+    EXPECT_EQ(json::parse(body(got))["error"]["code"], "studio.request-timeout");
+}
+
+TEST_F(TightLimits, AHalfSentBodyIsCutOffAtItsDeadline) {
+    RawConnection slow(port_, "127.0.0.8");
+    ASSERT_TRUE(
+        slow.send("PUT /api/usecases/announcer HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                  "Content-Type: application/json\r\nContent-Length: 100\r\n\r\n{\"revision\": "));
+    const std::string got = slow.receive("never", 10000);  // the body deadline is 1 s here
+    EXPECT_EQ(status_line(got), "HTTP/1.1 408 Request Timeout") << got;
+    EXPECT_EQ(read_text(project_ / "usecases" / "announcer.yaml"), "name: announcer\nrobot: clarc\n");
 }
 
 }  // namespace
