@@ -99,8 +99,8 @@ struct StudioServer::Impl {
 
     // Runs once the request line and headers are read, before cpp-httplib reads
     // any body: requests without one are answered here, and so is every
-    // request refused on its headers alone (the body is never read, the
-    // connection is closed after the answer).
+    // request refused on its headers alone (its body is dropped, see
+    // drop_body, and never parsed). The rest go to the handlers below.
     httplib::Server::HandlerResponse screen(const httplib::Request& request, httplib::Response& response) {
         GuardedServer::headers_read();
         const auto length = announced_length(request);
