@@ -128,5 +128,19 @@ TEST(Origins, AreNormalisedOrRefused) {
     }
 }
 
+TEST(Origins, AnAllowedOriginThatIsNoOriginIsReportedAtBind) {
+    auto root = make_temp_dir("optio-studio-origin-bind");
+    ServerOptions options;
+    options.project_dir = root;
+    options.port = 0;
+    options.allowed_origins = {"http://localhost:5173", "localhost:5173"};
+    StudioServer server(options);
+    auto bound = server.bind();
+    EXPECT_FALSE(bound.ok());
+    ASSERT_FALSE(bound.diagnostics().empty());
+    EXPECT_EQ(bound.diagnostics().items()[0].code, "studio.bad-origin");
+    std::filesystem::remove_all(root);
+}
+
 }  // namespace
 }  // namespace optio::server::testing
