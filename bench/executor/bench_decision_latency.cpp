@@ -23,10 +23,12 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.h"
 #include "executor/executor.h"
 #include "executor/mission_loader.h"
 #include "executor/planner_source.h"
 #include "generated_videocall.h"
+#include "instant_link.h"
 #include "pddl/reader.h"
 #include "robot/clock.h"
 #include "rules/reader.h"
@@ -38,41 +40,12 @@ using namespace optio::bench;
 
 namespace {
 
-// Answers every command at once; on some commands, sends an update first.
-class InstantLink final : public robot::RobotLink {
-public:
-    std::function<std::vector<robot::VariableUpdate>(const robot::LowCommand&, int)> updates_for;
-    void set_event_handler(std::function<void(const robot::RobotEvent&)> handler) override {
-        handler_ = handler;
-    }
-    void connect() override { sent_ = 0; }
-    void send(const robot::LowCommand& command) override {
-        for (auto& update : updates_for(command, sent_)) handler_(update);
-        ++sent_;
-        handler_(robot::CommandResult{command.id, robot::CommandOutcome::done, {}});
-    }
-    void stop() override {}
-    void disconnect() override {}
-    [[nodiscard]] std::string describe() const override { return "instant bench link"; }
-
-private:
-    std::function<void(const robot::RobotEvent&)> handler_;
-    int sent_ = 0;
-};
-
 struct Figures {
     std::vector<double> all_us;
     std::vector<double> replan_us;
     int runs = 0;
     int replans = 0;
 };
-
-double percentile(std::vector<double> values, double p) {
-    if (values.empty()) return 0.0;
-    std::sort(values.begin(), values.end());
-    const auto index = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
-    return values[std::min(index, values.size() - 1)];
-}
 
 // Runs the mission repeatedly. `event_variable`: the update that invalidates the plan
 // (sent on command `event_at` of each run), or "" for none.
@@ -135,10 +108,8 @@ Figures measure(const Mission& mission, PlanSource& planner, int updates, const 
 void report(const std::string& name, const Figures& figures, double target_ms) {
     const double p50 = percentile(figures.all_us, 0.50);
     const double p99 = percentile(figures.all_us, 0.99);
-    std::printf(
-        "%-38s updates %6zu  runs %5d  p50 %8.1f us  p99 %8.1f us  max %8.1f us", name.c_str(),
-        figures.all_us.size(), figures.runs, p50, p99,
-        figures.all_us.empty() ? 0.0 : *std::max_element(figures.all_us.begin(), figures.all_us.end()));
+    std::printf("%-38s updates %6zu  runs %5d  p50 %8.1f us  p99 %8.1f us  max %8.1f us", name.c_str(),
+                figures.all_us.size(), figures.runs, p50, p99, max_of(figures.all_us));
     if (!figures.replan_us.empty()) {
         std::printf("  | with replan: p50 %8.1f us  p99 %8.1f us", percentile(figures.replan_us, 0.5),
                     percentile(figures.replan_us, 0.99));

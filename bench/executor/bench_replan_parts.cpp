@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.h"
 #include "generated_videocall.h"
 #include "pddl/reader.h"
 #include "planner/heuristic.h"
@@ -30,28 +31,15 @@ double ms_since(Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
 }
 
-double percentile(std::vector<double> values, double p) {
-    std::sort(values.begin(), values.end());
-    const auto index = static_cast<std::size_t>(p * static_cast<double>(values.size() - 1) + 0.5);
-    return values[std::min(index, values.size() - 1)];
-}
-
-// This thread's CPU time: on a shared machine wall time also counts waiting for a core.
-double cpu_ms() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) / 1e6;
-}
-
 template <class F>
 void time_step(const char* name, int repeat, F&& f) {
     std::vector<double> ms;
     std::vector<double> cpu;
     for (int i = 0; i < repeat; ++i) {
         const auto start = Clock::now();
-        const double cpu_start = cpu_ms();
+        const double cpu_start = thread_cpu_ms();
         f();
-        cpu.push_back(cpu_ms() - cpu_start);
+        cpu.push_back(thread_cpu_ms() - cpu_start);
         ms.push_back(ms_since(start));
     }
     std::printf("%-40s wall p50 %8.3f ms  p99 %8.3f ms | cpu p50 %8.3f ms  p99 %8.3f ms\n", name,
