@@ -252,6 +252,8 @@ std::optional<Case> paper_case() {
     sought.mission = std::make_unique<Mission>(std::move(loaded->mission));
     sought.candidates = 3;
     if (!add_sources(sought)) return std::nullopt;
+    std::printf("%s: %zu ground actions\n", c.label.c_str(),
+                sought.replanner->replanner().task().actions.size());
     c.missions.push_back(std::move(sought));
     return c;
 }
