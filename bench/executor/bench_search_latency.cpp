@@ -19,7 +19,12 @@
 // process and the files.
 //
 //   bench_search_latency [--updates N] [--baseline-updates N] [--sought S]
-//                        [--case HxP:TARGET_MS ...] [--print-pddl HxP]
+//                        [--case HxP:TARGET_MS ...] [--no-shorten] [--replay]
+//                        [--print-pddl HxP]
+// --no-shorten: both sources plan without PlanOptions::shorten_small_tasks;
+// --replay: each plan call is repeated on the same belief, and the second
+// call's CPU time printed (the cost of a replan whose ground task already
+// agrees with the belief; the decision latencies then count both calls).
 // Default cases: the paper's search.yaml (3 halls), 30x20 (target p99 < 5 ms)
 // and 200x100 (target p99 < 20 ms).
 #include <chrono>
@@ -54,14 +59,23 @@ double ms_since(SteadyClock::time_point start) {
     return std::chrono::duration<double, std::milli>(SteadyClock::now() - start).count();
 }
 
+struct Settings {
+    planner::PlanOptions options;  // for both sources (--no-shorten clears shorten_small_tasks)
+    // --replay: every plan call is made twice with the same belief and the
+    // second one's CPU time is kept: a replan on a ground task that already
+    // agrees with the belief. The decision latencies then count both calls.
+    bool replay = false;
+};
+
 // The baseline: every call grounds and searches the belief from scratch.
 class FreshPlanningSource final : public PlanSource {
 public:
-    explicit FreshPlanningSource(const Mission& mission) : mission_(mission) {}
+    FreshPlanningSource(const Mission& mission, planner::PlanOptions options)
+        : mission_(mission), options_(options) {}
     PlanAttempt plan(const Belief& belief, const GoalSet& goals) override {
         const auto start = SteadyClock::now();
         const pddl::Problem problem = problem_from(belief, goals);
-        auto result = planner_.plan(*mission_.domain, problem, planner::PlanOptions{});
+        auto result = planner_.plan(*mission_.domain, problem, options_);
         PlanAttempt attempt;
         attempt.status = from_planner(result.status);
         if (result.plan) attempt.plan = *result.plan;
@@ -74,6 +88,7 @@ public:
 
 private:
     const Mission& mission_;
+    planner::PlanOptions options_;
     planner::EmbeddedPlanner planner_;
 };
 
@@ -85,8 +100,10 @@ public:
         double cpu_ms = 0.0;       // this thread's CPU time in the call
         double reported_ms = 0.0;  // PlanAttempt::seconds, as the source reports it
         bool regrounded = false;
+        double replay_cpu_ms = 0.0;  // --replay: the same call again
     };
-    TimedSource(PlanSource& inner, const ReplannerSource* replanner) : inner_(inner), replanner_(replanner) {}
+    TimedSource(PlanSource& inner, const ReplannerSource* replanner, bool replay)
+        : inner_(inner), replanner_(replanner), replay_(replay) {}
     PlanAttempt plan(const Belief& belief, const GoalSet& goals) override {
         const std::size_t before = regroundings();
         const auto start = SteadyClock::now();
@@ -94,6 +111,11 @@ public:
         auto attempt = inner_.plan(belief, goals);
         calls.push_back(
             {ms_since(start), thread_cpu_ms() - cpu_start, attempt.seconds * 1e3, regroundings() != before});
+        if (replay_) {
+            const double replay_start = thread_cpu_ms();
+            attempt = inner_.plan(belief, goals);
+            calls.back().replay_cpu_ms = thread_cpu_ms() - replay_start;
+        }
         return attempt;
     }
     [[nodiscard]] std::string describe() const override { return inner_.describe(); }
@@ -106,6 +128,7 @@ public:
 private:
     PlanSource& inner_;
     const ReplannerSource* replanner_;
+    bool replay_ = false;
 };
 
 struct SoughtMission {
@@ -121,7 +144,8 @@ struct Figures {
     std::vector<double> reground_us;     // ... a replan that re-grounded the task
     std::vector<double> replan_plan_ms;  // planner time inside those replans
     std::vector<double> replan_plan_cpu_ms;
-    std::vector<double> replan_reported_ms;  // what the source said it took (PlanAttempt::seconds)
+    std::vector<double> replan_reported_ms;    // what the source said it took (PlanAttempt::seconds)
+    std::vector<double> replan_replay_cpu_ms;  // --replay
     int runs = 0;
     int replans = 0;
     int regroundings = 0;  // in replans (the first plan of a run re-grounds too, not counted)
@@ -130,7 +154,8 @@ struct Figures {
 };
 
 // One run of `sought`: the person is found in the last candidate hall visited.
-void run_once(SoughtMission& sought, PlanSource& inner, const ReplannerSource* replanner, Figures& figures) {
+void run_once(SoughtMission& sought, PlanSource& inner, const ReplannerSource* replanner, bool replay,
+              Figures& figures) {
     robot::VirtualClock clock;
     InstantLink link;
     std::size_t detections = 0;
@@ -142,7 +167,7 @@ void run_once(SoughtMission& sought, PlanSource& inner, const ReplannerSource* r
         }
         return std::vector<robot::VariableUpdate>{{"battery_level", "80", 0}};
     };
-    TimedSource source(inner, replanner);
+    TimedSource source(inner, replanner, replay);
     Execution execution(*sought.mission, source, link, clock);
     // Every command but the first follows one update: latency k belongs to command k + 1.
     int commands = 0;
@@ -181,6 +206,7 @@ void run_once(SoughtMission& sought, PlanSource& inner, const ReplannerSource* r
         figures.replan_plan_ms.push_back(source.calls[call].ms);
         figures.replan_reported_ms.push_back(source.calls[call].reported_ms);
         figures.replan_plan_cpu_ms.push_back(source.calls[call].cpu_ms);
+        if (replay) figures.replan_replay_cpu_ms.push_back(source.calls[call].replay_cpu_ms);
         if (source.calls[call].regrounded) {
             figures.reground_us.push_back(us);
             ++figures.regroundings;
@@ -211,6 +237,8 @@ void report(const std::string& name, const Figures& figures, double target_ms) {
     print_distribution("  planner call in those replans", to_us(figures.replan_plan_ms));
     print_distribution("  its CPU time", to_us(figures.replan_plan_cpu_ms));
     print_distribution("  as PlanAttempt::seconds says", to_us(figures.replan_reported_ms));
+    if (!figures.replan_replay_cpu_ms.empty())
+        print_distribution("  CPU, same belief again", to_us(figures.replan_replay_cpu_ms));
     if (target_ms > 0) {
         const double p99 = percentile(figures.all_us, 0.99);
         std::printf("    target p99 < %.0f ms (all updates): %s\n", target_ms,
@@ -228,19 +256,19 @@ Result<usecase::RobotProfile> clarc() {
     return usecase::read_robot_profile(std::string(OPTIO_SOURCE_DIR) + "/examples/robots/clarc");
 }
 
-bool add_sources(SoughtMission& sought) {
-    auto source = ReplannerSource::create(*sought.mission);
+bool add_sources(SoughtMission& sought, const Settings& settings) {
+    auto source = ReplannerSource::create(*sought.mission, settings.options);
     if (!source.ok()) {
         std::cerr << format_diagnostics(source.diagnostics());
         return false;
     }
     sought.replanner = std::move(source).value();
-    sought.fresh = std::make_unique<FreshPlanningSource>(*sought.mission);
+    sought.fresh = std::make_unique<FreshPlanningSource>(*sought.mission, settings.options);
     return true;
 }
 
 // The paper's search.yaml: resident07 may be in three halls.
-std::optional<Case> paper_case() {
+std::optional<Case> paper_case(const Settings& settings) {
     auto loaded = load_mission(std::string(OPTIO_SOURCE_DIR) + "/examples/usecases/search.yaml");
     if (!loaded.ok()) {
         std::cerr << format_diagnostics(loaded.diagnostics());
@@ -251,7 +279,7 @@ std::optional<Case> paper_case() {
     SoughtMission sought;
     sought.mission = std::make_unique<Mission>(std::move(loaded->mission));
     sought.candidates = 3;
-    if (!add_sources(sought)) return std::nullopt;
+    if (!add_sources(sought, settings)) return std::nullopt;
     std::printf("%s: %zu ground actions\n", c.label.c_str(),
                 sought.replanner->replanner().task().actions.size());
     c.missions.push_back(std::move(sought));
@@ -266,7 +294,8 @@ Result<compiler::Bundle> compile_generated(const SearchCase& generated, const us
     return compiler::compile(*use_case, &robot, options);
 }
 
-std::optional<Case> generated_case(int halls, int patients, int sought_count, double target_ms) {
+std::optional<Case> generated_case(int halls, int patients, int sought_count, double target_ms,
+                                   const Settings& settings) {
     auto robot = clarc();
     if (!robot.ok()) {
         std::cerr << format_diagnostics(robot.diagnostics());
@@ -293,7 +322,7 @@ std::optional<Case> generated_case(int halls, int patients, int sought_count, do
         SoughtMission sought;
         sought.mission = std::make_unique<Mission>(std::move(mission).value());
         sought.candidates = generated.candidates[s].size();
-        if (!add_sources(sought)) return std::nullopt;
+        if (!add_sources(sought, settings)) return std::nullopt;
         c.missions.push_back(std::move(sought));
     }
     std::printf(
@@ -305,14 +334,14 @@ std::optional<Case> generated_case(int halls, int patients, int sought_count, do
 }
 
 // Replanner and baseline runs interleaved, cycling over the sought persons.
-void measure(Case& c, int updates, int baseline_updates) {
+void measure(Case& c, int updates, int baseline_updates, const Settings& settings) {
     Figures replanner;
     Figures baseline;
     for (std::size_t run = 0; replanner.all_us.size() < static_cast<std::size_t>(updates); ++run) {
         auto& sought = c.missions[run % c.missions.size()];
-        run_once(sought, *sought.replanner, sought.replanner.get(), replanner);
+        run_once(sought, *sought.replanner, sought.replanner.get(), settings.replay, replanner);
         if (baseline.all_us.size() < static_cast<std::size_t>(baseline_updates))
-            run_once(sought, *sought.fresh, nullptr, baseline);
+            run_once(sought, *sought.fresh, nullptr, settings.replay, baseline);
     }
     std::printf("%s\n", c.label.c_str());
     report("embedded replanner (ReplannerSource)", replanner, c.target_ms);
@@ -335,9 +364,22 @@ int main(int argc, char** argv) {
     int updates = 5000;
     int baseline_updates = 1000;
     int sought = 10;
+    Settings settings;
     std::vector<std::pair<std::pair<int, int>, double>> sizes;
-    for (int i = 1; i + 1 < argc; i += 2) {
+    for (int i = 1; i < argc; ++i) {
         const std::string flag = argv[i];
+        if (flag == "--no-shorten") {
+            settings.options.shorten_small_tasks = false;
+            continue;
+        }
+        if (flag == "--replay") {
+            settings.replay = true;
+            continue;
+        }
+        if (i + 1 >= argc) {
+            std::cerr << flag << " wants a value\n";
+            return 2;
+        }
         if (flag == "--updates") {
             updates = std::max(1, std::atoi(argv[i + 1]));
         } else if (flag == "--baseline-updates") {
@@ -370,6 +412,7 @@ int main(int argc, char** argv) {
             std::cerr << "unknown option " << flag << "\n";
             return 2;
         }
+        ++i;  // the value
     }
     if (sizes.empty()) sizes = {{{30, 20}, 5.0}, {{200, 100}, 20.0}};
     std::printf(
@@ -377,13 +420,13 @@ int main(int argc, char** argv) {
         "(%d updates per case for the replanner, %d for the baseline; %d sought persons per case)\n\n",
         updates, baseline_updates, sought);
     std::vector<Case> cases;
-    if (auto paper = paper_case()) cases.push_back(std::move(*paper));
+    if (auto paper = paper_case(settings)) cases.push_back(std::move(*paper));
     for (const auto& [size, target] : sizes) {
-        auto c = generated_case(size.first, size.second, sought, target);
+        auto c = generated_case(size.first, size.second, sought, target, settings);
         if (!c) return 1;
         cases.push_back(std::move(*c));
     }
     std::printf("\n");
-    for (auto& c : cases) measure(c, updates, baseline_updates);
+    for (auto& c : cases) measure(c, updates, baseline_updates, settings);
     return 0;
 }
