@@ -153,6 +153,29 @@ struct Figures {
     double wall_ms = 0.0;
 };
 
+// A run's latencies into the figures; `after_replan` pairs a command that
+// followed a replan with that replan's plan call.
+void record(const std::vector<std::chrono::nanoseconds>& latencies,
+            const std::vector<std::pair<int, std::size_t>>& after_replan,
+            const std::vector<TimedSource::Call>& calls, bool replay, Figures& figures) {
+    for (const auto latency : latencies) figures.all_us.push_back(micros(latency));
+    for (const auto& [command, index] : after_replan) {
+        const double us = micros(latencies[static_cast<std::size_t>(command - 1)]);
+        const auto& call = calls[index];
+        figures.replan_us.push_back(us);
+        figures.replan_plan_ms.push_back(call.ms);
+        figures.replan_reported_ms.push_back(call.reported_ms);
+        figures.replan_plan_cpu_ms.push_back(call.cpu_ms);
+        if (replay) figures.replan_replay_cpu_ms.push_back(call.replay_cpu_ms);
+        if (call.regrounded) {
+            figures.reground_us.push_back(us);
+            ++figures.regroundings;
+        }
+        ++figures.replans;
+    }
+    ++figures.runs;
+}
+
 // One run of `sought`: the person is found in the last candidate hall visited.
 void run_once(SoughtMission& sought, PlanSource& inner, const ReplannerSource* replanner, bool replay,
               Figures& figures) {
@@ -199,21 +222,7 @@ void run_once(SoughtMission& sought, PlanSource& inner, const ReplannerSource* r
                   << commands << " commands\n";
         std::exit(1);
     }
-    for (const auto latency : latencies) figures.all_us.push_back(micros(latency));
-    for (const auto& [command, call] : after_replan) {
-        const double us = micros(latencies[static_cast<std::size_t>(command - 1)]);
-        figures.replan_us.push_back(us);
-        figures.replan_plan_ms.push_back(source.calls[call].ms);
-        figures.replan_reported_ms.push_back(source.calls[call].reported_ms);
-        figures.replan_plan_cpu_ms.push_back(source.calls[call].cpu_ms);
-        if (replay) figures.replan_replay_cpu_ms.push_back(source.calls[call].replay_cpu_ms);
-        if (source.calls[call].regrounded) {
-            figures.reground_us.push_back(us);
-            ++figures.regroundings;
-        }
-        ++figures.replans;
-    }
-    ++figures.runs;
+    record(latencies, after_replan, source.calls, replay, figures);
 }
 
 std::vector<double> to_us(const std::vector<double>& ms) {
