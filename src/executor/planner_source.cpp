@@ -74,15 +74,11 @@ PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
     }
     // The belief is the whole truth: a static atom it no longer holds is false
     // (the replanner re-grounds), it does not keep its initial truth.
-    if (excluded_task_.atoms.empty()) {
-        return attempt_of(
-            replanner_.plan_from(belief.facts(), belief.fluents(), goal, planner::StateAtoms::complete),
-            since(start));
-    }
+    // The plan is made first, then timed: as arguments of one call the two would be unordered.
     auto facts = belief.facts();
     facts.insert(facts.end(), excluded_task_.atoms.begin(), excluded_task_.atoms.end());
-    return attempt_of(replanner_.plan_from(facts, belief.fluents(), goal, planner::StateAtoms::complete),
-                      since(start));
+    const auto result = replanner_.plan_from(facts, belief.fluents(), goal, planner::StateAtoms::complete);
+    return attempt_of(result, since(start));
 }
 
 ExternalSource::ExternalSource(const Mission& mission, planner::ExternalPlannerConfig config,
@@ -96,10 +92,10 @@ std::string ExternalSource::describe() const {
 PlanAttempt ExternalSource::plan(const Belief& belief, const GoalSet& goals) {
     const auto start = std::chrono::steady_clock::now();
     auto problem = problem_from(belief, goals);
-    if (excluded_.empty())
-        return attempt_of(planner_.plan(*mission_.domain, problem, options_), since(start));
     problem.init.insert(problem.init.end(), excluded_task_.atoms.begin(), excluded_task_.atoms.end());
-    return attempt_of(planner_.plan(*excluded_task_.domain, problem, options_), since(start));
+    const auto result =
+        planner_.plan(excluded_.empty() ? *mission_.domain : *excluded_task_.domain, problem, options_);
+    return attempt_of(result, since(start));
 }
 
 bool ExternalSource::exclude(const pddl::PlanStep& step) {

@@ -55,14 +55,26 @@ TEST(DeepNesting, YamlPastTheLimitIsASyntaxErrorWithItsPlace) {
 class DeepNestingOverHttp : public StudioServerTest {};
 
 TEST_F(DeepNestingOverHttp, TwentyThousandLevelsAreRefusedAndTheStudioLives) {
+    // Refused while the body is read, at the place where it gets too deep.
     const std::string body = "{\"model\":" + nested_objects(20000) + "}";
     auto result = client().Post("/api/check", body, "application/json");
     ASSERT_TRUE(result);
     EXPECT_EQ(result->status, 400);
-    EXPECT_EQ(body_of(result)["error"]["code"], "studio.too-deep");
+    EXPECT_EQ(body_of(result)["error"]["code"], "studio.bad-json");
+    EXPECT_NE(body_of(result)["error"]["message"].get<std::string>().find("nested deeper than"),
+              std::string::npos);
     auto info = client().Get("/api/info");
     ASSERT_TRUE(info);
     EXPECT_EQ(info->status, 200);
+}
+
+TEST_F(DeepNestingOverHttp, AModelDeeperThanAUseCaseCanBeIsRefusedByItsPointer) {
+    const std::string body = "{\"model\":" + nested_objects(MAX_NESTING + 5) + "}";
+    auto result = client().Post("/api/check", body, "application/json");
+    ASSERT_TRUE(result);
+    EXPECT_EQ(result->status, 400);
+    EXPECT_EQ(body_of(result)["error"]["code"], "studio.too-deep");
+    EXPECT_EQ(body_of(result)["error"]["pointer"].get<std::string>().rfind("/a/a/a", 0), 0u);
 }
 
 }  // namespace
