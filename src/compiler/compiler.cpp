@@ -120,15 +120,15 @@ private:
         pddl::Domain& d = dom();
         d.name = pddl_name(u_.name.empty() ? "use_case" : u_.name);
         d.file = "domain.pddl";
-        d.types.push_back(pddl::Type{"object", std::nullopt, {}});
+        d.types.push_back(pddl::Type{"object", {}, {}});
         type_ids_["object"] = pddl::TypeId(0);
         for (const auto& t : u_.types) {
             type_ids_[t.name] = pddl::TypeId(d.types.size());
-            d.types.push_back(pddl::Type{t.name, std::nullopt, t.span});
+            d.types.push_back(pddl::Type{t.name, {}, t.span});
         }
         for (std::size_t i = 0; i < u_.types.size(); ++i) {
             const auto& parent = u_.types[i].parent;
-            d.types[i + 1].parent = parent.empty() ? pddl::TypeId(0) : type_ids_.at(parent);
+            d.types[i + 1].parents = {parent.empty() ? pddl::TypeId(0) : type_ids_.at(parent)};
         }
         for (const auto& o : u_.objects) {
             if (!o.fixed) continue;

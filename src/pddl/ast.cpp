@@ -89,12 +89,28 @@ std::optional<ObjectId> Domain::find_constant(std::string_view name) const {
 }
 
 bool Domain::is_subtype(TypeId type, TypeId ancestor) const {
-    // Bounded walk: a cyclic hierarchy is rejected by the checker, but never loop here.
-    for (std::size_t steps = 0; steps <= types.size(); ++steps) {
+    // Single-parent chains (nearly every domain) are walked without allocating. Bounded: a cyclic
+    // hierarchy is rejected by the reader, but never loop here.
+    std::size_t steps = 0;
+    for (; steps <= types.size(); ++steps) {
         if (type == ancestor) return true;
-        const auto& parent = types[type.index()].parent;
-        if (!parent) return false;
-        type = *parent;
+        const auto& parents = types[type.index()].parents;
+        if (parents.empty()) return false;
+        if (parents.size() > 1) break;
+        type = parents[0];
+    }
+    if (steps > types.size()) return false;
+    // Several parents: depth-first over the hierarchy, each type visited once.
+    std::vector<char> seen(types.size(), 0);
+    std::vector<TypeId> stack{type};
+    while (!stack.empty()) {
+        const TypeId current = stack.back();
+        stack.pop_back();
+        if (current == ancestor) return true;
+        if (seen[current.index()]) continue;
+        seen[current.index()] = 1;
+        for (TypeId parent : types[current.index()].parents)
+            if (!seen[parent.index()]) stack.push_back(parent);
     }
     return false;
 }

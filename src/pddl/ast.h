@@ -78,7 +78,9 @@ private:
 
 struct Type {
     std::string name;
-    std::optional<TypeId> parent;  // none only for the root type "object"
+    // Direct supertypes: empty only for the root type "object"; more than one when the
+    // type is declared under several parents (multiple inheritance: it is a subtype of each).
+    std::vector<TypeId> parents;
     SourceSpan span;
 };
 
@@ -244,7 +246,7 @@ struct Domain {
     [[nodiscard]] std::optional<FunctionId> find_function(std::string_view name) const;
     [[nodiscard]] std::optional<ActionId> find_action(std::string_view name) const;
     [[nodiscard]] std::optional<ObjectId> find_constant(std::string_view name) const;
-    // True if `type` equals `ancestor` or descends from it.
+    // True if `type` equals `ancestor` or descends from it along any chain of parents.
     [[nodiscard]] bool is_subtype(TypeId type, TypeId ancestor) const;
     [[nodiscard]] const Type& type(TypeId id) const { return types[id.index()]; }
     [[nodiscard]] const Predicate& predicate(PredicateId id) const { return predicates[id.index()]; }

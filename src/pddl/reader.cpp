@@ -31,7 +31,7 @@ public:
 
     Domain parse() {
         result_.file = file_;
-        const Token open = expect_open("'(define (domain NAME) ...)'");
+        const Token open = open_define("'(define (domain NAME) ...)'");
         result_.span = span(open);
         expect_keyword("define");
         expect_open("'(domain NAME)'");
@@ -74,8 +74,12 @@ public:
                 action();
             } else if (key == ":durative-action") {
                 unsupported(section, "durative action ':durative-action'");
-            } else if (key == ":derived") {
-                unsupported(section, "derived predicate ':derived'");
+            } else if (key == ":derived" || key == ":axiom") {
+                // ':axiom' is the IPC-1998 (PDDL 1.2) name of a derived predicate.
+                Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.unsupported-construct", section,
+                                                 "derived predicates ('" + key + "') are not supported yet");
+                d.element = element_;
+                throw DiagnosticError(std::move(d));
             } else if (key == ":constraints") {
                 unsupported(section, "':constraints'");
             } else {
@@ -121,21 +125,42 @@ private:
             if (auto found = type_index_.find(name)) {
                 const std::size_t index = *found;
                 declared.resize(result_.types.size(), false);
-                if (declared[index]) {
-                    Diagnostic& d =
-                        error("pddl.duplicate-type", token, "type '" + name + "' is declared twice");
-                    d.notes.push_back("first declared at " + result_.types[index].span.to_string());
+                Type& type = result_.types[index];
+                if (!declared[index]) {  // was implicitly declared as a supertype
+                    declared[index] = true;
+                    remember(index, token);
+                    type.parents = {parent};
+                    type.span = span(token);
                     return;
                 }
-                declared[index] = true;
-                remember(index, token);
-                result_.types[index].parent = parent;  // was implicitly declared as a supertype
-                result_.types[index].span = span(token);
+                // Declared again: as Fast Downward's translator reads it, the type gets every parent
+                // it is given (multiple inheritance); 'object' adds nothing to a declared parent.
+                auto& parents = type.parents;
+                const bool known = std::find(parents.begin(), parents.end(), parent) != parents.end();
+                if (known || parent == TypeId(0)) {
+                    Diagnostic& d = warning("pddl.duplicate-type", token,
+                                            "type '" + name + "' is declared twice (the repeat is ignored)");
+                    d.notes.push_back("first declared at " + type.span.to_string());
+                    return;
+                }
+                if (parents.size() == 1 && parents[0] == TypeId(0)) {
+                    parents[0] = parent;  // first declared without a supertype
+                } else {
+                    parents.push_back(parent);
+                    std::string names;
+                    for (TypeId p : parents)
+                        names += (names.empty() ? "'" : ", '") + result_.types[p.index()].name + "'";
+                    Diagnostic& d =
+                        warning("pddl.multiple-supertypes", token,
+                                "type '" + name + "' is declared under several supertypes: it is a " +
+                                    "subtype of each (" + names + ")");
+                    d.notes.push_back("first declared at " + type.span.to_string());
+                }
                 return;
             }
             Type type;
             type.name = name;
-            type.parent = parent;
+            type.parents = {parent};
             type.span = span(token);
             result_.types.push_back(std::move(type));
             type_index_.emplace(name, static_cast<std::uint32_t>(result_.types.size() - 1));
@@ -161,22 +186,43 @@ private:
             pending.push_back(token);
         }
         for (const Token& child : pending) declare(child, TypeId(0));
-        // Cycles: every chain of supertypes must reach object.
-        for (std::size_t i = 1; i < result_.types.size(); ++i) {
-            std::optional<TypeId> current = TypeId(i);
-            std::size_t steps = 0;
-            while (current && *current != TypeId(0) && steps <= result_.types.size()) {
-                current = result_.types[current->index()].parent;
-                ++steps;
-            }
-            if (steps > result_.types.size()) {
-                const Type& type = result_.types[i];
-                const Token& where = i < type_tokens.size() ? type_tokens[i] : section;
-                Diagnostic& d =
+        break_type_cycles(section, type_tokens);
+    }
+
+    // Every chain of supertypes must reach object: a type that is its own ancestor is an error,
+    // and its parents are cut back to object so that later lookups terminate.
+    void break_type_cycles(const Token& section, const std::vector<Token>& type_tokens) {
+        const std::size_t count = result_.types.size();
+        // 0 = not visited, 1 = on the current path, 2 = done. Iterative depth-first search.
+        std::vector<char> state(count, 0);
+        state[0] = 2;
+        for (std::size_t root = 1; root < count; ++root) {
+            if (state[root] != 0) continue;
+            std::vector<std::pair<std::size_t, std::size_t>> stack{{root, 0}};  // type, next parent
+            state[root] = 1;
+            while (!stack.empty()) {
+                auto& [current, next] = stack.back();
+                auto& parents = result_.types[current].parents;
+                if (next == parents.size()) {
+                    state[current] = 2;
+                    stack.pop_back();
+                    continue;
+                }
+                const std::size_t parent = parents[next].index();
+                if (state[parent] == 1) {  // back to a type on the path: it is its own ancestor
+                    const Type& type = result_.types[parent];
+                    const Token& where = parent < type_tokens.size() ? type_tokens[parent] : section;
                     error("pddl.cyclic-type", where,
                           "type '" + type.name + "' is its own supertype (cyclic type hierarchy)");
-                (void)d;
-                result_.types[i].parent = TypeId(0);  // break the cycle so later lookups terminate
+                    parents.erase(parents.begin() + static_cast<std::ptrdiff_t>(next));
+                    if (parents.empty()) parents.push_back(TypeId(0));
+                    continue;
+                }
+                ++next;
+                if (state[parent] == 0) {
+                    state[parent] = 1;
+                    stack.emplace_back(parent, 0);
+                }
             }
         }
     }
@@ -184,14 +230,16 @@ private:
     void constants() {
         element_ = "domain " + result_.name + " :constants";
         for (auto& item : typed_list(TokenKind::name, "a constant name")) {
-            if (!object_index_.emplace(item.name, static_cast<std::uint32_t>(result_.constants.size()))
-                     .second) {
-                Diagnostic& d = error("pddl.duplicate-constant", item.token,
-                                      "constant '" + item.name + "' is declared twice");
-                d.notes.push_back("first declared at " +
-                                  result_.constants[*object_index_.find(item.name)].span.to_string());
+            if (auto found = object_index_.find(item.name)) {
+                Object& first = result_.constants[*found];
+                Diagnostic& d = warning(
+                    "pddl.duplicate-constant", item.token,
+                    "constant '" + item.name + "' is declared twice: it has " + "every type it is given");
+                d.notes.push_back("first declared at " + first.span.to_string());
+                add_types(first.types, item.types);
                 continue;
             }
+            object_index_.emplace(item.name, static_cast<std::uint32_t>(result_.constants.size()));
             result_.constants.push_back({std::move(item.name), std::move(item.types), span(item.token)});
         }
     }
@@ -289,6 +337,25 @@ private:
                 action.parameter_count = action.variables.size();
                 for (std::size_t i = 0; i < action.variables.size(); ++i)
                     scope.visible.emplace_back(action.variables[i].name, VariableId(i));
+            } else if (key == ":vars") {
+                // PDDL 1.2 (IPC-1998): variables chosen like parameters. Read as further parameters.
+                if (action.precondition.valid() || action.effect.valid())
+                    syntax_error(key_token, "':vars' before ':precondition' and ':effect'");
+                warning("pddl.vars", key_token,
+                        "':vars' (PDDL 1.2) is read as further parameters: plans name them after the "
+                        "parameters");
+                expect_open("'(' starting the variable list");
+                std::vector<Variable> more = variable_list("a variable");
+                expect_close("')' closing the variable list");
+                for (Variable& v : more) {
+                    if (std::any_of(action.variables.begin(), action.variables.end(),
+                                    [&](const Variable& p) { return p.name == v.name; }))
+                        error("pddl.duplicate-variable", key_token,
+                              "variable '" + v.name + "' is declared twice");
+                    scope.visible.emplace_back(v.name, VariableId(action.variables.size()));
+                    action.variables.push_back(std::move(v));
+                }
+                action.parameter_count = action.variables.size();
             } else if (key == ":precondition") {
                 once(seen_precondition);
                 action.precondition = condition(scope);
@@ -329,7 +396,7 @@ public:
 
     Problem parse() {
         result_.file = file_;
-        const Token open = expect_open("'(define (problem NAME) ...)'");
+        const Token open = open_define("'(define (problem NAME) ...)'");
         result_.span = span(open);
         expect_keyword("define");
         expect_open("'(problem NAME)'");
@@ -404,11 +471,17 @@ private:
     }
 
     // Straight into the model (no intermediate typed list): problems can declare 10^5+ objects.
+    // An object declared again (or a constant of the domain repeated) is one object with every
+    // type it is given, as Metric-FF reads it; a warning says so.
     void objects() {
         element_ = "problem " + result_.name + " :objects";
         std::size_t untyped_from = result_.objects.size();
         std::size_t declared_here = 0;  // names read, duplicates included (for "name before '-'")
         std::size_t declared_at_dash = 0;
+        std::vector<std::uint32_t> repeated;  // earlier objects named again in the current group
+        std::size_t repeats = 0;
+        Token first_repeat;
+        std::string repeat_message, repeat_note;
         while (lexer_.peek().kind != TokenKind::close) {
             const Token& next = lexer_.peek();
             if (next.kind == TokenKind::name && next.text == "-") {
@@ -418,6 +491,8 @@ private:
                 const std::vector<TypeId> types = type_after_dash(false);
                 for (std::size_t i = untyped_from; i < result_.objects.size(); ++i)
                     result_.objects[i].types = types;
+                for (std::uint32_t i : repeated) add_types(result_.objects[i].types, types);
+                repeated.clear();
                 untyped_from = result_.objects.size();
                 declared_at_dash = declared_here;
                 continue;
@@ -436,25 +511,34 @@ private:
             const auto id = static_cast<std::uint32_t>(result_.objects.size());
             const auto [found, inserted] = object_index_.emplace(token.text, id);
             if (!inserted) {
-                const Object& first = result_.objects[found];
-                const std::string name(folded(token.text));
-                if (found < result_.constant_count) {
-                    Diagnostic& d = error("pddl.duplicate-object", token,
-                                          "object '" + name + "' is already a constant of the domain");
-                    d.notes.push_back("constant declared at " + first.span.to_string());
-                } else {
-                    Diagnostic& d =
-                        error("pddl.duplicate-object", token, "object '" + name + "' is declared twice");
+                // One warning for the section (pathways repeats dozens of constants), at the first repeat.
+                if (repeats++ == 0) {
+                    const Object& first = result_.objects[found];
+                    const std::string name(folded(token.text));
+                    first_repeat = token;
                     SourceSpan where = first.span;  // objects' spans leave the file to Problem::file
-                    where.file = file_;
-                    d.notes.push_back("first declared at " + where.to_string());
+                    if (found >= result_.constant_count) where.file = file_;
+                    repeat_message =
+                        found < result_.constant_count
+                            ? "object '" + name + "' repeats a constant of the domain: it is that constant"
+                            : "object '" + name + "' is declared twice: it has every type it is given";
+                    repeat_note =
+                        (found < result_.constant_count ? "constant declared at " : "first declared at ") +
+                        where.to_string();
                 }
+                if (found < untyped_from) repeated.push_back(found);  // else typed with this group anyway
                 continue;
             }
             result_.objects.push_back({std::string(folded(token.text)), {}, object_span(token)});
         }
         for (std::size_t i = untyped_from; i < result_.objects.size(); ++i)
             result_.objects[i].types = {TypeId(0)};
+        if (repeats > 0) {
+            if (repeats > 1)
+                repeat_message += " (" + std::to_string(repeats) + " names are repeated in :objects)";
+            warning("pddl.duplicate-object", first_repeat, std::move(repeat_message))
+                .notes.push_back(std::move(repeat_note));
+        }
     }
 
     // What the rest of the current section holds (up to its closing ')', comments skipped),
@@ -603,25 +687,36 @@ private:
             } else if (is_keyword(head, "at") && lexer_.peek().kind == TokenKind::number) {
                 unsupported(head, "timed initial literal '(at " + std::string(lexer_.peek().text) + " ...)'");
             } else if (is_keyword(head, "not")) {
-                error("pddl.negative-init", head,
-                      "negative literal in :init (the initial state is closed-world: leave the atom out)");
-                skip_to_close();
-                continue;
+                // Closed world: the atom is false unless listed. Checked like any fact, then dropped.
+                if (negative_init_++ == 0)
+                    warning("pddl.negative-init", head,
+                            "negative literal in :init is dropped (the initial state is closed-world: "
+                            "every atom not listed is false)");
+                expect_open("'(' starting the negated atom");
+                const Token atom_head = expect(TokenKind::name, "a predicate name");
+                GroundAtom atom;
+                ground_atom(open, atom_head, atom, tokens, ok);
+                expect_close("')' closing the negated atom");
             } else {
                 GroundAtom atom;
-                atom.span = fact_span(open);
-                const auto predicate = resolve_predicate(head);
-                if (predicate) atom.args.reserve(domain_->predicate(*predicate).parameters.size());
-                ground_args(atom.args, tokens, ok);
-                if (predicate) {
-                    atom.predicate = *predicate;
-                    const Predicate& p = domain_->predicate(*predicate);
-                    if (ok) check_ground(head, "predicate", p.name, p.parameters, atom.args, tokens);
-                    result_.init.push_back(std::move(atom));
-                }
+                if (ground_atom(open, head, atom, tokens, ok)) result_.init.push_back(std::move(atom));
             }
             expect_close("')' closing the initial fact");
         }
+    }
+
+    // Reads the arguments of the atom `head` and checks them; false if the predicate is unknown.
+    bool ground_atom(const Token& open, const Token& head, GroundAtom& atom, std::vector<Token>& tokens,
+                     bool& ok) {
+        atom.span = fact_span(open);
+        const auto predicate = resolve_predicate(head);
+        if (predicate) atom.args.reserve(domain_->predicate(*predicate).parameters.size());
+        ground_args(atom.args, tokens, ok);
+        if (!predicate) return false;
+        atom.predicate = *predicate;
+        const Predicate& p = domain_->predicate(*predicate);
+        if (ok) check_ground(head, "predicate", p.name, p.parameters, atom.args, tokens);
+        return true;
     }
 
     void goal() {
@@ -659,6 +754,7 @@ private:
 
     Problem result_;
     Requirements own_requirements_;  // the problem's own :requirements (requirements_ adds the domain's)
+    std::size_t negative_init_ = 0;  // (not ...) literals dropped from :init
 };
 
 template <class Parser, class... Args>

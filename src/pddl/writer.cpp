@@ -268,17 +268,25 @@ std::string write_domain(const Domain& domain) {
         // Declaration order: the reader numbers types by first appearance, so this reads back identically.
         std::vector<TypeId> order;
         for (std::size_t i = 1; i < domain.types.size(); ++i) order.emplace_back(i);
+        auto first_parent = [&](TypeId id) {
+            const auto& parents = domain.type(id).parents;
+            return parents.empty() ? TypeId(0) : parents[0];
+        };
         for (std::size_t i = 0; i < order.size(); ++i) {
-            const Type& type = domain.type(order[i]);
             out += i == 0 ? " " : "\n          ";
-            const TypeId parent = type.parent.value_or(TypeId(0));
+            const TypeId parent = first_parent(order[i]);
             // Group consecutive types with the same parent on one line.
             std::size_t j = i;
-            while (j + 1 < order.size() && domain.type(order[j + 1]).parent.value_or(TypeId(0)) == parent)
-                ++j;
+            while (j + 1 < order.size() && first_parent(order[j + 1]) == parent) ++j;
             for (std::size_t k = i; k <= j; ++k) out += domain.type(order[k]).name + " ";
             out += "- " + domain.type(parent).name;
             i = j;
+        }
+        // Further parents (multiple inheritance) after all types, so ids still follow first appearance.
+        for (TypeId id : order) {
+            const auto& parents = domain.type(id).parents;
+            for (std::size_t p = 1; p < parents.size(); ++p)
+                out += "\n          " + domain.type(id).name + " - " + domain.type(parents[p]).name;
         }
         out += ")\n";
     }

@@ -53,7 +53,7 @@ inline bool same(const Object& a, const Object& b) {
     return a.name == b.name && a.types == b.types;
 }
 inline bool same(const Type& a, const Type& b) {
-    return a.name == b.name && a.parent == b.parent;
+    return a.name == b.name && a.parents == b.parents;
 }
 template <class T>
 bool same_signature(const T& a, const T& b) {

@@ -55,16 +55,17 @@ TEST(ProblemObjects, TypedGroupsFoldedNamesAndUntypedTail) {
 
 TEST(ProblemObjects, DuplicateNamesTheFirstDeclarationWithItsFile) {
     const Domain d = base_domain();
-    const std::string path = fixture("bad/problem_error_duplicate_object.pddl");
+    const std::string path = fixture("bad/problem_warning_duplicate_object.pddl");
     auto p = read_problem_file(path, d);
-    ASSERT_FALSE(p.ok());
+    ASSERT_TRUE(p.ok()) << format_diagnostics(p.diagnostics());  // a warning: one object 'hall'
     ASSERT_EQ(p.diagnostics().size(), 1u) << format_diagnostics(p.diagnostics());
     const Diagnostic& dup = p.diagnostics().items()[0];
     EXPECT_EQ(dup.code, "pddl.duplicate-object");
+    EXPECT_EQ(dup.severity, Severity::warning);
     EXPECT_EQ(dup.span.file, path);
     EXPECT_EQ(dup.span.line, 3u);
     EXPECT_EQ(dup.span.column, 26u);
-    EXPECT_EQ(dup.message, "object 'hall' is declared twice");
+    EXPECT_EQ(dup.message, "object 'hall' is declared twice: it has every type it is given");
     ASSERT_EQ(dup.notes.size(), 1u);
     EXPECT_EQ(dup.notes[0], "first declared at " + path + ":3:13");
 }
@@ -73,9 +74,11 @@ TEST(ProblemObjects, ObjectNamingAConstantAndDashWithoutName) {
     const Domain d = base_domain();
     auto constant =
         read_problem("(define (problem p) (:domain base) (:objects BASE - room) (:goal (and)))", d, "c.pddl");
-    ASSERT_FALSE(constant.ok());
+    ASSERT_TRUE(constant.ok()) << format_diagnostics(constant.diagnostics());
+    EXPECT_EQ(constant->objects.size(), 1u);  // the constant itself
     EXPECT_EQ(constant.diagnostics().items()[0].code, "pddl.duplicate-object");
-    EXPECT_EQ(constant.diagnostics().items()[0].message, "object 'base' is already a constant of the domain");
+    EXPECT_EQ(constant.diagnostics().items()[0].message,
+              "object 'base' repeats a constant of the domain: it is that constant");
     auto dash = read_problem("(define (problem p) (:domain base) (:objects a - room - robot) (:goal (and)))",
                              d, "d.pddl");
     ASSERT_FALSE(dash.ok());

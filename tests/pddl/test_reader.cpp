@@ -25,7 +25,7 @@ TEST(Reader, ObjectIsTheRootTypeAndNamesAreCaseFolded) {
     EXPECT_EQ(d.name, "social-robot");
     ASSERT_GE(d.types.size(), 2u);
     EXPECT_EQ(d.types[0].name, "object");
-    EXPECT_FALSE(d.types[0].parent.has_value());
+    EXPECT_TRUE(d.types[0].parents.empty());
     const auto hall = d.find_type("hall");
     const auto point = d.find_type("point");
     ASSERT_TRUE(hall && point);

@@ -192,16 +192,12 @@ void Parser::unsupported(const Token& token, std::string_view construct) {
 
 namespace {
 // Requirement flags of PDDL 2.1+/3 that name constructs Optio does not read.
-constexpr std::array<std::string_view, 10> UNSUPPORTED_REQUIREMENTS{":durative-actions",
-                                                                    ":duration-inequalities",
-                                                                    ":continuous-effects",
-                                                                    ":derived-predicates",
-                                                                    ":timed-initial-literals",
-                                                                    ":preferences",
-                                                                    ":constraints",
-                                                                    ":object-fluents",
-                                                                    ":domain-axioms",
-                                                                    ":time"};
+constexpr std::array<std::string_view, 8> UNSUPPORTED_REQUIREMENTS{
+    ":durative-actions", ":duration-inequalities", ":continuous-effects", ":timed-initial-literals",
+    ":preferences",      ":constraints",           ":object-fluents",     ":time"};
+// Accepted and ignored: they allow derived predicates, which are refused where one appears (many
+// domains declare them without using any). ':domain-axioms' is the IPC-1998 name.
+constexpr std::array<std::string_view, 2> IGNORED_REQUIREMENTS{":derived-predicates", ":domain-axioms"};
 }  // namespace
 
 std::vector<std::pair<Token, Requirement>> Parser::requirement_list() {
@@ -214,6 +210,9 @@ std::vector<std::pair<Token, Requirement>> Parser::requirement_list() {
             out.emplace_back(token, *r);
             continue;
         }
+        if (std::find(IGNORED_REQUIREMENTS.begin(), IGNORED_REQUIREMENTS.end(), name) !=
+            IGNORED_REQUIREMENTS.end())
+            continue;
         for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
             if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
         std::vector<std::string> known;
@@ -244,7 +243,7 @@ std::optional<TypeId> Parser::resolve_type(const Token& token, bool implicit_dec
         // A supertype named only on the right of '-' in :types is declared implicitly under object.
         Type type;
         type.name = std::string(name);
-        type.parent = TypeId(0);
+        type.parents = {TypeId(0)};
         type.span = span(token);
         building_->types.push_back(std::move(type));
         const auto id = static_cast<std::uint32_t>(building_->types.size() - 1);
@@ -306,6 +305,23 @@ std::vector<Variable> Parser::variable_list(std::string_view what) {
         variables.push_back({std::move(item.name), std::move(item.types), span(item.token)});
     }
     return variables;
+}
+
+void Parser::add_types(std::vector<TypeId>& types, const std::vector<TypeId>& more) {
+    for (TypeId t : more)
+        if (std::find(types.begin(), types.end(), t) == types.end()) types.push_back(t);
+}
+
+Token Parser::open_define(std::string_view what) {
+    Token open = expect_open(what);
+    if (lexer_.peek().kind == TokenKind::name && is_keyword(lexer_.peek(), "in-package")) {
+        const Token head = lexer_.next();
+        warning("pddl.in-package", head,
+                "'(in-package ...)' (a Common Lisp form of the IPC-1998 files) is ignored");
+        skip_to_close();
+        open = expect_open(what);
+    }
+    return open;
 }
 
 // ---------------------------------------------------------------- name resolution

@@ -74,6 +74,10 @@ protected:
     std::vector<TypeId> type_after_dash(bool implicit_declare);
     std::optional<TypeId> resolve_type(const Token& token, bool implicit_declare);
     std::vector<Variable> variable_list(std::string_view what);
+    // Adds to `types` those of `more` it does not hold yet (an object declared again has every type).
+    static void add_types(std::vector<TypeId>& types, const std::vector<TypeId>& more);
+    // '(' of '(define ...', after an optional '(in-package NAME)' of the IPC-1998 files (ignored, warned).
+    Token open_define(std::string_view what);
 
     // --- formulas ---
     ConditionId condition(FormulaScope& scope);
