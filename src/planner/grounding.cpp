@@ -6,6 +6,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -82,6 +83,17 @@ private:
         if (options_.deadline && (++ticks_ & 255) == 0 &&
             std::chrono::steady_clock::now() > *options_.deadline)
             throw TimeUp{};
+    }
+    // "(move r1 a b)": the action with its parameters bound, for diagnostics.
+    static std::string ground_name(const pddl::Action& action, const Binding& binding,
+                                   const pddl::Problem& problem) {
+        std::string out = "(" + action.name;
+        for (std::size_t i = 0; i < action.parameter_count && i < binding.size(); ++i)
+            out += " " + (binding[i].valid() ? problem.object(binding[i]).name : std::string("?"));
+        return out + ")";
+    }
+    std::string ground_name(const pddl::Action& action, const Binding& binding) const {
+        return ground_name(action, binding, problem_);
     }
     [[noreturn]] void fail(std::string code, const SourceSpan& span, std::string message) {
         Diagnostic d;
@@ -181,6 +193,8 @@ private:
     std::vector<NumericVariable> numeric_vars_;
     std::map<std::string, double> metric_coefficients_;
     bool metric_usable_ = false;
+    double time_coefficient_ = 0.0;  // of (total-time) in the metric (minimize; negated for maximize)
+    SourceSpan cost_span_;           // first effect on a metric fluent of the action being finished
 };
 
 // ---------------------------------------------------------------- set-up
@@ -809,13 +823,29 @@ void Grounder::ground_effects(const pddl::Action& action, EffectId id, Binding& 
             const std::string key = symbol_key(node.function.value(), args);
             Linear value;
             const ExprStatus status = linear(scope, node.value, binding, value);
-            if (cost_deltas != nullptr && context == nullptr && metric_coefficients_.count(key) != 0) {
-                if (status == ExprStatus::ok && value.is_constant() &&
-                    (node.kind == EffectKind::increase || node.kind == EffectKind::decrease))
-                    (*cost_deltas)[key] +=
-                        node.kind == EffectKind::increase ? value.constant : -value.constant;
-                else
-                    (*cost_deltas)[key] = std::numeric_limits<double>::quiet_NaN();
+            if (cost_deltas != nullptr && metric_coefficients_.count(key) != 0) {
+                // The metric becomes action costs: every change of a metric fluent must be a fixed
+                // amount per ground action. Anything else is refused here, never approximated.
+                const std::string what = "effect on the metric fluent '" +
+                                         domain_.function(node.function).name + "' in action " +
+                                         ground_name(action, binding);
+                if (context != nullptr)
+                    fail("planner.unsupported-metric", node.span,
+                         "conditional " + what + ": action costs must not depend on the state");
+                if (node.kind != EffectKind::increase && node.kind != EffectKind::decrease)
+                    fail("planner.unsupported-metric", node.span,
+                         what + " is not 'increase' or 'decrease': action costs must be fixed amounts");
+                if (status == ExprStatus::undefined) {
+                    valid = false;  // a static fluent without a value: the action cannot be applied
+                    break;
+                }
+                if (status != ExprStatus::ok || !value.is_constant())
+                    fail("planner.unsupported-metric", node.span,
+                         what +
+                             " changes it by an amount that depends on the state (a fluent that actions "
+                             "change): costs per state are not supported");
+                (*cost_deltas)[key] += node.kind == EffectKind::increase ? value.constant : -value.constant;
+                if (!cost_span_.line) cost_span_ = node.span;
             }
             if (!relevant_function_[node.function.index()]) break;
             if (status == ExprStatus::nonlinear)
@@ -862,12 +892,21 @@ void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
     base.args = instance.args;
     bool valid = true;
     std::map<std::string, double> deltas;
+    cost_span_ = SourceSpan{};
     ground_effects(action, action.effect, binding, nullptr, base, valid, metric_usable_ ? &deltas : nullptr);
     if (!valid) return;
     if (metric_usable_) {
-        double cost = 0.0;
+        double cost = time_coefficient_;
         for (const auto& [key, delta] : deltas) cost += metric_coefficients_[key] * delta;
-        base.cost = std::isnan(cost) ? 1.0 : std::max(0.0, cost);
+        if (cost < 0.0) {
+            std::ostringstream amount;
+            amount << cost;
+            fail("planner.negative-cost", cost_span_.line ? cost_span_ : action.span,
+                 "action " + ground_name(action, binding) + " would cost " + amount.str() +
+                     " under the metric (" + (problem_.metric->minimize ? "minimize" : "maximize") +
+                     "): the search needs non-negative action costs");
+        }
+        base.cost = cost;
     }
     sort_unique(base.add);
     sort_unique(base.del);
@@ -902,6 +941,7 @@ GroundTask Grounder::run() {
             const pddl::ExpressionNode& n = problem_.formulas.at(id);
             switch (n.kind) {
                 case ExpressionKind::number: return true;
+                case ExpressionKind::total_time: time_coefficient_ += sign; return true;  // one per step
                 case ExpressionKind::fluent:
                     if (!static_function_[n.function.index()])
                         metric_coefficients_[symbol_key(n.function.value(), [&] {
@@ -935,9 +975,18 @@ GroundTask Grounder::run() {
                 default: return false;
             }
         };
-        metric_usable_ = collect(problem_.metric->expression, problem_.metric->minimize ? 1.0 : -1.0) &&
-                         !metric_coefficients_.empty();
-        if (!metric_usable_) metric_coefficients_.clear();
+        // (total-time) is the plan length: minimising it is the unit-cost search, maximising it is refused.
+        // (total-time) counts the steps (as the validator does): each action adds its coefficient.
+        const pddl::ExpressionNode& top = problem_.formulas.at(problem_.metric->expression);
+        if (top.kind == ExpressionKind::total_time && !problem_.metric->minimize)
+            fail("planner.unsupported-metric", problem_.metric->span,
+                 "maximize (total-time) has no best plan (plans can always be made longer)");
+        if (!collect(problem_.metric->expression, problem_.metric->minimize ? 1.0 : -1.0))
+            fail("planner.unsupported-metric", problem_.metric->span,
+                 "the metric is not a linear expression over fluents (a constant times a fluent, sums, "
+                 "differences): it cannot become action costs");
+        // A metric over fluents no action changes has the same value for every plan: unit costs.
+        metric_usable_ = !metric_coefficients_.empty() || time_coefficient_ != 0.0;
     }
 
     for (const pddl::GroundAtom& atom : problem_.init)
