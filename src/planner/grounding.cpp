@@ -105,6 +105,7 @@ private:
 
     // set-up
     void classify_symbols();
+    void build_metric();
     void mark_condition_functions(const pddl::Formulas& formulas, ConditionId id);
     void mark_expression_functions(const pddl::Formulas& formulas, ExpressionId id, std::vector<bool>& out);
     void build_type_table();
@@ -929,65 +930,68 @@ void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
     }
 }
 
+// The metric, linear in the changing fluents and (total-time), as action costs: coefficients of
+// its fluents (negated for maximize), refused with its position if it is not linear.
+void Grounder::build_metric() {
+    if (!problem_.metric || !problem_.metric->expression.valid()) return;
+    std::function<bool(ExpressionId, double)> collect = [&](ExpressionId id, double sign) -> bool {
+        const pddl::ExpressionNode& n = problem_.formulas.at(id);
+        switch (n.kind) {
+            case ExpressionKind::number: return true;
+            case ExpressionKind::total_time: time_coefficient_ += sign; return true;  // one per step
+            case ExpressionKind::fluent:
+                if (!static_function_[n.function.index()])
+                    metric_coefficients_[symbol_key(n.function.value(), [&] {
+                        std::vector<ObjectId> a;
+                        for (const Term& t : n.args) a.push_back(t.object_id());
+                        return a;
+                    }())] += sign;
+                return true;
+            case ExpressionKind::add:
+                for (ExpressionId c : n.children)
+                    if (!collect(c, sign)) return false;
+                return true;
+            case ExpressionKind::subtract:
+                return collect(n.children[0], sign) &&
+                       (n.children.size() < 2 || collect(n.children[1], -sign));
+            case ExpressionKind::negate: return collect(n.children[0], -sign);
+            case ExpressionKind::multiply: {
+                // constant * fluent only
+                double k = 1.0;
+                ExpressionId other;
+                for (ExpressionId c : n.children) {
+                    if (problem_.formulas.at(c).kind == ExpressionKind::number)
+                        k *= problem_.formulas.at(c).value;
+                    else if (!other.valid())
+                        other = c;
+                    else
+                        return false;
+                }
+                return !other.valid() || collect(other, sign * k);
+            }
+            default: return false;
+        }
+    };
+    // (total-time) counts the steps (as the validator does): each action adds its coefficient.
+    const pddl::ExpressionNode& top = problem_.formulas.at(problem_.metric->expression);
+    if (top.kind == ExpressionKind::total_time && !problem_.metric->minimize)
+        fail("planner.unsupported-metric", problem_.metric->span,
+             "maximize (total-time) has no best plan (plans can always be made longer)");
+    if (!collect(problem_.metric->expression, problem_.metric->minimize ? 1.0 : -1.0))
+        fail("planner.unsupported-metric", problem_.metric->span,
+             "the metric is not a linear expression over fluents (a constant times a fluent, sums, "
+             "differences): it cannot become action costs");
+    // A metric over fluents no action changes has the same value for every plan: unit costs.
+    metric_usable_ = !metric_coefficients_.empty() || time_coefficient_ != 0.0;
+}
+
 GroundTask Grounder::run() {
     classify_symbols();
     build_type_table();
     build_schemas();
     by_predicate_.assign(domain_.predicates.size(), {});
 
-    // Metric: minimise a linear combination of changing fluents -> action costs.
-    if (problem_.metric && problem_.metric->expression.valid()) {
-        std::function<bool(ExpressionId, double)> collect = [&](ExpressionId id, double sign) -> bool {
-            const pddl::ExpressionNode& n = problem_.formulas.at(id);
-            switch (n.kind) {
-                case ExpressionKind::number: return true;
-                case ExpressionKind::total_time: time_coefficient_ += sign; return true;  // one per step
-                case ExpressionKind::fluent:
-                    if (!static_function_[n.function.index()])
-                        metric_coefficients_[symbol_key(n.function.value(), [&] {
-                            std::vector<ObjectId> a;
-                            for (const Term& t : n.args) a.push_back(t.object_id());
-                            return a;
-                        }())] += sign;
-                    return true;
-                case ExpressionKind::add:
-                    for (ExpressionId c : n.children)
-                        if (!collect(c, sign)) return false;
-                    return true;
-                case ExpressionKind::subtract:
-                    return collect(n.children[0], sign) &&
-                           (n.children.size() < 2 || collect(n.children[1], -sign));
-                case ExpressionKind::negate: return collect(n.children[0], -sign);
-                case ExpressionKind::multiply: {
-                    // constant * fluent only
-                    double k = 1.0;
-                    ExpressionId other;
-                    for (ExpressionId c : n.children) {
-                        if (problem_.formulas.at(c).kind == ExpressionKind::number)
-                            k *= problem_.formulas.at(c).value;
-                        else if (!other.valid())
-                            other = c;
-                        else
-                            return false;
-                    }
-                    return !other.valid() || collect(other, sign * k);
-                }
-                default: return false;
-            }
-        };
-        // (total-time) is the plan length: minimising it is the unit-cost search, maximising it is refused.
-        // (total-time) counts the steps (as the validator does): each action adds its coefficient.
-        const pddl::ExpressionNode& top = problem_.formulas.at(problem_.metric->expression);
-        if (top.kind == ExpressionKind::total_time && !problem_.metric->minimize)
-            fail("planner.unsupported-metric", problem_.metric->span,
-                 "maximize (total-time) has no best plan (plans can always be made longer)");
-        if (!collect(problem_.metric->expression, problem_.metric->minimize ? 1.0 : -1.0))
-            fail("planner.unsupported-metric", problem_.metric->span,
-                 "the metric is not a linear expression over fluents (a constant times a fluent, sums, "
-                 "differences): it cannot become action costs");
-        // A metric over fluents no action changes has the same value for every plan: unit costs.
-        metric_usable_ = !metric_coefficients_.empty() || time_coefficient_ != 0.0;
-    }
+    build_metric();
 
     for (const pddl::GroundAtom& atom : problem_.init)
         intern_atom(atom.predicate, atom.args, static_predicate_[atom.predicate.index()]);
