@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <map>
 
 #include "core/file.h"
 #include "core/text.h"
@@ -659,6 +660,7 @@ private:
         fluents.reserve(fluents.size() + count.fluents);
         reading::prepare_for_writing(fluents.data() + fluents.size(), count.fluents * sizeof(FluentValue));
         std::vector<Token> tokens;
+        std::map<std::vector<std::uint32_t>, Token> negatives;  // (not ...) literals read, by atom
         while (lexer_.peek().kind != TokenKind::close) {
             const Token open = expect_open("'(' starting an initial fact");
             const Token head = expect(TokenKind::name, "a predicate name or '='");
@@ -695,7 +697,8 @@ private:
                 expect_open("'(' starting the negated atom");
                 const Token atom_head = expect(TokenKind::name, "a predicate name");
                 GroundAtom atom;
-                ground_atom(open, atom_head, atom, tokens, ok);
+                if (ground_atom(open, atom_head, atom, tokens, ok) && ok)
+                    negatives.emplace(atom_key(atom), atom_head);
                 expect_close("')' closing the negated atom");
             } else {
                 GroundAtom atom;
@@ -703,6 +706,25 @@ private:
             }
             expect_close("')' closing the initial fact");
         }
+        // An atom both listed and negated is a contradiction (Fast Downward's translator refuses it too).
+        if (negatives.empty()) return;
+        for (const GroundAtom& atom : result_.init) {
+            const auto found = negatives.find(atom_key(atom));
+            if (found == negatives.end()) continue;
+            std::string text = "(" + domain_->predicate(atom.predicate).name;
+            for (ObjectId o : atom.args) text += " " + result_.objects[o.index()].name;
+            SourceSpan where = atom.span;  // facts' spans leave the file to Problem::file
+            where.file = file_;
+            error("pddl.contradictory-init", found->second,
+                  "atom " + text + ")" + " is both listed and negated in :init")
+                .notes.push_back("listed at " + where.to_string());
+        }
+    }
+
+    static std::vector<std::uint32_t> atom_key(const GroundAtom& atom) {
+        std::vector<std::uint32_t> key{atom.predicate.value()};
+        for (ObjectId o : atom.args) key.push_back(o.value());
+        return key;
     }
 
     // Reads the arguments of the atom `head` and checks them; false if the predicate is unknown.

@@ -83,6 +83,22 @@ TEST(WildInputs, NegativeInitLiteralsAreCheckedBeforeTheyAreDropped) {
     EXPECT_EQ(p.diagnostics().items().back().code, "pddl.type-mismatch");
 }
 
+TEST(WildInputs, AnAtomBothListedAndNegatedInInitIsAnError) {
+    const Domain d = two_parents();
+    auto p = read_problem(
+        "(define (problem x) (:domain two-parents) (:objects r - robot)\n"
+        "  (:init (not (at r dock)) (at r dock)) (:goal (and)))",
+        d, "p.pddl");
+    ASSERT_FALSE(p.ok());
+    const Diagnostic& d2 = p.diagnostics().items().back();
+    EXPECT_EQ(d2.code, "pddl.contradictory-init");
+    EXPECT_EQ(d2.span.line, 2u);
+    EXPECT_EQ(d2.span.column, 16u);  // the negated atom
+    EXPECT_EQ(d2.message, "atom (at r dock) is both listed and negated in :init");
+    ASSERT_EQ(d2.notes.size(), 1u);
+    EXPECT_EQ(d2.notes[0], "listed at p.pddl:2:28");
+}
+
 TEST(WildInputs, VarsOfPddl12AreFurtherParameters) {
     auto d = read_domain_file(fixture("good/domain_ok_vars.pddl"));
     ASSERT_TRUE(d.ok()) << format_diagnostics(d.diagnostics());
