@@ -1,12 +1,13 @@
 #include "pddl/ast.h"
 
+#include <algorithm>
 #include <array>
 #include <utility>
 
 namespace optio::pddl {
 
 namespace {
-constexpr std::array<std::pair<Requirement, const char*>, 13> REQUIREMENT_NAMES{{
+constexpr std::array<std::pair<Requirement, const char*>, 14> REQUIREMENT_NAMES{{
     {Requirement::strips, ":strips"},
     {Requirement::typing, ":typing"},
     {Requirement::negative_preconditions, ":negative-preconditions"},
@@ -20,6 +21,7 @@ constexpr std::array<std::pair<Requirement, const char*>, 13> REQUIREMENT_NAMES{
     {Requirement::numeric_fluents, ":numeric-fluents"},
     {Requirement::fluents, ":fluents"},
     {Requirement::action_costs, ":action-costs"},
+    {Requirement::derived_predicates, ":derived-predicates"},
 }};
 
 template <class Table>
@@ -113,6 +115,55 @@ bool Domain::is_subtype(TypeId type, TypeId ancestor) const {
             if (!seen[parent.index()]) stack.push_back(parent);
     }
     return false;
+}
+
+bool Domain::is_derived(PredicateId id) const {
+    return std::any_of(axioms.begin(), axioms.end(), [&](const Axiom& a) { return a.predicate == id; });
+}
+
+std::vector<std::size_t> axiom_strata(const Domain& domain) {
+    const std::size_t predicates = domain.predicates.size();
+    std::vector<char> derived(predicates, 0);
+    for (const Axiom& a : domain.axioms) derived[a.predicate.index()] = 1;
+    // Uses of derived predicates per axiom: (predicate, negative). Explicit stack, no recursion.
+    std::vector<std::vector<std::pair<std::size_t, bool>>> uses(domain.axioms.size());
+    for (std::size_t i = 0; i < domain.axioms.size(); ++i) {
+        std::vector<std::pair<ConditionId, bool>> stack{{domain.axioms[i].condition, false}};
+        while (!stack.empty()) {
+            const auto [id, negative] = stack.back();
+            stack.pop_back();
+            if (!id.valid()) continue;
+            const ConditionNode& node = domain.formulas.at(id);
+            if (node.kind == ConditionKind::atom && derived[node.predicate.index()])
+                uses[i].emplace_back(node.predicate.index(), negative);
+            for (std::size_t c = 0; c < node.children.size(); ++c) {
+                const bool flips = node.kind == ConditionKind::negation ||
+                                   node.kind == ConditionKind::forall ||
+                                   (node.kind == ConditionKind::implication && c == 0);
+                stack.emplace_back(node.children[c], negative || flips);
+            }
+        }
+    }
+    // Longest-path relaxation: a stratum above the number of derived predicates means a negative cycle.
+    std::vector<std::size_t> level(predicates, 0);
+    const std::size_t limit = domain.axioms.size() + 1;
+    for (bool changed = true; changed;) {
+        changed = false;
+        for (std::size_t i = 0; i < domain.axioms.size(); ++i) {
+            std::size_t& head = level[domain.axioms[i].predicate.index()];
+            for (const auto& [used, negative] : uses[i]) {
+                const std::size_t need = level[used] + (negative ? 1 : 0);
+                if (need > head) {
+                    head = need;
+                    changed = true;
+                    if (head > limit) return {};
+                }
+            }
+        }
+    }
+    std::vector<std::size_t> out;
+    for (const Axiom& a : domain.axioms) out.push_back(level[a.predicate.index()]);
+    return out;
 }
 
 std::optional<ObjectId> Problem::find_object(std::string_view name) const {

@@ -54,6 +54,7 @@ enum class Requirement : std::uint32_t {
     numeric_fluents = 1u << 10,
     fluents = 1u << 11,  // = numeric-fluents (PDDL 2.1 / 3.1 object-fluents not supported)
     action_costs = 1u << 12,
+    derived_predicates = 1u << 13,  // also read as ':domain-axioms' (IPC-1998)
 };
 
 class Requirements {
@@ -228,6 +229,17 @@ struct Action {
     [[nodiscard]] const Variable& variable(VariableId id) const { return variables[id.index()]; }
 };
 
+// A derived predicate (PDDL 2.2 ':derived'): the head atom holds in a state exactly when the
+// condition does (least fixpoint, stratum by stratum; see axiom_strata). Variables as in Action.
+struct Axiom {
+    PredicateId predicate;
+    std::vector<Variable> variables;  // the head's parameters first, then quantified variables
+    std::size_t parameter_count = 0;
+    ConditionId condition;           // in Domain::formulas
+    std::size_t actions_before = 0;  // actions declared before it (the writer keeps the order)
+    SourceSpan span;
+};
+
 struct Domain {
     std::string name;
     std::string file;  // where it was read from, "" if built in memory
@@ -238,6 +250,7 @@ struct Domain {
     std::vector<Predicate> predicates;
     std::vector<Function> functions;
     std::vector<Action> actions;
+    std::vector<Axiom> axioms;
     Formulas formulas;
     SourceSpan span;
 
@@ -252,7 +265,14 @@ struct Domain {
     [[nodiscard]] const Predicate& predicate(PredicateId id) const { return predicates[id.index()]; }
     [[nodiscard]] const Function& function(FunctionId id) const { return functions[id.index()]; }
     [[nodiscard]] const Action& action(ActionId id) const { return actions[id.index()]; }
+    // True if an axiom defines the predicate.
+    [[nodiscard]] bool is_derived(PredicateId id) const;
 };
+
+// The stratum of each axiom (index as in Domain::axioms): an axiom's stratum is at least that of
+// every derived predicate its condition uses, and higher than those it uses negatively (under
+// 'not', 'imply' or 'forall'). Empty if there is none: a cycle through negation.
+[[nodiscard]] std::vector<std::size_t> axiom_strata(const Domain& domain);
 
 struct GroundAtom {
     PredicateId predicate;

@@ -75,12 +75,11 @@ public:
                 action();
             } else if (key == ":durative-action") {
                 unsupported(section, "durative action ':durative-action'");
-            } else if (key == ":derived" || key == ":axiom") {
-                // ':axiom' is the IPC-1998 (PDDL 1.2) name of a derived predicate.
-                Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.unsupported-construct", section,
-                                                 "derived predicates ('" + key + "') are not supported yet");
-                d.element = element_;
-                throw DiagnosticError(std::move(d));
+            } else if (key == ":derived") {
+                derived(section);
+            } else if (key == ":axiom") {
+                // The IPC-1998 (PDDL 1.2) form (:axiom :vars :context :implies).
+                unsupported(section, "the PDDL 1.2 derived predicate ':axiom' (write it as ':derived')");
             } else if (key == ":constraints") {
                 unsupported(section, "':constraints'");
             } else {
@@ -96,6 +95,7 @@ public:
         }
         expect_close("')' closing the domain definition, or '(' starting a section");
         check_end("domain definition");
+        check_axioms();
         result_.requirements = requirements_;
         return std::move(result_);
     }
@@ -302,6 +302,77 @@ private:
             !requirements_.allows(Requirement::action_costs))
             need(only_cost ? Requirement::action_costs : Requirement::numeric_fluents, section,
                  "':functions'");
+    }
+
+    // (:derived (p ?x - t ...) condition): p must be declared in :predicates, with these parameters.
+    void derived(const Token& section) {
+        need(Requirement::derived_predicates, section, "':derived'");
+        expect_open("'(' starting the derived atom");
+        const Token head = expect(TokenKind::name, "a predicate name");
+        Axiom axiom;
+        axiom.span = span(head);
+        axiom.actions_before = result_.actions.size();
+        element_ = "derived predicate " + std::string(folded(head.text));
+        const auto predicate = resolve_predicate(head);
+        axiom.variables = variable_list("a parameter variable");
+        axiom.parameter_count = axiom.variables.size();
+        expect_close("')' closing the derived atom");
+        FormulaScope scope;
+        scope.formulas = &result_.formulas;
+        scope.variables = &axiom.variables;
+        for (std::size_t i = 0; i < axiom.variables.size(); ++i)
+            scope.visible.emplace_back(axiom.variables[i].name, VariableId(i));
+        axiom.condition = condition(scope);
+        if (!predicate) return;
+        axiom.predicate = *predicate;
+        const Predicate& p = result_.predicate(*predicate);
+        if (p.parameters.size() != axiom.parameter_count) {
+            error("pddl.wrong-arity", head,
+                  "predicate '" + p.name + "' takes " + std::to_string(p.parameters.size()) + " argument" +
+                      (p.parameters.size() == 1 ? "" : "s") + ", the derived atom has " +
+                      std::to_string(axiom.parameter_count));
+            return;
+        }
+        for (std::size_t i = 0; i < axiom.parameter_count; ++i)
+            if (!fits(axiom.variables[i].types, p.parameters[i].types, false))
+                error("pddl.type-mismatch", head,
+                      "parameter " + std::to_string(i + 1) + " of the derived atom '" + p.name +
+                          "' is of type " + type_names(axiom.variables[i].types) +
+                          ", the predicate declares " + type_names(p.parameters[i].types));
+        result_.axioms.push_back(std::move(axiom));
+    }
+
+    // No action changes a derived predicate, and the axioms are stratified (no cycle through negation).
+    void check_axioms() {
+        if (result_.axioms.empty()) return;
+        for (const Action& action : result_.actions) {
+            std::vector<EffectId> stack{action.effect};  // explicit stack over the effect tree
+            while (!stack.empty()) {
+                const EffectId id = stack.back();
+                stack.pop_back();
+                if (!id.valid()) continue;
+                const EffectNode& node = result_.formulas.at(id);
+                for (EffectId c : node.children) stack.push_back(c);
+                if ((node.kind != EffectKind::add && node.kind != EffectKind::del) ||
+                    !result_.is_derived(node.predicate))
+                    continue;
+                Diagnostic d;
+                d.code = "pddl.derived-in-effect";
+                d.span = node.span;
+                d.message = "action '" + action.name + "' changes the derived predicate '" +
+                            result_.predicate(node.predicate).name + "' (only its axioms define it)";
+                d.element = "action " + action.name;
+                diagnostics_.add(std::move(d));
+            }
+        }
+        if (axiom_strata(result_).empty()) {
+            Diagnostic d;
+            d.code = "pddl.unstratified-axioms";
+            d.span = result_.axioms.front().span;
+            d.message = "the derived predicates depend on themselves through negation (not stratified)";
+            d.element = "domain " + result_.name;
+            diagnostics_.add(std::move(d));
+        }
     }
 
     void action() {
@@ -737,6 +808,9 @@ private:
         if (!predicate) return false;
         atom.predicate = *predicate;
         const Predicate& p = domain_->predicate(*predicate);
+        if (!domain_->axioms.empty() && domain_->is_derived(*predicate))
+            error("pddl.derived-in-init", head,
+                  "derived predicate '" + p.name + "' in :init (its axioms define it in every state)");
         if (ok) check_ground(head, "predicate", p.name, p.parameters, atom.args, tokens);
         return true;
     }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <iterator>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -50,6 +51,12 @@ public:
     Validator(const Domain& domain, const Problem& problem) : domain_(domain), problem_(problem) {
         for (const GroundAtom& atom : problem.init) atoms_.insert(key(atom.predicate.value(), atom.args));
         for (const FluentValue& f : problem.init_fluents) fluents_[key(f.function.value(), f.args)] = f.value;
+        if (!domain.axioms.empty()) {
+            strata_ = axiom_strata(domain);
+            derived_.assign(domain.predicates.size(), 0);
+            for (const Axiom& a : domain.axioms) derived_[a.predicate.index()] = 1;
+            derive();
+        }
     }
 
     ValidationReport run(const Plan& plan) {
@@ -368,6 +375,7 @@ private:
             // PDDL semantics: deletes first, then adds; numeric values computed in the old state.
             for (const Key& k : changes.dels) atoms_.erase(k);
             for (Key& k : changes.adds) atoms_.insert(std::move(k));
+            if (!domain_.axioms.empty()) derive();
             for (auto& update : changes.updates) {
                 double& value = fluents_[update.key];
                 switch (update.kind) {
@@ -387,6 +395,49 @@ private:
 
     const Domain& domain_;
     const Problem& problem_;
+    // The derived atoms of the current state: the least fixpoint of the axioms, stratum by stratum
+    // (a stratum's negative uses are of lower strata, complete when it starts). Axioms over
+    // undefined fluents do not fire.
+    void derive() {
+        for (auto it = atoms_.begin(); it != atoms_.end();)
+            it = derived_[it->front()] ? atoms_.erase(it) : std::next(it);
+        if (strata_.empty()) return;  // not stratified: refused by the reader
+        const std::size_t top = *std::max_element(strata_.begin(), strata_.end());
+        for (std::size_t stratum = 0; stratum <= top; ++stratum) {
+            for (bool changed = true; changed;) {
+                changed = false;
+                for (std::size_t i = 0; i < domain_.axioms.size(); ++i) {
+                    if (strata_[i] != stratum) continue;
+                    const Axiom& axiom = domain_.axioms[i];
+                    Scope scope{&domain_.formulas, &axiom.variables, {}};
+                    scope.binding.resize(axiom.variables.size());
+                    std::vector<VariableId> parameters;
+                    for (std::size_t p = 0; p < axiom.parameter_count; ++p) parameters.emplace_back(p);
+                    for_each_binding(scope, parameters, 0, [&] {
+                        std::vector<ObjectId> args(
+                            scope.binding.begin(),
+                            scope.binding.begin() + static_cast<long>(axiom.parameter_count));
+                        Key k = key(axiom.predicate.value(), args);
+                        if (atoms_.count(k) != 0) return true;
+                        bool fires = false;
+                        try {
+                            fires = holds(scope, axiom.condition);
+                        } catch (const EvaluationError&) {
+                            fires = false;
+                        }
+                        if (fires) {
+                            atoms_.insert(std::move(k));
+                            changed = true;
+                        }
+                        return true;
+                    });
+                }
+            }
+        }
+    }
+
+    std::vector<std::size_t> strata_;  // of each axiom
+    std::vector<char> derived_;        // per predicate
     std::unordered_set<Key, KeyHash> atoms_;
     std::unordered_map<Key, double, KeyHash> fluents_;
     std::size_t steps_done_ = 0;

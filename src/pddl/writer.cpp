@@ -310,7 +310,25 @@ std::string write_domain(const Domain& domain) {
         }
         out += ")\n";
     }
-    for (const Action& action : domain.actions) {
+    // Axioms where they were declared among the actions, so the output reads back identically.
+    std::size_t next_axiom = 0;
+    auto axioms_before = [&](std::size_t actions) {
+        for (; next_axiom < domain.axioms.size() && domain.axioms[next_axiom].actions_before <= actions;
+             ++next_axiom) {
+            const Axiom& axiom = domain.axioms[next_axiom];
+            FormulaWriter writer(domain, domain.formulas, axiom.variables, domain.constants);
+            std::vector<Variable> parameters(
+                axiom.variables.begin(), axiom.variables.begin() + static_cast<long>(axiom.parameter_count));
+            out += "  (:derived (" + domain.predicate(axiom.predicate).name;
+            if (!parameters.empty()) out += " " + typed_list(domain, parameters, 0, typed);
+            out += ")\n    ";
+            writer.condition_top(out, axiom.condition, "    ");
+            out += ")\n";
+        }
+    };
+    for (std::size_t a = 0; a < domain.actions.size(); ++a) {
+        axioms_before(a);
+        const Action& action = domain.actions[a];
         FormulaWriter writer(domain, domain.formulas, action.variables, domain.constants);
         out += "  (:action " + action.name + "\n";
         std::vector<Variable> parameters(
@@ -326,6 +344,7 @@ std::string write_domain(const Domain& domain) {
         }
         out += ")\n";
     }
+    axioms_before(domain.actions.size());
     out += ")\n";
     return out;
 }

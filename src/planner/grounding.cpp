@@ -986,6 +986,10 @@ void Grounder::build_metric() {
 }
 
 GroundTask Grounder::run() {
+    if (!domain_.axioms.empty())
+        fail("planner.derived-predicates", domain_.axioms.front().span,
+             "the embedded planner does not plan with derived predicates yet (the reader, the writer and "
+             "the validator support them; an external planner can plan them)");
     classify_symbols();
     build_type_table();
     build_schemas();

@@ -38,6 +38,7 @@ inline bool same(const EffectNode& a, const EffectNode& b);
 inline bool same(const GroundAtom& a, const GroundAtom& b);
 inline bool same(const FluentValue& a, const FluentValue& b);
 inline bool same(const Action& a, const Action& b);
+inline bool same(const Axiom& a, const Axiom& b);
 template <class T>
 bool same(const std::vector<T>& a, const std::vector<T>& b) {
     if (a.size() != b.size()) return false;
@@ -96,10 +97,16 @@ inline bool same(const Action& a, const Action& b) {
     return a.name == b.name && same(a.variables, b.variables) && a.parameter_count == b.parameter_count &&
            a.precondition == b.precondition && a.effect == b.effect;
 }
+inline bool same(const Axiom& a, const Axiom& b) {
+    return a.predicate == b.predicate && same(a.variables, b.variables) &&
+           a.parameter_count == b.parameter_count && a.condition == b.condition &&
+           a.actions_before == b.actions_before;
+}
 inline bool same(const Domain& a, const Domain& b) {
     return a.name == b.name && a.requirements == b.requirements && same(a.types, b.types) &&
            same(a.constants, b.constants) && same(a.predicates, b.predicates) &&
-           same(a.functions, b.functions) && same(a.actions, b.actions) && same(a.formulas, b.formulas);
+           same(a.functions, b.functions) && same(a.actions, b.actions) && same(a.axioms, b.axioms) &&
+           same(a.formulas, b.formulas);
 }
 inline bool same(const Problem& a, const Problem& b) {
     const bool metric = a.metric.has_value() == b.metric.has_value() &&

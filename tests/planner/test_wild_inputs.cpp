@@ -38,5 +38,18 @@ TEST(WildInputs, VarsArePlannedAsParameters) {
     EXPECT_EQ(args, (std::vector<std::string>{"box", "a", "b"}));
 }
 
+TEST(WildInputs, DerivedPredicatesAreRefusedAtTheFirstAxiom) {
+    const auto t =
+        testing::load(pddl_fixture("domain_ok_derived.pddl"), pddl_fixture("problem_ok_derived.pddl"));
+    EmbeddedPlanner planner;
+    const PlanResult r = planner.plan(t.domain, t.problem, PlanOptions{});
+    EXPECT_EQ(r.status, PlanStatus::input_error);
+    ASSERT_FALSE(r.diagnostics.empty());
+    const Diagnostic& d = r.diagnostics.items().front();
+    EXPECT_EQ(d.code, "planner.derived-predicates");
+    EXPECT_EQ(d.span.file, pddl_fixture("domain_ok_derived.pddl"));
+    EXPECT_EQ(d.span.line, 11u);
+}
+
 }  // namespace
 }  // namespace optio::planner

@@ -181,8 +181,8 @@ void Parser::need(Requirement r, const Token& token, std::string_view what) {
 void Parser::unsupported(const Token& token, std::string_view construct) {
     Diagnostic d = lexer_.diagnostic(Severity::error, "pddl.unsupported-construct", token,
                                      std::string(construct) +
-                                         " is not supported (Optio reads PDDL 2.1 "
-                                         "without durative actions, derived predicates, "
+                                         " is not supported (Optio reads PDDL 2.1 and derived predicates, "
+                                         "without durative actions, "
                                          "timed initial literals, preferences and constraints)");
     d.element = element_;
     throw DiagnosticError(std::move(d));
@@ -195,9 +195,6 @@ namespace {
 constexpr std::array<std::string_view, 8> UNSUPPORTED_REQUIREMENTS{
     ":durative-actions", ":duration-inequalities", ":continuous-effects", ":timed-initial-literals",
     ":preferences",      ":constraints",           ":object-fluents",     ":time"};
-// Accepted and ignored: they allow derived predicates, which are refused where one appears (many
-// domains declare them without using any). ':domain-axioms' is the IPC-1998 name.
-constexpr std::array<std::string_view, 2> IGNORED_REQUIREMENTS{":derived-predicates", ":domain-axioms"};
 }  // namespace
 
 std::vector<std::pair<Token, Requirement>> Parser::requirement_list() {
@@ -210,9 +207,11 @@ std::vector<std::pair<Token, Requirement>> Parser::requirement_list() {
             out.emplace_back(token, *r);
             continue;
         }
-        if (std::find(IGNORED_REQUIREMENTS.begin(), IGNORED_REQUIREMENTS.end(), name) !=
-            IGNORED_REQUIREMENTS.end())
+        if (name == ":domain-axioms") {  // the IPC-1998 name of derived predicates
+            requirements_.add(Requirement::derived_predicates);
+            out.emplace_back(token, Requirement::derived_predicates);
             continue;
+        }
         for (auto unsupported_name : UNSUPPORTED_REQUIREMENTS)
             if (name == unsupported_name) unsupported(token, "requirement '" + name + "'");
         std::vector<std::string> known;

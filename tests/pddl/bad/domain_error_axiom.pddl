@@ -1,6 +1,6 @@
-; An IPC-1998 ':axiom' (a derived predicate): refused where it appears, saying
-; derived predicates are not supported yet. (Fast Downward's translator reads
-; ':derived' only; Metric-FF refuses derived predicates.)
+; An IPC-1998 ':axiom' (the PDDL 1.2 form of a derived predicate): refused
+; where it appears, naming ':derived' as the form to write. (Fast Downward's
+; translator reads ':derived' only.)
 (define (domain base)
   (:requirements :typing :domain-axioms)
   (:types room)

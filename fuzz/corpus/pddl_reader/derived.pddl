@@ -1,0 +1,18 @@
+(define (domain lights)
+  (:requirements :typing :negative-preconditions :universal-preconditions :existential-preconditions
+                 :derived-predicates)
+  (:types room)
+  (:predicates (on ?r - room) (door ?a ?b - room) (lit ?r - room) (dark ?r - room) (all-lit))
+  (:derived (lit ?r - room) (on ?r))
+  (:derived (lit ?r - room) (exists (?s - room) (and (door ?s ?r) (lit ?s))))
+  (:derived (dark ?r - room) (not (lit ?r)))
+  (:action switch
+    :parameters (?r - room)
+    :precondition (dark ?r)
+    :effect (on ?r))
+  (:derived (all-lit) (forall (?r - room) (lit ?r))))
+(define (problem lights-1)
+  (:domain lights)
+  (:objects a b c d - room)
+  (:init (door a b) (door c d))
+  (:goal (all-lit)))
