@@ -268,17 +268,25 @@ std::string write_domain(const Domain& domain) {
         // Declaration order: the reader numbers types by first appearance, so this reads back identically.
         std::vector<TypeId> order;
         for (std::size_t i = 1; i < domain.types.size(); ++i) order.emplace_back(i);
+        auto first_parent = [&](TypeId id) {
+            const auto& parents = domain.type(id).parents;
+            return parents.empty() ? TypeId(0) : parents[0];
+        };
         for (std::size_t i = 0; i < order.size(); ++i) {
-            const Type& type = domain.type(order[i]);
             out += i == 0 ? " " : "\n          ";
-            const TypeId parent = type.parent.value_or(TypeId(0));
+            const TypeId parent = first_parent(order[i]);
             // Group consecutive types with the same parent on one line.
             std::size_t j = i;
-            while (j + 1 < order.size() && domain.type(order[j + 1]).parent.value_or(TypeId(0)) == parent)
-                ++j;
+            while (j + 1 < order.size() && first_parent(order[j + 1]) == parent) ++j;
             for (std::size_t k = i; k <= j; ++k) out += domain.type(order[k]).name + " ";
             out += "- " + domain.type(parent).name;
             i = j;
+        }
+        // Further parents (multiple inheritance) after all types, so ids still follow first appearance.
+        for (TypeId id : order) {
+            const auto& parents = domain.type(id).parents;
+            for (std::size_t p = 1; p < parents.size(); ++p)
+                out += "\n          " + domain.type(id).name + " - " + domain.type(parents[p]).name;
         }
         out += ")\n";
     }
@@ -302,7 +310,25 @@ std::string write_domain(const Domain& domain) {
         }
         out += ")\n";
     }
-    for (const Action& action : domain.actions) {
+    // Axioms where they were declared among the actions, so the output reads back identically.
+    std::size_t next_axiom = 0;
+    auto axioms_before = [&](std::size_t actions) {
+        for (; next_axiom < domain.axioms.size() && domain.axioms[next_axiom].actions_before <= actions;
+             ++next_axiom) {
+            const Axiom& axiom = domain.axioms[next_axiom];
+            FormulaWriter writer(domain, domain.formulas, axiom.variables, domain.constants);
+            std::vector<Variable> parameters(
+                axiom.variables.begin(), axiom.variables.begin() + static_cast<long>(axiom.parameter_count));
+            out += "  (:derived (" + domain.predicate(axiom.predicate).name;
+            if (!parameters.empty()) out += " " + typed_list(domain, parameters, 0, typed);
+            out += ")\n    ";
+            writer.condition_top(out, axiom.condition, "    ");
+            out += ")\n";
+        }
+    };
+    for (std::size_t a = 0; a < domain.actions.size(); ++a) {
+        axioms_before(a);
+        const Action& action = domain.actions[a];
         FormulaWriter writer(domain, domain.formulas, action.variables, domain.constants);
         out += "  (:action " + action.name + "\n";
         std::vector<Variable> parameters(
@@ -318,6 +344,7 @@ std::string write_domain(const Domain& domain) {
         }
         out += ")\n";
     }
+    axioms_before(domain.actions.size());
     out += ")\n";
     return out;
 }
