@@ -23,6 +23,7 @@
 #include "executor/mission_loader.h"
 #include "executor/planner_source.h"
 #include "executor/run_history.h"
+#include "executor/sim_world.h"
 #include "executor/trace_jsonl.h"
 #include "robot/clock.h"
 #include "robot/remote_link.h"
@@ -171,6 +172,7 @@ ExitCode run_command(const RunArgs& args) {
             }
             scenario = std::move(read).value();
         }
+        if (scenario.world.empty()) scenario.world = executor::default_sim_world(mission);
         // -q silences the simulated robot's lines too.
         sim = std::make_unique<robot::sim::SimulatedRobot>(*clock, std::move(scenario),
                                                            args.quiet ? nullptr : &std::cout);

@@ -127,7 +127,8 @@ void Execution::subscribe(std::function<void(const RunEvent&)> subscriber) {
 }
 
 void Execution::inject(robot::VariableUpdate update) {
-    push(Input{robot::RobotEvent(std::move(update)), std::chrono::steady_clock::now()});
+    // The same size limit as values from a robot link: an oversized one is reported, not stored.
+    push(Input{robot::checked_update(std::move(update)), std::chrono::steady_clock::now()});
 }
 
 void Execution::request_stop(std::string reason) {

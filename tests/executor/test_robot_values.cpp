@@ -51,3 +51,16 @@ TEST(RobotValues, AValueAtTheLimitIsAccepted) {
     EXPECT_EQ(result.status, RunStatus::goals_reached) << result.reason;
     EXPECT_TRUE(run.of(EventKind::malformed_message).empty());
 }
+
+TEST(RobotValues, AnInjectedValueOverTheLimitIsRefusedToo) {
+    // The studio's event injection goes through Execution::inject, not a robot link.
+    FixtureRun run("");
+    run.execution.inject({"current_location", std::string(robot::MAX_VARIABLE_VALUE_BYTES + 1, 'x'), 0});
+    const auto result = run.execution.run();
+    EXPECT_EQ(result.status, RunStatus::goals_reached) << result.reason;
+    for (const auto* update : run.of(EventKind::variable_update))
+        EXPECT_NE(update->variable, "current_location") << "an oversized injected value was taken";
+    const auto refused = run.of(EventKind::malformed_message);
+    ASSERT_EQ(refused.size(), 1u);
+    EXPECT_NE(refused[0]->reason.find("[robot.value-too-large]"), std::string::npos) << refused[0]->reason;
+}
