@@ -185,6 +185,23 @@ private:
         d.notes.push_back("expected mqtt://[user[:password]@]host[:port][/robot] or mqtts://...");
     }
 
+    // A mapping low-level action -> setting; `read` stores one and says whether it could.
+    // Each action named is checked against LowActions.csv once the catalogue is known.
+    template <typename Read>
+    void per_command(const YAML::Node& value, const std::string& not_a_mapping, const std::string& what,
+                     Read read) {
+        if (value.IsNull()) return;
+        if (!value.IsMap()) {
+            error("profile.expected-mapping", value.Mark(), not_a_mapping);
+            return;
+        }
+        for (const auto& entry : value) {
+            if (!plain_key(entry.first)) continue;
+            if (read(entry.first, entry.second))
+                command_marks_.emplace_back(entry.first.Scalar(), entry.first.Mark(), what);
+        }
+    }
+
     void link(const YAML::Node& node, LinkSettings& link) {
         if (node.IsNull()) return;
         if (!node.IsMap()) {
@@ -202,34 +219,19 @@ private:
             } else if (key == "retry_backoff") {
                 if (auto d = duration(item.first, value)) link.retry_backoff = *d;
             } else if (key == "retries") {
-                if (value.IsNull()) continue;
-                if (!value.IsMap()) {
-                    error("profile.expected-mapping", value.Mark(),
-                          "'retries' must map low-level actions to how often they are retried");
-                    continue;
-                }
-                for (const auto& entry : value) {
-                    if (!plain_key(entry.first)) continue;
-                    if (auto n = retries(entry.first, entry.second)) {
-                        link.command_retries[entry.first.Scalar()] = *n;
-                        command_marks_.emplace_back(entry.first.Scalar(), entry.first.Mark(), "retries");
-                    }
-                }
+                per_command(value, "'retries' must map low-level actions to how often they are retried",
+                            "retries", [&](const YAML::Node& command, const YAML::Node& entry) {
+                                if (auto n = retries(command, entry))
+                                    link.command_retries[command.Scalar()] = *n;
+                                return link.command_retries.count(command.Scalar()) != 0;
+                            });
             } else if (key == "timeouts") {
-                if (value.IsNull()) continue;
-                if (!value.IsMap()) {
-                    error("profile.expected-mapping", value.Mark(),
-                          "'timeouts' must map low-level actions to durations");
-                    continue;
-                }
-                for (const auto& timeout : value) {
-                    if (!plain_key(timeout.first)) continue;
-                    std::string command = timeout.first.Scalar();
-                    if (auto d = duration(timeout.first, timeout.second)) {
-                        link.command_timeouts[command] = *d;
-                        command_marks_.emplace_back(command, timeout.first.Mark(), "timeout");
-                    }
-                }
+                per_command(value, "'timeouts' must map low-level actions to durations", "timeout",
+                            [&](const YAML::Node& command, const YAML::Node& entry) {
+                                if (auto d = duration(command, entry))
+                                    link.command_timeouts[command.Scalar()] = *d;
+                                return link.command_timeouts.count(command.Scalar()) != 0;
+                            });
             } else if (value.IsScalar()) {
                 if (key == "mqtt_url") check_mqtt_url(value);
                 link.options[key] = value.Scalar();

@@ -27,21 +27,27 @@ std::vector<RunEvent> follow(BackgroundRun& run, std::vector<RunEvent>& seen,
 
 }  // namespace
 
-TEST(BackgroundRun, StreamsEventsTakesInjectedValuesAndStops) {
-    const auto mission = optio::executor::testing::fixture_mission("announcer");
+// The announcer on the wall clock with a 60 s move, followed until that move is sent.
+class BackgroundRunDuringALongMove : public ::testing::Test {
+protected:
+    void SetUp() override {
+        run.start();
+        follow(run, seen, [](const RunEvent& e) {
+            return e.kind == EventKind::command_sent && e.command == "move(\"hall_announce\")";
+        });
+        ASSERT_FALSE(seen.empty());
+    }
+    const Mission mission = optio::executor::testing::fixture_mission("announcer");
     robot::SystemClock clock;
-    auto scenario = robot::sim::read_scenario("durations: {default: 5ms, move: 60s}\n");
-    ASSERT_TRUE(scenario.ok());
-    robot::sim::SimulatedRobot sim(clock, std::move(scenario).value());
-    robot::SimLink link(sim);
+    robot::sim::SimulatedRobot sim{
+        clock, robot::sim::read_scenario("durations: {default: 5ms, move: 60s}\n").value()};
+    robot::SimLink link{sim};
     optio::executor::testing::BreadthFirstSource planner;
-    BackgroundRun run(mission, planner, link, clock);
-    run.start();
+    BackgroundRun run{mission, planner, link, clock};
     std::vector<RunEvent> seen;
-    follow(run, seen, [](const RunEvent& e) {
-        return e.kind == EventKind::command_sent && e.command == "move(\"hall_announce\")";
-    });
-    ASSERT_FALSE(seen.empty());
+};
+
+TEST_F(BackgroundRunDuringALongMove, StreamsEventsTakesInjectedValuesAndStops) {
     ASSERT_EQ(seen.back().command, "move(\"hall_announce\")");
     EXPECT_FALSE(run.finished());
 
@@ -63,21 +69,7 @@ TEST(BackgroundRun, StreamsEventsTakesInjectedValuesAndStops) {
     EXPECT_EQ(history[1].reason, "stopped");
 }
 
-TEST(BackgroundRun, AnInjectedValueThatBreaksThePlanCancelsTheRunningCommand) {
-    const auto mission = optio::executor::testing::fixture_mission("announcer");
-    robot::SystemClock clock;
-    auto scenario = robot::sim::read_scenario("durations: {default: 5ms, move: 60s}\n");
-    ASSERT_TRUE(scenario.ok());
-    robot::sim::SimulatedRobot sim(clock, std::move(scenario).value());
-    robot::SimLink link(sim);
-    optio::executor::testing::BreadthFirstSource planner;
-    BackgroundRun run(mission, planner, link, clock);
-    run.start();
-    std::vector<RunEvent> seen;
-    follow(run, seen, [](const RunEvent& e) {
-        return e.kind == EventKind::command_sent && e.command == "move(\"hall_announce\")";
-    });
-    ASSERT_FALSE(seen.empty());
+TEST_F(BackgroundRunDuringALongMove, AnInjectedValueThatBreaksThePlanCancelsTheRunningCommand) {
     // The door is blocked during the 60 s move: the move is cancelled at once (preemption),
     // the robot confirms it stopped, and the run replans from the belief (here: no plan).
     run.inject({"person_detected", "true", 0});
