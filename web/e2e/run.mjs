@@ -67,6 +67,19 @@ async function waitFor(what, predicate, timeoutMs = 15000) {
   throw new Error(`timed out waiting for ${what}${last ? `: ${last.message}` : ''}`);
 }
 
+// A locator's bounding box once two reads 100 ms apart agree.
+async function settledBox(locator) {
+  let last = null;
+  let box = null;
+  await waitFor('a box that stays put', async () => {
+    box = await locator.boundingBox();
+    const same = last !== null && box !== null && ['x', 'y', 'width', 'height'].every((k) => Math.abs(box[k] - last[k]) < 0.5);
+    last = box;
+    return same;
+  });
+  return box;
+}
+
 function assert(condition, message) {
   if (!condition) throw new Error(message);
 }
@@ -241,8 +254,10 @@ async function main() {
       // The way back is drawn by dragging from one box's handle to another box.
       await page.click(tid('layout'));
       await page.click('.react-flow__controls-fitview');
-      const from = await page.locator(`${tid('rf__node-menu_announced')} .react-flow__handle-right`).boundingBox();
-      const to = await page.locator(`${tid('rf__node-at_the_charging_base')}`).boundingBox();
+      // Layout and fit-view move the boxes (animated): take their places once they stay put,
+      // or a loaded machine drags from where a box was a moment ago.
+      const from = await settledBox(page.locator(`${tid('rf__node-menu_announced')} .react-flow__handle-right`));
+      const to = await settledBox(page.locator(`${tid('rf__node-at_the_charging_base')}`));
       await page.mouse.move(from.x + from.width / 2, from.y + from.height / 2);
       await page.mouse.down();
       await page.mouse.move(to.x + to.width / 2, to.y + to.height / 2, { steps: 12 });
