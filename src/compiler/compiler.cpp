@@ -752,7 +752,9 @@ private:
     void check_rule_head(const rules::HighToLowRule& rule, const ActionOrigin& origin) {
         for (std::size_t i = 0; i < rule.parameters.size(); ++i) {
             const std::string& written = rule.parameters[i];
-            const auto& [name, type] = origin.parameters[i];
+            // Plain references, not a structured binding: clang 14 cannot capture those in a lambda.
+            const std::string& name = origin.parameters[i].first;
+            const std::string& type = origin.parameters[i].second;
             if (to_lower(written) == to_lower(name.substr(1))) continue;
             const bool names_other =
                 std::any_of(origin.parameters.begin(), origin.parameters.end(),

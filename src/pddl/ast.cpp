@@ -123,8 +123,13 @@ bool Domain::is_derived(PredicateId id) const {
 
 std::vector<std::size_t> axiom_strata(const Domain& domain) {
     const std::size_t predicates = domain.predicates.size();
+    // After reading errors a predicate may be unresolved (invalid id): it is no derived one.
+    const auto known = [&](PredicateId id) { return id.valid() && id.index() < predicates; };
     std::vector<char> derived(predicates, 0);
-    for (const Axiom& a : domain.axioms) derived[a.predicate.index()] = 1;
+    for (const Axiom& a : domain.axioms) {
+        if (!known(a.predicate)) return {};
+        derived[a.predicate.index()] = 1;
+    }
     // Uses of derived predicates per axiom: (predicate, negative). Explicit stack, no recursion.
     std::vector<std::vector<std::pair<std::size_t, bool>>> uses(domain.axioms.size());
     for (std::size_t i = 0; i < domain.axioms.size(); ++i) {
@@ -134,7 +139,7 @@ std::vector<std::size_t> axiom_strata(const Domain& domain) {
             stack.pop_back();
             if (!id.valid()) continue;
             const ConditionNode& node = domain.formulas.at(id);
-            if (node.kind == ConditionKind::atom && derived[node.predicate.index()])
+            if (node.kind == ConditionKind::atom && known(node.predicate) && derived[node.predicate.index()])
                 uses[i].emplace_back(node.predicate.index(), negative);
             for (std::size_t c = 0; c < node.children.size(); ++c) {
                 const bool flips = node.kind == ConditionKind::negation ||

@@ -365,7 +365,8 @@ private:
                 diagnostics_.add(std::move(d));
             }
         }
-        if (axiom_strata(result_).empty()) {
+        // Stratified only once every predicate resolved: an unknown one is reported already.
+        if (!diagnostics_.has_errors() && axiom_strata(result_).empty()) {
             Diagnostic d;
             d.code = "pddl.unstratified-axioms";
             d.span = result_.axioms.front().span;

@@ -92,3 +92,20 @@ TEST(Derived, DomainAxiomsIsTheOldNameOfTheRequirement) {
     EXPECT_TRUE(d->requirements.has(Requirement::derived_predicates));
     EXPECT_NE(write_domain(*d).find("(:requirements :strips :derived-predicates)"), std::string::npos);
 }
+
+// Found by the pddl_reader fuzzer: an axiom whose condition names an undeclared
+// predicate crashed the stratification (fuzz/regressions/pddl_reader/crash-e6e1b46e...).
+TEST(Derived, AnUndeclaredPredicateInAnAxiomIsReportedNotACrash) {
+    auto d = read_domain(
+        "(define (domain lights) (:requirements :derived-predicates)\n"
+        "  (:predicates (on ?r) (lit ?r))\n"
+        "  (:derived (lit ?r) (exists (?s) (and (door ?s ?r) (lit ?s)))))\n",
+        "lights.pddl");
+    ASSERT_FALSE(d.ok());
+    bool named = false;
+    for (const auto& diagnostic : d.diagnostics()) {
+        named = named || diagnostic.message.find("door") != std::string::npos;
+        EXPECT_NE(diagnostic.code, "pddl.unstratified-axioms") << format_diagnostic(diagnostic);
+    }
+    EXPECT_TRUE(named) << format_diagnostics(d.diagnostics());
+}
