@@ -176,6 +176,8 @@ private:
                 if (lexer_.peek().kind == TokenKind::open)
                     unsupported(lexer_.peek(), "'either' as a supertype");
                 const Token parent_token = expect(TokenKind::name, "a supertype name after '-'");
+                // '-' lexes as a name; as a type name it would be written back as "- -".
+                if (parent_token.text == "-") syntax_error(parent_token, "a supertype name after '-'");
                 const auto parent = resolve_type(parent_token, true);
                 for (const Token& child : pending) declare(child, parent.value_or(TypeId(0)));
                 pending.clear();

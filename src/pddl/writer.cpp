@@ -354,9 +354,17 @@ std::string write_problem(const Problem& problem, const Domain& domain) {
     std::string out = "(define (problem " + problem.name + ")\n";
     out += "  (:domain " + (problem.domain_name.empty() ? domain.name : problem.domain_name) + ")\n";
     out += requirements_line(problem.requirements);
-    if (problem.objects.size() > problem.constant_count) {
-        out += "  (:objects\n    ";
+    // A constant the problem repeats in :objects with more types keeps them (it has every type
+    // it is given): it is written again there, so that the text reads back the same.
+    std::string retyped;
+    for (std::size_t i = 0; i < problem.constant_count && i < domain.constants.size(); ++i) {
+        if (!typed || problem.objects[i].types == domain.constants[i].types) continue;
+        retyped += problem.objects[i].name + " - " + type_spec(domain, problem.objects[i].types) + "\n    ";
+    }
+    if (problem.objects.size() > problem.constant_count || !retyped.empty()) {
+        out += "  (:objects\n    " + retyped;
         out += typed_list(domain, problem.objects, problem.constant_count, typed, "\n    ");
+        while (!out.empty() && (out.back() == ' ' || out.back() == '\n')) out.pop_back();
         out += ")\n";
     }
     FormulaWriter writer(domain, problem.formulas, problem.goal_variables, problem.objects);
