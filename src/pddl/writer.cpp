@@ -1,5 +1,6 @@
 #include "pddl/writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -257,6 +258,61 @@ std::string requirements_line(const Requirements& requirements) {
     return out + ")\n";
 }
 
+// The order in which the reader meets the type names of a :types section written with
+// `order` (grouped by first parent, then the further parents) equals `order`.
+bool reads_back_in_order(const Domain& domain, const std::vector<TypeId>& order) {
+    std::vector<char> seen(domain.types.size(), 0);
+    seen[0] = 1;
+    std::vector<TypeId> met;
+    auto meet = [&](TypeId id) {
+        if (seen[id.index()]) return;
+        seen[id.index()] = 1;
+        met.push_back(id);
+    };
+    auto first_parent = [&](TypeId id) {
+        const auto& parents = domain.type(id).parents;
+        return parents.empty() ? TypeId(0) : parents[0];
+    };
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        std::size_t j = i;
+        while (j + 1 < order.size() && first_parent(order[j + 1]) == first_parent(order[i])) ++j;
+        for (std::size_t k = i; k <= j; ++k) meet(order[k]);
+        meet(first_parent(order[i]));
+        i = j;
+    }
+    for (TypeId id : order) {
+        for (TypeId parent : domain.type(id).parents) meet(parent);
+    }
+    return met == order;
+}
+
+// Parents before children: each time the smallest id whose parents are all placed.
+std::vector<TypeId> parents_first(const Domain& domain) {
+    std::vector<TypeId> order;
+    std::vector<char> placed(domain.types.size(), 0);
+    placed[0] = 1;  // object
+    while (order.size() + 1 < domain.types.size()) {
+        bool progress = false;
+        for (std::size_t i = 1; i < domain.types.size() && !progress; ++i) {
+            if (placed[i]) continue;
+            const auto& parents = domain.types[i].parents;
+            if (std::all_of(parents.begin(), parents.end(),
+                            [&](TypeId p) { return placed[p.index()] != 0; })) {
+                placed[i] = 1;
+                order.emplace_back(i);
+                progress = true;
+            }
+        }
+        if (!progress) {  // a cycle (the reader cuts them; stay total all the same)
+            for (std::size_t i = 1; i < domain.types.size(); ++i) {
+                if (!placed[i]) order.emplace_back(i);
+            }
+            break;
+        }
+    }
+    return order;
+}
+
 }  // namespace
 
 std::string write_domain(const Domain& domain) {
@@ -265,13 +321,17 @@ std::string write_domain(const Domain& domain) {
     const bool typed = uses_types(domain);
     if (typed) {
         out += "  (:types";
-        // Declaration order: the reader numbers types by first appearance, so this reads back identically.
-        std::vector<TypeId> order;
-        for (std::size_t i = 1; i < domain.types.size(); ++i) order.emplace_back(i);
+        // The reader numbers types by first appearance, parents included. Declaration (id)
+        // order reads back identically when, written that way, every type first appears
+        // in id order (the usual case); otherwise parents go before their children (the
+        // smallest id whose parents are all written, each time), whose text is a fixed point.
         auto first_parent = [&](TypeId id) {
             const auto& parents = domain.type(id).parents;
             return parents.empty() ? TypeId(0) : parents[0];
         };
+        std::vector<TypeId> order;
+        for (std::size_t i = 1; i < domain.types.size(); ++i) order.emplace_back(i);
+        if (!reads_back_in_order(domain, order)) order = parents_first(domain);
         for (std::size_t i = 0; i < order.size(); ++i) {
             out += i == 0 ? " " : "\n          ";
             const TypeId parent = first_parent(order[i]);
