@@ -19,6 +19,12 @@ if [ -f "$root/web/package.json" ]; then
     echo "== studio end-to-end (chromium)"
     (cd "$root/web" && node e2e/run.mjs --optio "$root/build/src/cli/optio") || status=1
   fi
+  # Further suites, one file per feature: web/e2e/<feature>.e2e.mjs, same flags.
+  for suite in "$root"/web/e2e/*.e2e.mjs; do
+    [ -e "$suite" ] || continue
+    echo "== studio end-to-end: $(basename "$suite" .e2e.mjs) (chromium)"
+    (cd "$root/web" && node "e2e/$(basename "$suite")" --optio "$root/build/src/cli/optio") || status=1
+  done
 fi
 
 if [ "$quick" -eq 0 ] && [ -x "$root/fuzz/run.sh" ]; then

@@ -5,16 +5,17 @@
 // (Figure 10), opens the videocall example (Figure 12 highlighted), introduces
 // an error, reloads, and saves from two tabs (the second gets the conflict).
 // A screenshot of each step goes to web/test-output/. Exits non-zero on failure.
-import { spawn } from 'node:child_process';
+// Other suites live beside it as <feature>.e2e.mjs (scripts/test.sh runs them
+// all), built from lib.mjs, with screenshots in web/test-output/<feature>/.
 import { cpSync, mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { chromium } from 'playwright-core';
 import { crossOriginWrites } from './cross_origin.mjs';
-
-process.env.PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD = '1';
+import {
+  addFact, assert, finish, launchChromium, planLines, results, sameLines, screenshot, screenshotsTo, settledBox, startStudio,
+  step, tid, waitFor,
+} from './lib.mjs';
 const here = dirname(fileURLToPath(import.meta.url));
 const webDir = resolve(here, '..');
 const repo = resolve(webDir, '..');
@@ -42,116 +43,21 @@ const FIGURE_12 = [
   '8: (MOVE HALL_CALL CHARGING_BASE)',
 ];
 
-function freePort() {
-  return new Promise((ok, fail) => {
-    const server = createServer();
-    server.on('error', fail);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address();
-      server.close(() => ok(port));
-    });
-  });
-}
-
-async function waitFor(what, predicate, timeoutMs = 15000) {
-  const deadline = Date.now() + timeoutMs;
-  let last;
-  while (Date.now() < deadline) {
-    try {
-      if (await predicate()) return;
-    } catch (error) {
-      last = error;
-    }
-    await new Promise((r) => setTimeout(r, 100));
-  }
-  throw new Error(`timed out waiting for ${what}${last ? `: ${last.message}` : ''}`);
-}
-
-// A locator's bounding box once two reads 100 ms apart agree.
-async function settledBox(locator) {
-  let last = null;
-  let box = null;
-  await waitFor('a box that stays put', async () => {
-    box = await locator.boundingBox();
-    const same = last !== null && box !== null && ['x', 'y', 'width', 'height'].every((k) => Math.abs(box[k] - last[k]) < 0.5);
-    last = box;
-    return same;
-  });
-  return box;
-}
-
-function assert(condition, message) {
-  if (!condition) throw new Error(message);
-}
-
-function sameLines(actual, expected, what) {
-  const a = JSON.stringify(actual, null, 1);
-  const e = JSON.stringify(expected, null, 1);
-  assert(a === e, `${what}: expected\n${e}\ngot\n${a}`);
-}
-
-const results = [];
-let shot = 0;
-async function screenshot(page, name) {
-  shot += 1;
-  const file = join(outDir, `${String(shot).padStart(2, '0')}-${name}.png`);
-  await page.screenshot({ path: file });
-  return file;
-}
-
-async function step(name, body) {
-  const started = Date.now();
-  try {
-    await body();
-    results.push({ name, ok: true });
-    console.log(`ok   ${name} (${Date.now() - started} ms)`);
-  } catch (error) {
-    results.push({ name, ok: false, error });
-    console.log(`FAIL ${name}: ${error.message}`);
-    // Later steps stand on their own (each opens what it needs), so keep going.
-  }
-}
-
-const tid = (id) => `[data-testid="${id}"]`;
-
-async function addFact(page, inputId, text) {
-  await page.fill(tid(inputId), text);
-  await page.press(tid(inputId), 'Enter');
-}
-
-async function planLines(page) {
-  await page.click(tid('plan-button'));
-  await page.waitForSelector(`${tid('plan-status')}`, { timeout: 15000 });
-  await waitFor('a solved plan', async () => (await page.textContent(tid('plan-status'))).startsWith('Plan found'));
-  return (await page.$$eval(`${tid('plan-list')} li code`, (items) => items.map((i) => i.textContent.trim())));
-}
-
 async function main() {
   if (!existsSync(optio)) throw new Error(`no optio binary at ${optio}: build it first (cmake --build build --target optio)`);
   if (!existsSync(join(webDir, 'dist', 'index.html'))) throw new Error('web/dist is missing: run `npm run build` first');
-  rmSync(outDir, { recursive: true, force: true });
-  mkdirSync(outDir, { recursive: true });
+  screenshotsTo(outDir);
   const scratch = mkdtempSync(join(tmpdir(), 'optio-e2e-'));
   const project = join(scratch, 'project');
   mkdirSync(join(project, 'usecases'), { recursive: true });
   cpSync(join(repo, 'examples', 'robots'), join(project, 'robots'), { recursive: true });
-  const port = await freePort();
-  const server = spawn(optio, ['studio', project, '--port', String(port), '--web-dir', join(webDir, 'dist')], { stdio: ['ignore', 'pipe', 'pipe'] });
-  let serverLog = '';
-  server.stdout.on('data', (d) => { serverLog += d; });
-  server.stderr.on('data', (d) => { serverLog += d; });
-  const base = `http://127.0.0.1:${port}/`;
-  const userDataDir = mkdtempSync(join(tmpdir(), 'optio-e2e-chromium-'));
-  let context;
+  let studio;
+  let browser;
   try {
-    await waitFor('optio studio to answer', async () => (await fetch(`${base}api/info`)).ok, 20000);
-    context = await chromium.launchPersistentContext(userDataDir, {
-      executablePath: '/usr/bin/chromium',
-      headless: true,
-      args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
-        '--disable-component-update', '--disable-sync'],
-      viewport: { width: 1500, height: 950 },
-    });
+    studio = await startStudio(optio, project, join(webDir, 'dist'));
+    const { base } = studio;
+    browser = await launchChromium();
+    const { context } = browser;
     const page = context.pages()[0] ?? (await context.newPage());
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
@@ -412,24 +318,13 @@ async function main() {
 
     assert(pageErrors.length === 0, `errors in the page: ${pageErrors.join('; ')}`);
   } finally {
-    if (context) await context.close().catch(() => {});
-    server.kill('SIGTERM');
-    await new Promise((r) => { if (server.exitCode !== null) r(); else server.once('exit', r); setTimeout(r, 3000); });
-    if (results.some((r) => !r.ok)) console.log(`--- optio studio output ---\n${serverLog}`);
-    rmSync(userDataDir, { recursive: true, force: true });
+    if (browser) await browser.close();
+    if (studio) {
+      await studio.stop();
+      if (results.some((r) => !r.ok)) console.log(`--- optio studio output ---\n${studio.log}`);
+    }
     if (!keep) rmSync(scratch, { recursive: true, force: true });
   }
 }
 
-main().then(
-  () => {
-    const failed = results.filter((r) => !r.ok).length;
-    console.log(`${results.filter((r) => r.ok).length} passed, ${failed} failed`);
-    process.exit(failed === 0 ? 0 : 1);
-  },
-  (error) => {
-    if (!results.some((r) => !r.ok)) console.log(`FAIL setup: ${error.message}`);
-    console.log(`${results.filter((r) => r.ok).length} passed, ${Math.max(1, results.filter((r) => !r.ok).length)} failed`);
-    process.exit(1);
-  },
-);
+main().then(() => finish(), (error) => finish(error));
