@@ -9,6 +9,8 @@ namespace optio {
 
 [[nodiscard]] std::string to_lower(std::string_view text);
 [[nodiscard]] std::string to_upper(std::string_view text);
+// Equal ignoring ASCII case (PDDL names), without allocating.
+[[nodiscard]] bool same_name(std::string_view a, std::string_view b);
 
 // Levenshtein distance, capped: returns cap+1 as soon as the distance exceeds cap.
 [[nodiscard]] std::size_t edit_distance(std::string_view a, std::string_view b, std::size_t cap = 64);

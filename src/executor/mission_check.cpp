@@ -1,20 +1,9 @@
 #include <algorithm>
-#include <cctype>
 
+#include "core/text.h"
 #include "executor/mission.h"
 
 namespace optio::executor {
-
-namespace {
-
-bool same_name(const std::string& a, const std::string& b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) ==
-                      std::tolower(static_cast<unsigned char>(y));
-           });
-}
-
-}  // namespace
 
 DiagnosticList check_mission(const Mission& mission) {
     DiagnosticList diagnostics;

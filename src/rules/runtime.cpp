@@ -1,21 +1,12 @@
 #include "rules/runtime.h"
 
 #include <algorithm>
-#include <cctype>
 
 #include "core/text.h"
 
 namespace optio::rules {
 
 namespace {
-
-// PDDL names are case-insensitive; compared without allocating (selection runs per plan step).
-bool same_name(std::string_view a, std::string_view b) {
-    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
-               return std::tolower(static_cast<unsigned char>(x)) ==
-                      std::tolower(static_cast<unsigned char>(y));
-           });
-}
 
 Diagnostic make(std::string code, const SourceSpan& span, std::string message, std::string element) {
     Diagnostic d;
