@@ -2,16 +2,15 @@
 // wrong (issue 17), with a located error and exit code 2: a number out of
 // double range in a use case, an mqtt_url whose port is out of range, and an
 // empty scenario file.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 #include <unistd.h>
+
+#include "run_command.h"
 
 namespace fs = std::filesystem;
 
@@ -20,23 +19,11 @@ namespace {
 const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
 const std::string SOURCE = std::string(OPTIO_SOURCE_DIR);
 
-struct Outcome {
-    int exit_code = -1;
-    std::string output;
-};
+using Outcome = optio::testing::CommandOutcome;
 
 // Runs optio with `args` (no shell quoting needed: the paths have no spaces) and collects its output.
-Outcome optio(const std::string& args) {
-    Outcome outcome;
-    FILE* pipe = ::popen((OPTIO + " " + args + " 2>&1").c_str(), "r");
-    if (pipe == nullptr) return outcome;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-        outcome.output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    outcome.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return outcome;
+Outcome run_optio(const std::string& args) {
+    return optio::testing::run_command(OPTIO + " " + args + " 2>&1");
 }
 
 struct TempDir {
@@ -52,7 +39,7 @@ struct TempDir {
 
 TEST(CheckLimits, ANumberOutOfDoubleRangeInAUseCaseIsALocatedError) {
     const std::string file = SOURCE + "/tests/usecase/usecases/usecase_error_number_out_of_range.yaml";
-    const auto result = optio("check " + file + " --robot-dir " + SOURCE + "/examples/robots/clarc");
+    const auto result = run_optio("check " + file + " --robot-dir " + SOURCE + "/examples/robots/clarc");
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find(file + ":55:22"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("'1e999' is out of range"), std::string::npos) << result.output;
@@ -72,7 +59,7 @@ TEST(CheckLimits, AnMqttUrlWithAPortOutOfRangeIsALocatedError) {
         if (line.find("mqtt_url") != std::string::npos) url_line = number;
     }
     const auto result =
-        optio("check " + SOURCE + "/examples/usecases/announcer.yaml --robot-dir " + robot.string());
+        run_optio("check " + SOURCE + "/examples/usecases/announcer.yaml --robot-dir " + robot.string());
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find((robot / "robot.yaml").string() + ":" + std::to_string(url_line) + ":13"),
               std::string::npos)
@@ -85,10 +72,10 @@ TEST(CheckLimits, AnEmptyScenarioFileStopsTheRunWithALocatedError) {
     TempDir dir;
     const fs::path scenario = dir.path / "empty.yaml";
     std::ofstream(scenario) << "# nothing\n";
-    const auto result = optio("run " + SOURCE +
-                              "/examples/usecases/announcer.yaml --virtual-time --no-history "
-                              "--scenario " +
-                              scenario.string());
+    const auto result = run_optio("run " + SOURCE +
+                                  "/examples/usecases/announcer.yaml --virtual-time --no-history "
+                                  "--scenario " +
+                                  scenario.string());
     EXPECT_EQ(result.exit_code, 2) << result.output;
     EXPECT_NE(result.output.find(scenario.string() + ":1:1"), std::string::npos) << result.output;
     EXPECT_NE(result.output.find("scenario.empty"), std::string::npos) << result.output;

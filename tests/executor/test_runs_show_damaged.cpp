@@ -2,17 +2,15 @@
 // (a damaged or hand-edited file): the event is shown as its text with the
 // reason, and the command succeeds; it used to end with an uncaught
 // nlohmann parse_error (an internal error, exit 3).
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <sqlite3.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "executor/run_history.h"
+#include "run_command.h"
 
 namespace fs = std::filesystem;
 using namespace optio::executor;
@@ -41,14 +39,10 @@ TEST(RunsShowDamaged, AnUnreadableStoredEventIsShownNotFatal) {
               SQLITE_OK);
     sqlite3_close(db);
 
-    FILE* pipe = ::popen((OPTIO + " runs show 1 --json --history " + path.string() + " 2>&1").c_str(), "r");
-    ASSERT_NE(pipe, nullptr);
-    std::string output;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) output.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 0) << output;
+    const auto child =
+        optio::testing::run_command(OPTIO + " runs show 1 --json --history " + path.string() + " 2>&1");
+    const std::string& output = child.output;
+    EXPECT_EQ(child.exit_code, 0) << output;
     EXPECT_NE(output.find("\"unreadable\": \"not valid JSON in the run history\""), std::string::npos)
         << output;
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(path.string() + suffix);

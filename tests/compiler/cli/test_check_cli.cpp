@@ -1,12 +1,11 @@
 // `optio check USECASE --json` as the studio and scripts run it: a real
 // process, the shared JSON diagnostic shape, the documented exit bands.
-#include <array>
-#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
+
+#include "run_command.h"
 
 namespace {
 
@@ -18,15 +17,8 @@ struct Outcome {
 Outcome optio_check(const std::string& use_case, const std::string& robot_dir) {
     const std::string command = "'" + std::string(OPTIO_BINARY_DIR) + "/src/cli/optio' check '" + use_case +
                                 "' --robot-dir '" + robot_dir + "' --json 2>/dev/null";
-    Outcome run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+    const auto child = optio::testing::run_command(command);
+    return Outcome{child.exit_code, child.output};
 }
 
 const std::string CLARC = std::string(OPTIO_SOURCE_DIR) + "/examples/robots/clarc";

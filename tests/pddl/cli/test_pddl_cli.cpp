@@ -1,7 +1,5 @@
 // `optio pddl check | fmt | validate` as a user runs them: real process, real
 // files, exit codes from the documented bands, JSON that parses.
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -9,7 +7,9 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
-#include <sys/wait.h>
+#include <unistd.h>
+
+#include "run_command.h"
 
 namespace fs = std::filesystem;
 
@@ -22,22 +22,15 @@ struct Outcome {
 };
 
 std::string quote(const std::string& s) {
-    return "'" + s + "'";
+    return optio::testing::shell_quote(s);
 }
 
 Outcome optio(const std::string& args) {
     const fs::path err_file =
         fs::temp_directory_path() / ("optio-cli-" + std::to_string(::getpid()) + ".err");
-    const std::string command = quote(std::string(OPTIO_BINARY_DIR) + "/src/cli/optio") + " " + args + " 2>" +
-                                quote(err_file.string());
-    Outcome run;
-    FILE* pipe = ::popen(command.c_str(), "r");
-    if (pipe == nullptr) return run;
-    std::array<char, 4096> buffer{};
-    std::size_t n = 0;
-    while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-    const int status = ::pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    const auto child = optio::testing::run_command(optio::testing::optio_command() + " " + args + " 2>" +
+                                                   quote(err_file.string()));
+    Outcome run{child.exit_code, child.output, {}};
     std::ifstream in(err_file);
     std::ostringstream text;
     text << in.rdbuf();
