@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/diagnostics_output.h"
+#include "core/json_text.h"
 #include "pddl/plan.h"
 #include "pddl/reader.h"
 #include "pddl/validator.h"
@@ -76,12 +77,12 @@ ExitCode run_check(const CheckOptions& options) {
     }
     const ExitCode code = exit_code_for(all);
     if (options.json) {
-        std::cout << json{{"command", "pddl check"},
-                          {"ok", !all.has_errors()},
-                          {"exit_code", static_cast<int>(code)},
-                          {"files", files},
-                          {"diagnostics", diagnostics_to_json(all)}}
-                         .dump(2)
+        std::cout << dump_json_text(json{{"command", "pddl check"},
+                                         {"ok", !all.has_errors()},
+                                         {"exit_code", static_cast<int>(code)},
+                                         {"files", files},
+                                         {"diagnostics", diagnostics_to_json(all)}},
+                                    2)
                   << "\n";
     } else {
         print_human(all);
@@ -104,11 +105,11 @@ ExitCode run_fmt(const FmtOptions& options) {
     std::string text;
     auto report = [&](ExitCode code) {
         if (options.json)
-            std::cout << json{{"command", "pddl fmt"},
-                              {"ok", !all.has_errors()},
-                              {"exit_code", static_cast<int>(code)},
-                              {"diagnostics", diagnostics_to_json(all)}}
-                             .dump(2)
+            std::cout << dump_json_text(json{{"command", "pddl fmt"},
+                                             {"ok", !all.has_errors()},
+                                             {"exit_code", static_cast<int>(code)},
+                                             {"diagnostics", diagnostics_to_json(all)}},
+                                        2)
                       << "\n";
         else
             print_human(all);
@@ -168,7 +169,7 @@ ExitCode run_validate(const ValidateOptions& options) {
         if (options.json) {
             result["exit_code"] = static_cast<int>(code);
             result["diagnostics"] = diagnostics_to_json(all);
-            std::cout << result.dump(2) << "\n";
+            std::cout << dump_json_text(result, 2) << "\n";
         } else {
             print_human(all);
         }

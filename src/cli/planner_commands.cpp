@@ -9,6 +9,7 @@
 
 #include "cli/commands.h"
 #include "core/diagnostic.h"
+#include "core/json_text.h"
 #include "pddl/reader.h"
 #include "planner/planner.h"
 
@@ -152,7 +153,7 @@ void run_plan(const PlanArguments& args, Context& context) {
             j["length"] = result.plan->steps.size();
             j["cost"] = result.cost;
         }
-        std::cout << j.dump(2) << "\n";
+        std::cout << dump_json_text(j, 2) << "\n";
     } else {
         if (args.out.empty()) std::cout << text;
         std::cerr << "status: " << planner::to_string(result.status) << "\n";

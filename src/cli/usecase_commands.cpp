@@ -13,6 +13,7 @@
 #include "cli/diagnostics_output.h"
 #include "compiler/bundle.h"
 #include "compiler/compiler.h"
+#include "core/json_text.h"
 
 namespace optio::cli {
 
@@ -51,7 +52,7 @@ ExitCode run_check(const UseCaseOptions& options) {
         json out{{"use_case", options.use_case},
                  {"ok", !diagnostics.has_errors()},
                  {"diagnostics", diagnostics_to_json(diagnostics)}};
-        std::cout << out.dump(2) << "\n";
+        std::cout << dump_json_text(out, 2) << "\n";
     } else {
         print_human(diagnostics, options.infos);
         if (!diagnostics.has_errors()) {

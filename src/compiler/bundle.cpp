@@ -193,7 +193,7 @@ std::string manifest_json(const Manifest& m) {
     }
     root["predicates"] = predicates;
     root["fallback"] = m.fallback;
-    return root.dump(2) + "\n";
+    return dump_json_text(root, 2) + "\n";
 }
 
 Result<std::vector<std::string>> write_bundle(const Bundle& bundle, const std::string& folder) {

@@ -1,5 +1,5 @@
 // parse_json_text: the one way Optio reads JSON from outside (robot messages,
-// bundle manifests). Never throws: every failure of nlohmann's parser
+// bundle manifests); dump_json_text the one way it writes JSON. Never throws: every failure of nlohmann's parser
 // (syntax, a number out of double range such as 1e999, nesting deeper than
 // the limit) becomes one diagnostic at file:line:col, with a message that
 // says what was expected instead of nlohmann's exception text.
@@ -118,6 +118,14 @@ inline Result<nlohmann::json> parse_json_text(std::string_view text, const std::
         line_start, std::min<std::size_t>(
                         200, (line_end == std::string_view::npos ? text.size() : line_end) - line_start)));
     return diagnostic;
+}
+
+// The one way Optio writes JSON: never throws. Text that is not valid UTF-8
+// (a file name or a value read from a robot, say) is written with U+FFFD in
+// place of each bad byte, where nlohmann's dump() would throw type_error 316.
+template <typename Json>
+std::string dump_json_text(const Json& value, int indent = -1) {
+    return value.dump(indent, ' ', false, Json::error_handler_t::replace);
 }
 
 }  // namespace optio

@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
 #include "core/version.h"
 #include "server/json_yaml.h"
 
@@ -348,7 +349,7 @@ struct StudioApi::Call {
 
     void publish(EventHub& events, const std::string& type, json data) const {
         data["client"] = client;
-        events.publish(type, data.dump());
+        events.publish(type, dump_json_text(data));
     }
 };
 

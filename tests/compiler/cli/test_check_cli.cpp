@@ -1,9 +1,12 @@
 // `optio check USECASE --json` as the studio and scripts run it: a real
 // process, the shared JSON diagnostic shape, the documented exit bands.
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "run_command.h"
 
@@ -53,3 +56,17 @@ TEST(CheckCli, BadUseCaseExitsTwoWithTheLocatedDiagnostic) {
 }
 
 }  // namespace
+
+// Regression: a name that is not valid UTF-8 made `--json` throw in nlohmann's
+// dump (internal error, exit 3); now the bad byte is written as U+FFFD.
+TEST(CheckCli, InvalidUtf8InTheUseCaseStillGivesJsonAndExitTwo) {
+    const auto file =
+        std::filesystem::temp_directory_path() / ("optio-bad-utf8-" + std::to_string(::getpid()) + ".yaml");
+    std::ofstream(file) << "name: x\xff\nrobot: clarc\n";
+    const Outcome run = optio_check(file.string(), CLARC);
+    std::filesystem::remove(file);
+    EXPECT_EQ(run.exit_code, 2) << run.out;
+    const auto json = nlohmann::json::parse(run.out);
+    EXPECT_FALSE(json.at("ok").get<bool>());
+    EXPECT_NE(run.out.find("x\xef\xbf\xbd"), std::string::npos) << run.out;
+}
