@@ -1,5 +1,8 @@
 #include "planner/grounding.h"
 
+#include "planner/axioms.h"
+#include "planner/condition_axioms.h"
+
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -539,11 +542,21 @@ void Grounder::trigger(std::uint32_t atom) {
 
 // ---------------------------------------------------------------- ground form
 
+// A resource guard only: conditions that would exceed GroundingOptions::max_dnf_before_axioms are
+// compiled to derived predicates first (condition_axioms.h), so they stay below it.
 void Grounder::limit(const Dnf& d, const SourceSpan& span) {
     if (d.size() > options_.max_dnf_alternatives)
         fail("planner.dnf-too-large", span,
              "condition has more than " + std::to_string(options_.max_dnf_alternatives) +
-                 " alternatives once brought to disjunctive normal form");
+                 " alternatives in disjunctive normal form although its larger parts became derived "
+                 "predicates (raise GroundingOptions::max_dnf_alternatives)");
+}
+
+// A disjunction with a true alternative is true (static atoms fold to it): one empty clause.
+static bool has_empty_clause(const Dnf& d) {
+    return std::any_of(d.begin(), d.end(), [](const Clause& c) {
+        return c.positive.empty() && c.negative.empty() && c.numeric.empty();
+    });
 }
 
 Dnf Grounder::product(const Dnf& a, const Dnf& b) {
@@ -635,6 +648,7 @@ Dnf Grounder::dnf(const Scope& scope, ConditionId id, Binding& binding, bool neg
                 Dnf out = dnf(scope, node.children[0], binding, true);
                 Dnf b = dnf(scope, node.children[1], binding, false);
                 out.insert(out.end(), b.begin(), b.end());
+                if (has_empty_clause(out)) return TRUE;
                 limit(out, node.span);
                 return out;
             }
@@ -651,6 +665,7 @@ Dnf Grounder::dnf(const Scope& scope, ConditionId id, Binding& binding, bool neg
                     out = product(out, d);
                     if (out.empty()) return out;
                 } else {
+                    if (has_empty_clause(d)) return TRUE;
                     out.insert(out.end(), d.begin(), d.end());
                 }
                 limit(out, node.span);
@@ -661,16 +676,20 @@ Dnf Grounder::dnf(const Scope& scope, ConditionId id, Binding& binding, bool neg
         case ConditionKind::forall: {
             const bool is_and = (node.kind == ConditionKind::forall) != negated;
             Dnf out = is_and ? TRUE : FALSE;
+            bool is_true = false;
             for_each_binding(node.bound, *scope.variables, binding, [&] {
-                if (is_and && out.empty()) return;  // already false
+                if ((is_and && out.empty()) || is_true) return;  // already decided
                 Dnf d = dnf(scope, node.children[0], binding, negated);
-                if (is_and)
+                if (is_and) {
                     out = product(out, d);
-                else
+                } else if (has_empty_clause(d)) {
+                    is_true = true;
+                } else {
                     out.insert(out.end(), d.begin(), d.end());
+                }
                 limit(out, node.span);
             });
-            return out;
+            return is_true ? TRUE : out;
         }
     }
     return FALSE;
@@ -986,10 +1005,6 @@ void Grounder::build_metric() {
 }
 
 GroundTask Grounder::run() {
-    if (!domain_.axioms.empty())
-        fail("planner.derived-predicates", domain_.axioms.front().span,
-             "the embedded planner does not plan with derived predicates yet (the reader, the writer and "
-             "the validator support them; an external planner can plan them)");
     classify_symbols();
     build_type_table();
     build_schemas();
@@ -1100,8 +1115,18 @@ GroundTask Grounder::run() {
 Result<GroundTask> ground(const pddl::Domain& domain, const pddl::Problem& problem,
                           const GroundingOptions& options) {
     try {
-        Grounder grounder(domain, problem, options);
-        return grounder.run();
+        // Derived predicates, and conditions too large for DNF, ground through pseudo-actions.
+        ConditionAxiomOptions compile;
+        compile.max_dnf = options.max_dnf_before_axioms;
+        std::optional<CompiledConditions> compiled = compile_condition_axioms(domain, problem, compile);
+        if (!compiled) {
+            Grounder grounder(domain, problem, options);
+            return grounder.run();
+        }
+        Grounder grounder(compiled->domain, compiled->problem ? *compiled->problem : problem, options);
+        GroundTask task = grounder.run();
+        split_axioms(task, compiled->real_actions, compiled->strata);
+        return task;
     } catch (const DiagnosticError& error) {
         return Result<GroundTask>(error.diagnostic());
     } catch (const TimeUp&) {

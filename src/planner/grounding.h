@@ -26,11 +26,17 @@ namespace optio::planner {
 
 struct GroundingOptions {
     std::optional<std::chrono::steady_clock::time_point> deadline;  // gives planner.time-limit
+    // A condition whose DNF could exceed this many alternatives has its larger parts compiled to
+    // derived predicates (condition_axioms.h) instead of being split.
+    std::size_t max_dnf_before_axioms = 256;
+    // Resource guard, above the former: never reached unless max_dnf_before_axioms is raised.
     std::size_t max_dnf_alternatives = 4096;
 };
 
-// Diagnostics: planner.time-limit, planner.nonlinear-expression,
-// planner.dnf-too-large, planner.unsupported.
+// Derived predicates (the domain's axioms, and those made for large conditions) become
+// GroundTask::axioms, evaluated in every state (axioms.h).
+// Diagnostics: planner.time-limit, planner.nonlinear-expression, planner.unstratified-axioms,
+// planner.condition-too-deep, planner.dnf-too-large (resource guard), planner.unsupported.
 [[nodiscard]] Result<GroundTask> ground(const pddl::Domain& domain, const pddl::Problem& problem,
                                         const GroundingOptions& options = {});
 

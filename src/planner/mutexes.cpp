@@ -63,7 +63,8 @@ std::size_t MutexTable::pair_count() const {
 MutexTable find_mutexes(const GroundTask& task, const State& state, const MutexOptions& options) {
     MutexTable table;
     const std::size_t n = task.fact_count();
-    if (n == 0 || n > options.max_facts) return table;
+    // h^2 knows no axioms: it would find derived facts unreachable and call them mutex with all.
+    if (n == 0 || n > options.max_facts || !task.axioms.empty()) return table;
     const std::size_t words = (n + 63) / 64;
     std::vector<std::uint64_t> rows(n * words, 0);
     auto row = [&](std::size_t f) { return &rows[f * words]; };

@@ -82,7 +82,7 @@ bool replays(const GroundTask& task, const State& initial, const Condition& goal
     State s = initial;
     for (OperatorId op : plan) {
         if (!applicable(task.actions[op.index()], s)) return false;
-        s = successor(task.actions[op.index()], s);
+        s = successor(task, task.actions[op.index()], s);
     }
     return holds(goal, s);
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "planner/axioms.h"
+
 namespace optio::planner {
 
 std::string symbol_key(std::uint32_t symbol, const std::vector<pddl::ObjectId>& args) {
@@ -27,7 +29,10 @@ std::string GroundTask::fact_name(FactId fact, const pddl::Domain& domain,
                                   const pddl::Problem& problem) const {
     const GroundFact& f = facts[fact.index()];
     if (!f.predicate.valid()) return "(goal-reached)";
-    std::string text = "(" + domain.predicate(f.predicate).name;
+    // Predicates past the domain's own name conditions compiled to axioms (planner/condition_axioms.h).
+    std::string text = f.predicate.index() < domain.predicates.size()
+                           ? "(" + domain.predicate(f.predicate).name
+                           : "(optio-condition-" + std::to_string(f.predicate.index() - domain.predicates.size());
     for (pddl::ObjectId arg : f.args) text += " " + problem.object(arg).name;
     return text + ")";
 }
@@ -38,6 +43,7 @@ State make_state(const GroundTask& task, const std::vector<FactId>& facts,
     state.words.assign((task.fact_count() + 63) / 64, 0);
     for (FactId f : facts) state.set(f);
     state.values = values;
+    if (task.axiom_evaluator) task.axiom_evaluator->evaluate(state);
     return state;
 }
 
@@ -112,6 +118,12 @@ State successor(const GroundAction& action, const State& state) {
         for (const NumericEffect& e : effect->numeric)
             next.values[e.variable.index()] =
                 apply_numeric(e, state.values[e.variable.index()], state.values);
+    return next;
+}
+
+State successor(const GroundTask& task, const GroundAction& action, const State& state) {
+    State next = successor(action, state);
+    if (task.axiom_evaluator) task.axiom_evaluator->evaluate(next);
     return next;
 }
 

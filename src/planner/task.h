@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -89,6 +90,17 @@ struct NumericVariable {
     std::vector<pddl::ObjectId> args;
 };
 
+// A ground axiom (a rule of a derived predicate, planner/axioms.h): `head` holds in a state when
+// `body` does. Derived facts are never in effects; they are evaluated after every state change,
+// stratum by stratum (a body's negative literals on derived facts are of lower strata).
+struct GroundAxiom {
+    FactId head;
+    Condition body;
+    std::uint32_t stratum = 0;
+};
+
+class AxiomEvaluator;
+
 // A goal in disjunctive normal form: one Condition per alternative.
 struct Goal {
     std::vector<Condition> alternatives;
@@ -113,6 +125,8 @@ struct GroundTask {
     std::vector<GroundFact> facts;
     std::vector<NumericVariable> numeric_vars;
     std::vector<GroundAction> actions;
+    std::vector<GroundAxiom> axioms;  // by stratum; empty for tasks without derived predicates
+    std::shared_ptr<const AxiomEvaluator> axiom_evaluator;  // built from `axioms` when there are some
     std::vector<FactId> initial_facts;
     std::vector<double> initial_values;  // one per numeric variable
     Condition goal;                      // single conjunction (disjunctive goals use artificial actions)
@@ -143,6 +157,7 @@ struct State {
 
 constexpr double NUMERIC_EPSILON = 1e-9;
 
+// States built here and by successor(task, ...) hold their derived facts (the axioms evaluated).
 [[nodiscard]] State make_state(const GroundTask& task, const std::vector<FactId>& facts,
                                const std::vector<double>& values);
 [[nodiscard]] State initial_state(const GroundTask& task);
@@ -151,7 +166,10 @@ constexpr double NUMERIC_EPSILON = 1e-9;
 [[nodiscard]] bool holds(const Condition& condition, const State& state);
 [[nodiscard]] bool applicable(const GroundAction& action, const State& state);
 // Applies `action` (conditional effects evaluated in `state`); deletes before adds.
+// Derived facts are left as they were: searches use the overload with the task.
 [[nodiscard]] State successor(const GroundAction& action, const State& state);
+// The same, then the task's axioms evaluated in the new state.
+[[nodiscard]] State successor(const GroundTask& task, const GroundAction& action, const State& state);
 [[nodiscard]] bool is_goal(const GroundTask& task, const State& state);
 
 // Applicable-operator lookup that touches only actions triggered by true facts.

@@ -38,17 +38,16 @@ TEST(WildInputs, VarsArePlannedAsParameters) {
     EXPECT_EQ(args, (std::vector<std::string>{"box", "a", "b"}));
 }
 
-TEST(WildInputs, DerivedPredicatesAreRefusedAtTheFirstAxiom) {
+TEST(WildInputs, DerivedPredicatesArePlanned) {
+    // Once refused with planner.derived-predicates; tests/planner/test_axioms.cpp covers axioms.
     const auto t =
         testing::load(pddl_fixture("domain_ok_derived.pddl"), pddl_fixture("problem_ok_derived.pddl"));
     EmbeddedPlanner planner;
     const PlanResult r = planner.plan(t.domain, t.problem, PlanOptions{});
-    EXPECT_EQ(r.status, PlanStatus::input_error);
-    ASSERT_FALSE(r.diagnostics.empty());
-    const Diagnostic& d = r.diagnostics.items().front();
-    EXPECT_EQ(d.code, "planner.derived-predicates");
-    EXPECT_EQ(d.span.file, pddl_fixture("domain_ok_derived.pddl"));
-    EXPECT_EQ(d.span.line, 11u);
+    ASSERT_EQ(r.status, PlanStatus::solved) << format_diagnostics(r.diagnostics);
+    ASSERT_TRUE(r.plan);
+    EXPECT_TRUE(testing::plan_is_valid(t, *r.plan));
+    EXPECT_EQ(r.plan->steps.size(), 2u);  // switch a (lights b through the door), switch c
 }
 
 }  // namespace

@@ -207,11 +207,12 @@ private:
 
     void select(std::uint32_t u, int layer, std::vector<OperatorId>* preferred) {
         const RelaxedUnit& unit = relaxed_.units[u];
-        const std::uint64_t key =
-            (static_cast<std::uint64_t>(unit.action.value()) << 32) | static_cast<std::uint32_t>(layer);
+        // Axioms are keyed by unit (high bit set): they belong to no operator.
+        const std::uint64_t owner = unit.axiom ? (std::uint64_t{1} << 31) | u : unit.action.value();
+        const std::uint64_t key = (owner << 32) | static_cast<std::uint32_t>(layer);
         if (!selected_.insert(key).second) return;
         value_ += unit.cost;
-        if (layer == 0 && preferred) preferred->push_back(unit.action);
+        if (layer == 0 && preferred && !unit.axiom) preferred->push_back(unit.action);
         for (FactId f : unit.add) mark(f);
         for (FactId p : unit.precondition) {
             const int l = fact_layer_[p.index()];
@@ -340,7 +341,8 @@ private:
             // FF's helpful actions: every layer-0 achiever of a layer-1 goal.
             for (FactId f : goal_at_[1])
                 for (std::uint32_t u : relaxed_.achievers[f.index()])
-                    if (unit_layer_[u] == 0) preferred->push_back(relaxed_.units[u].action);
+                    if (unit_layer_[u] == 0 && !relaxed_.units[u].axiom)
+                        preferred->push_back(relaxed_.units[u].action);
             std::sort(preferred->begin(), preferred->end());
             preferred->erase(std::unique(preferred->begin(), preferred->end()), preferred->end());
         }

@@ -133,7 +133,7 @@ private:
             if (u == NO_UNIT || unit_mark_[u] == stamp_) continue;
             unit_mark_[u] = stamp_;
             const RelaxedUnit& unit = relaxed_.units[u];
-            if (action_mark_[unit.action.index()] != stamp_) {
+            if (!unit.axiom && action_mark_[unit.action.index()] != stamp_) {
                 action_mark_[unit.action.index()] = stamp_;
                 value += unit.cost;
                 if (preferred && std::all_of(unit.precondition.begin(), unit.precondition.end(),

@@ -48,6 +48,16 @@ RelaxedTask build_relaxed_task(const GroundTask& task, bool use_costs) {
         }
         if (!main.add.empty() || !main.numeric_effects.empty()) add_unit(std::move(main));
     }
+    // Negative literals are ignored, as for actions (negation as failure widens the relaxation).
+    for (const GroundAxiom& axiom : task.axioms) {
+        RelaxedUnit unit;
+        unit.axiom = true;
+        unit.precondition = axiom.body.positive;
+        for (const NumericCondition& c : axiom.body.numeric) unit.numeric_precondition.push_back(&c);
+        unit.add = {axiom.head};
+        unit.cost = 0.0;
+        add_unit(std::move(unit));
+    }
     return r;
 }
 

@@ -1,5 +1,7 @@
 // Shared by the relaxation heuristics: an action split into relaxed units
-// (its unconditional part, and one unit per conditional effect).
+// (its unconditional part, and one unit per conditional effect). Ground axioms
+// are units too, of cost 0 and marked `axiom` (as Fast Downward relaxes them):
+// they belong to no operator, so they are never preferred nor counted.
 #pragma once
 
 #include <vector>
@@ -9,7 +11,8 @@
 namespace optio::planner::heuristics {
 
 struct RelaxedUnit {
-    OperatorId action;
+    OperatorId action;  // invalid for an axiom
+    bool axiom = false;
     std::vector<FactId> precondition;
     std::vector<const NumericCondition*> numeric_precondition;
     std::vector<FactId> add;

@@ -210,7 +210,7 @@ private:
             for (FactId f : l.facts) {
                 graph_.by_fact[f.index()].push_back(LandmarkId(remap[i]));
                 for (std::uint32_t u : relaxed_.achievers[f.index()])
-                    achievers.insert(relaxed_.units[u].action);
+                    if (!relaxed_.units[u].axiom) achievers.insert(relaxed_.units[u].action);
             }
             l.achievers.assign(achievers.begin(), achievers.end());
         }

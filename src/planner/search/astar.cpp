@@ -49,7 +49,7 @@ SearchResult weighted_astar(const GroundTask& task, const State& initial, const 
         generator.applicable_operators(state, applicable);
         for (OperatorId op : applicable) {
             const double ng = gv + space.cost(op);
-            State next = successor(task.actions[op.index()], state);
+            State next = successor(task, task.actions[op.index()], state);
             auto [nid, inserted] = space.insert(next, id, op);
             ++result.statistics.generated;
             if (inserted) {

@@ -48,7 +48,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
             }
             if (ops.empty()) ops = applicable_ops;
             for (OperatorId op : ops) {
-                State next = successor(task.actions[op.index()], state);
+                State next = successor(task, task.actions[op.index()], state);
                 auto [nid, inserted] = space.insert(next, id, op);
                 if (!inserted) continue;
                 ++result.statistics.generated;

@@ -91,7 +91,7 @@ std::optional<SearchOutcome> LazyGreedySearch::step(Entry entry) {
         state = initial_;
     } else {
         parent_state = space_.state(entry.parent);
-        state = successor(task_.actions[entry.op.index()], parent_state);
+        state = successor(task_, task_.actions[entry.op.index()], parent_state);
         g = g_values_[entry.parent] + space_.cost(entry.op);
         id = space_.insert(state, entry.parent, entry.op).first;
         ++result_.statistics.generated;
