@@ -40,7 +40,7 @@ public:
 private:
     struct Rule {
         FactId head;
-        Condition fixed;                   // tested once, when the rule's stratum starts
+        Condition fixed;                    // tested once, when the rule's stratum starts
         std::uint32_t recursive_count = 0;  // positive literals on derived facts of the same stratum
     };
     struct Stratum {
@@ -50,7 +50,7 @@ private:
 
     std::vector<Rule> rules_;
     std::vector<Stratum> strata_;
-    std::vector<std::uint64_t> derived_mask_;             // per state word
+    std::vector<std::uint64_t> derived_mask_;           // per state word
     std::vector<std::vector<std::uint32_t>> watchers_;  // derived fact -> rules of its stratum using it
 };
 

@@ -169,7 +169,8 @@ private:
             case ConditionKind::conjunction:
             case ConditionKind::disjunction: {
                 std::vector<Compiled> parts;
-                for (ConditionId child : node.children) parts.push_back(compile(s, child, positive, depth + 1));
+                for (ConditionId child : node.children)
+                    parts.push_back(compile(s, child, positive, depth + 1));
                 return junction(s, (node.kind == ConditionKind::conjunction) == positive, std::move(parts),
                                 node.span);
             }
@@ -222,7 +223,8 @@ private:
                         const SourceSpan& span) {
         const auto limit = static_cast<double>(options_.max_dnf);
         double objects = 1.0;
-        for (VariableId v : bound) objects = std::min(SIZE_CAP, objects * objects_of((*s.variables)[v.index()]));
+        for (VariableId v : bound)
+            objects = std::min(SIZE_CAP, objects * objects_of((*s.variables)[v.index()]));
         double size = 1.0;
         if (!body.fixed) {
             size = is_forall ? (body.size <= 1.0 ? 1.0 : std::min(SIZE_CAP, std::pow(body.size, objects)))
@@ -315,7 +317,8 @@ private:
         collect_variables(*s.formulas, id, free, bound);
         std::sort(free.begin(), free.end());
         pddl::Predicate predicate;
-        predicate.name = "optio-condition-" + std::to_string(out_.predicates.size() - original_.predicates.size());
+        predicate.name =
+            "optio-condition-" + std::to_string(out_.predicates.size() - original_.predicates.size());
         predicate.span = span;
         pddl::Axiom axiom;
         Remap remap(s.variables->size(), UINT32_MAX);
@@ -358,7 +361,8 @@ private:
     }
 
     // Disjuncts of the body, each with its top-level existential variables lifted out.
-    void split_body(const Formulas& f, ConditionId id, std::vector<ConditionId>& disjuncts, std::size_t depth) {
+    void split_body(const Formulas& f, ConditionId id, std::vector<ConditionId>& disjuncts,
+                    std::size_t depth) {
         const ConditionNode& n = f.at(id);
         check_depth(depth, n.span);
         if (n.kind == ConditionKind::disjunction && !n.children.empty()) {
@@ -411,7 +415,8 @@ private:
             ConditionNode body;
             body.kind = ConditionKind::conjunction;
             body.span = axiom.span;
-            for (ConditionId c : conjuncts) body.children.push_back(copy_condition(out_.formulas, c, out_.formulas, remap, 0));
+            for (ConditionId c : conjuncts)
+                body.children.push_back(copy_condition(out_.formulas, c, out_.formulas, remap, 0));
             action.precondition = out_.formulas.add(std::move(body));
             pddl::EffectNode head;
             head.kind = pddl::EffectKind::add;

@@ -1,8 +1,5 @@
 #include "planner/grounding.h"
 
-#include "planner/axioms.h"
-#include "planner/condition_axioms.h"
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
@@ -12,6 +9,9 @@
 #include <sstream>
 #include <unordered_map>
 #include <unordered_set>
+
+#include "planner/axioms.h"
+#include "planner/condition_axioms.h"
 
 namespace optio::planner {
 namespace {

@@ -30,9 +30,10 @@ std::string GroundTask::fact_name(FactId fact, const pddl::Domain& domain,
     const GroundFact& f = facts[fact.index()];
     if (!f.predicate.valid()) return "(goal-reached)";
     // Predicates past the domain's own name conditions compiled to axioms (planner/condition_axioms.h).
-    std::string text = f.predicate.index() < domain.predicates.size()
-                           ? "(" + domain.predicate(f.predicate).name
-                           : "(optio-condition-" + std::to_string(f.predicate.index() - domain.predicates.size());
+    std::string text =
+        f.predicate.index() < domain.predicates.size()
+            ? "(" + domain.predicate(f.predicate).name
+            : "(optio-condition-" + std::to_string(f.predicate.index() - domain.predicates.size());
     for (pddl::ObjectId arg : f.args) text += " " + problem.object(arg).name;
     return text + ")";
 }
