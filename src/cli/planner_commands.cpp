@@ -68,6 +68,7 @@ nlohmann::json statistics_json(const planner::PlanStatistics& s) {
     nlohmann::json j = {{"facts", s.facts},
                         {"actions", s.actions},
                         {"numeric_variables", s.numeric_variables},
+                        {"axioms", s.axioms},
                         {"grounding_seconds", s.grounding_seconds},
                         {"search_seconds", s.search_seconds},
                         {"total_seconds", s.total_seconds},
@@ -159,7 +160,7 @@ void run_plan(const PlanArguments& args, Context& context) {
         if (result.plan)
             std::cerr << "plan length: " << result.plan->steps.size() << "\ncost: " << result.cost << "\n";
         std::cerr << "facts: " << s.facts << "\nactions: " << s.actions
-                  << "\nnumeric variables: " << s.numeric_variables
+                  << "\nnumeric variables: " << s.numeric_variables << "\naxioms: " << s.axioms
                   << "\ngrounding time: " << s.grounding_seconds << " s\nsearch time: " << s.search_seconds
                   << " s\ntotal time: " << s.total_seconds << " s\nexpansions: " << s.expansions
                   << "\nevaluations: " << s.evaluations << "\npeak memory: " << s.peak_memory_mb << " MB\n";

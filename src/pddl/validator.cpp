@@ -55,6 +55,7 @@ public:
             strata_ = axiom_strata(domain);
             derived_.assign(domain.predicates.size(), 0);
             for (const Axiom& a : domain.axioms) derived_[a.predicate.index()] = 1;
+            find_recursive_strata();
             derive();
         }
     }
@@ -139,10 +140,34 @@ private:
     }
 
     bool object_fits(ObjectId object, const std::vector<TypeId>& types) const {
-        for (TypeId have : problem_.object(object).types)
-            for (TypeId want : types)
-                if (domain_.is_subtype(have, want)) return true;
+        for (TypeId want : types)
+            if (objects_of(want)[object.index()]) return true;
         return false;
+    }
+
+    const std::vector<ObjectId>& object_list(TypeId type) const {
+        if (object_lists_.size() <= type.index()) object_lists_.resize(domain_.types.size());
+        std::vector<ObjectId>& list = object_lists_[type.index()];
+        if (list.empty()) {
+            const std::vector<char>& row = objects_of(type);
+            for (std::size_t o = 0; o < row.size(); ++o)
+                if (row[o]) list.emplace_back(o);
+        }
+        return list;
+    }
+
+    // Per type, which objects have it: built on first use (the axioms ask for every binding of
+    // their parameters in every state, so each test must be cheap).
+    const std::vector<char>& objects_of(TypeId type) const {
+        if (objects_of_.size() <= type.index()) objects_of_.resize(domain_.types.size());
+        std::vector<char>& row = objects_of_[type.index()];
+        if (row.empty()) {
+            row.assign(problem_.objects.size(), 0);
+            for (std::size_t o = 0; o < problem_.objects.size(); ++o)
+                for (TypeId have : problem_.objects[o].types)
+                    if (domain_.is_subtype(have, type)) row[o] = 1;
+        }
+        return row;
     }
 
     std::string fluent_text(const Key& k) const {
@@ -202,6 +227,13 @@ private:
                           Body&& body) const {
         if (index == bound.size()) return body();
         const Variable& variable = (*scope.variables)[bound[index].index()];
+        if (variable.types.size() == 1) {  // the usual case: only the objects of that type
+            for (ObjectId o : object_list(variable.types[0])) {
+                scope.binding[bound[index].index()] = o;
+                if (!for_each_binding(scope, bound, index + 1, body)) return false;
+            }
+            return true;
+        }
         for (std::size_t o = 0; o < problem_.objects.size(); ++o) {
             if (!object_fits(ObjectId(o), variable.types)) continue;
             scope.binding[bound[index].index()] = ObjectId(o);
@@ -214,7 +246,13 @@ private:
         const ConditionNode& node = scope.formulas->at(id);
         switch (node.kind) {
             case ConditionKind::truth: return true;
-            case ConditionKind::atom: return atoms_.count(key(scope, node.predicate.value(), node.args)) != 0;
+            case ConditionKind::atom: {
+                // A scratch key: atoms are looked up for every binding of every axiom in every state.
+                scratch_.clear();
+                scratch_.push_back(node.predicate.value());
+                for (const Term& t : node.args) scratch_.push_back(resolve(scope, t).value());
+                return atoms_.count(scratch_) != 0;
+            }
             case ConditionKind::equality: return resolve(scope, node.args[0]) == resolve(scope, node.args[1]);
             case ConditionKind::compare:
                 return compare(node.comparator, eval(scope, node.lhs), eval(scope, node.rhs));
@@ -395,6 +433,27 @@ private:
 
     const Domain& domain_;
     const Problem& problem_;
+    void find_recursive_strata() {
+        if (strata_.empty()) return;
+        std::vector<std::size_t> level(domain_.predicates.size(), SIZE_MAX);
+        for (std::size_t i = 0; i < domain_.axioms.size(); ++i)
+            level[domain_.axioms[i].predicate.index()] = strata_[i];
+        recursive_.assign(*std::max_element(strata_.begin(), strata_.end()) + 1, 0);
+        for (std::size_t i = 0; i < domain_.axioms.size(); ++i) {
+            std::vector<ConditionId> stack{domain_.axioms[i].condition};  // explicit stack, no recursion
+            while (!stack.empty()) {
+                const ConditionId id = stack.back();
+                stack.pop_back();
+                if (!id.valid()) continue;
+                const ConditionNode& node = domain_.formulas.at(id);
+                if (node.kind == ConditionKind::atom && node.predicate.valid() &&
+                    node.predicate.index() < level.size() && level[node.predicate.index()] == strata_[i])
+                    recursive_[strata_[i]] = 1;
+                stack.insert(stack.end(), node.children.begin(), node.children.end());
+            }
+        }
+    }
+
     // The derived atoms of the current state: the least fixpoint of the axioms, stratum by stratum
     // (a stratum's negative uses are of lower strata, complete when it starts). Axioms over
     // undefined fluents do not fire.
@@ -404,8 +463,10 @@ private:
         if (strata_.empty()) return;  // not stratified: refused by the reader
         const std::size_t top = *std::max_element(strata_.begin(), strata_.end());
         for (std::size_t stratum = 0; stratum <= top; ++stratum) {
+            // A stratum without recursion is complete after one pass.
             for (bool changed = true; changed;) {
                 changed = false;
+                const bool again = recursive_[stratum] != 0;
                 for (std::size_t i = 0; i < domain_.axioms.size(); ++i) {
                     if (strata_[i] != stratum) continue;
                     const Axiom& axiom = domain_.axioms[i];
@@ -413,11 +474,11 @@ private:
                     scope.binding.resize(axiom.variables.size());
                     std::vector<VariableId> parameters;
                     for (std::size_t p = 0; p < axiom.parameter_count; ++p) parameters.emplace_back(p);
+                    Key k;
                     for_each_binding(scope, parameters, 0, [&] {
-                        std::vector<ObjectId> args(
-                            scope.binding.begin(),
-                            scope.binding.begin() + static_cast<long>(axiom.parameter_count));
-                        Key k = key(axiom.predicate.value(), args);
+                        k.assign(1, axiom.predicate.value());
+                        for (std::size_t p = 0; p < axiom.parameter_count; ++p)
+                            k.push_back(scope.binding[p].value());
                         if (atoms_.count(k) != 0) return true;
                         bool fires = false;
                         try {
@@ -426,8 +487,8 @@ private:
                             fires = false;
                         }
                         if (fires) {
-                            atoms_.insert(std::move(k));
-                            changed = true;
+                            atoms_.insert(k);
+                            changed = again;
                         }
                         return true;
                     });
@@ -436,8 +497,12 @@ private:
         }
     }
 
-    std::vector<std::size_t> strata_;  // of each axiom
-    std::vector<char> derived_;        // per predicate
+    mutable std::vector<std::vector<char>> objects_of_;        // per type, per object (objects_of)
+    mutable std::vector<std::vector<ObjectId>> object_lists_;  // per type, its objects (object_list)
+    std::vector<std::size_t> strata_;                          // of each axiom
+    std::vector<char> recursive_;  // per stratum: an axiom uses a predicate of its own stratum
+    mutable Key scratch_;          // holds(): the atom looked up
+    std::vector<char> derived_;    // per predicate
     std::unordered_set<Key, KeyHash> atoms_;
     std::unordered_map<Key, double, KeyHash> fluents_;
     std::size_t steps_done_ = 0;

@@ -18,26 +18,45 @@ AxiomEvaluator::AxiomEvaluator(const GroundTask& task)
         const auto id = static_cast<std::uint32_t>(rules_.size());
         Rule rule;
         rule.head = axiom.head;
-        rule.fixed.negative = axiom.body.negative;
-        rule.fixed.numeric = axiom.body.numeric;
+        rule.begin = static_cast<std::uint32_t>(literals_.size());
         for (FactId f : axiom.body.positive) {
             if (stratum_of_fact[f.index()] == axiom.stratum) {
                 watchers_[f.index()].push_back(id);
-                ++rule.recursive_count;
+                ++rule.recursive;
             } else {
-                rule.fixed.positive.push_back(f);
+                literals_.push_back(f);
             }
         }
-        rules_.push_back(std::move(rule));
+        rule.negative = static_cast<std::uint32_t>(literals_.size());
+        literals_.insert(literals_.end(), axiom.body.negative.begin(), axiom.body.negative.end());
+        rule.end = static_cast<std::uint32_t>(literals_.size());
+        if (!axiom.body.numeric.empty()) {
+            rule.numeric = static_cast<std::uint32_t>(numeric_.size());
+            numeric_.push_back(axiom.body.numeric);
+        }
+        rules_.push_back(rule);
         strata_.back().last = static_cast<std::uint32_t>(rules_.size());
     }
+}
+
+bool AxiomEvaluator::fixed_part_holds(const Rule& rule, const State& state) const {
+    for (std::uint32_t i = rule.begin; i < rule.negative; ++i)
+        if (!state.has(literals_[i])) return false;
+    for (std::uint32_t i = rule.negative; i < rule.end; ++i)
+        if (state.has(literals_[i])) return false;
+    if (rule.numeric != UINT32_MAX)
+        for (const NumericCondition& c : numeric_[rule.numeric])
+            if (!holds(c, state.values)) return false;
+    return true;
 }
 
 void AxiomEvaluator::evaluate(State& state) const {
     for (std::size_t w = 0; w < derived_mask_.size(); ++w) state.words[w] &= ~derived_mask_[w];
     constexpr std::uint32_t INACTIVE = UINT32_MAX;
-    std::vector<std::uint32_t> waiting(rules_.size(), INACTIVE);
-    std::vector<FactId> queue;
+    // Scratch kept per thread: evaluate() runs once per state the search generates.
+    thread_local std::vector<std::uint32_t> waiting;
+    thread_local std::vector<FactId> queue;
+    waiting.assign(rules_.size(), INACTIVE);
     auto fire = [&](const Rule& rule) {
         if (state.has(rule.head)) return;
         state.set(rule.head);
@@ -47,9 +66,9 @@ void AxiomEvaluator::evaluate(State& state) const {
         queue.clear();
         for (std::uint32_t r = stratum.first; r < stratum.last; ++r) {
             const Rule& rule = rules_[r];
-            if (!holds(rule.fixed, state)) continue;
-            waiting[r] = rule.recursive_count;
-            if (rule.recursive_count == 0) fire(rule);
+            if (!fixed_part_holds(rule, state)) continue;
+            waiting[r] = rule.recursive;
+            if (rule.recursive == 0) fire(rule);
         }
         // Facts set above are still queued when every rule of the stratum is counted: none is missed.
         for (std::size_t i = 0; i < queue.size(); ++i)

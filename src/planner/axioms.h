@@ -38,17 +38,27 @@ public:
     }
 
 private:
+    // Literals in one array: a rule's fixed positive ones are literals_[begin, negative), its
+    // negative ones [negative, end) (tested once, when its stratum starts); `recursive` counts its
+    // positive literals on derived facts of its own stratum, counted down as they become true.
     struct Rule {
         FactId head;
-        Condition fixed;                    // tested once, when the rule's stratum starts
-        std::uint32_t recursive_count = 0;  // positive literals on derived facts of the same stratum
+        std::uint32_t begin = 0;
+        std::uint32_t negative = 0;
+        std::uint32_t end = 0;
+        std::uint32_t numeric = UINT32_MAX;  // index into numeric_, if the body compares numbers
+        std::uint32_t recursive = 0;
     };
     struct Stratum {
         std::uint32_t first = 0;  // rules [first, last)
         std::uint32_t last = 0;
     };
 
+    [[nodiscard]] bool fixed_part_holds(const Rule& rule, const State& state) const;
+
     std::vector<Rule> rules_;
+    std::vector<FactId> literals_;
+    std::vector<std::vector<NumericCondition>> numeric_;
     std::vector<Stratum> strata_;
     std::vector<std::uint64_t> derived_mask_;           // per state word
     std::vector<std::vector<std::uint32_t>> watchers_;  // derived fact -> rules of its stratum using it

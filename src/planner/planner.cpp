@@ -50,8 +50,13 @@ namespace {
 // whole time of 20 ms benchmark tasks, against Metric-FF's median time.)
 constexpr std::uint64_t SHORTEN_WORK = 50'000;  // expansions x ground actions
 
+// What one h_max evaluation walks: the actions, and the axioms (relaxed units too).
+std::size_t relaxed_size(const GroundTask& task) {
+    return task.actions.size() + task.axioms.size();
+}
+
 std::uint64_t shortening_budget(const GroundTask& task) {
-    const std::uint64_t actions = std::max<std::uint64_t>(1, task.actions.size());
+    const std::uint64_t actions = std::max<std::uint64_t>(1, relaxed_size(task));
     return std::min<std::uint64_t>(SHORTEN_MAX_EXPANSIONS, SHORTEN_WORK / actions);
 }
 
@@ -141,7 +146,7 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
     best.cost = plan_cost(task, best.plan);
 
     if (options.shorten_small_tasks && options.algorithm != SearchAlgorithm::astar &&
-        task.actions.size() <= SHORTEN_MAX_ACTIONS) {
+        relaxed_size(task) <= SHORTEN_MAX_ACTIONS) {
         // Only strictly cheaper plans pass the bound; exhausting it proves the first plan optimal.
         SearchOptions shorter = so;
         shorter.algorithm = SearchAlgorithm::astar;
@@ -185,6 +190,7 @@ void fill_task_statistics(const GroundTask& task, PlanStatistics& s) {
     s.facts = task.fact_count();
     s.actions = task.actions.size();
     s.numeric_variables = task.numeric_count();
+    s.axioms = task.axioms.size();
 }
 
 PlanResult grounding_failure(const Result<GroundTask>& grounded) {

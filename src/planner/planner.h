@@ -63,6 +63,7 @@ struct PlanStatistics {
     std::size_t facts = 0;
     std::size_t actions = 0;
     std::size_t numeric_variables = 0;
+    std::size_t axioms = 0;  // ground axioms (derived predicates, compiled conditions)
     double grounding_seconds = 0.0;
     double search_seconds = 0.0;
     double total_seconds = 0.0;
@@ -90,7 +91,7 @@ struct PlanOptions {
     bool shorten_small_tasks = true;
 };
 
-// Tasks with at most this many ground actions are shortened (PlanOptions::shorten_small_tasks).
+// Tasks with at most this many ground actions and axioms are shortened (PlanOptions::shorten_small_tasks).
 inline constexpr std::size_t SHORTEN_MAX_ACTIONS = 2000;
 // A* expansions allowed for shortening; past that the first plan is kept. The
 // budget shrinks with the task (50,000 expansions x actions in all, see

@@ -74,7 +74,7 @@ inline ::testing::AssertionResult plan_is_valid(const Loaded& task, const pddl::
         bool done = false;
         for (const GroundAction& a : g.actions)
             if (a.schema == plan.steps[i].action && a.args == plan.steps[i].args && applicable(a, s)) {
-                s = successor(a, s);
+                s = successor(g, a, s);
                 done = true;
                 break;
             }
