@@ -7,6 +7,11 @@ import type { Selection } from './Canvas';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
 import { elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { RunHistory } from './RunHistory';
+import { RunPanel } from './RunPanel';
+import { edgeIndex, runRoute } from './runs';
+import { useRunSession } from './runSession';
+import { Timeline } from './Timeline';
 
 // The heavy parts load on demand, so the first screen needs only React and the
 // studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
@@ -46,6 +51,7 @@ export function App() {
   const [newName, setNewName] = useState('');
   const [newRobot, setNewRobot] = useState('');
   const [hashId, setHashId] = useState(currentHashId());
+  const [hash, setHash] = useState(window.location.hash);
   const model = history?.present ?? null;
   const dirty = !!open && !!model && JSON.stringify(model) !== open.saved;
   const refreshSeq = useRef(0);
@@ -62,7 +68,7 @@ export function App() {
   useEffect(loadList, [loadList]);
 
   useEffect(() => {
-    const onHash = () => setHashId(currentHashId());
+    const onHash = () => { setHashId(currentHashId()); setHash(window.location.hash); };
     window.addEventListener('hashchange', onHash);
     return () => window.removeEventListener('hashchange', onHash);
   }, []);
@@ -173,6 +179,19 @@ export function App() {
     return set;
   }, [plan, showPlan]);
 
+  // Running (RunPanel, Timeline, RunHistory): the run shown replaces the plan on the canvas.
+  const route = runRoute(hash);
+  const running = route.page === 'usecase' && route.running && !!open;
+  const manifest = result?.files.find((f) => f.kind === 'manifest')?.text;
+  const edges = useMemo(() => edgeIndex(manifest), [manifest]);
+  const runId = running && route.page === 'usecase' ? route.run : null;
+  const [runProblem, setRunProblem] = useState('');
+  const runContext = useMemo(() => ({ edges, model, problem: runProblem || problem }), [edges, model, runProblem, problem]);
+  const session = useRunSession(runId, runContext);
+  useEffect(() => setRunProblem(session.info?.problem ?? ''), [session.info?.problem]);
+  const showRun = running && !!runId;
+  const runHashOf = (id: string | null) => (open ? `#/usecase/${open.id}/run${id ? `/${id}` : ''}` : '#/');
+
   const onDiagnostic = (d: Diagnostic) => {
     if (!model) return;
     const kind = elementKind(model, d.element);
@@ -235,7 +254,10 @@ export function App() {
             <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { void loadLayout().then(({ autoLayout }) => { change(autoLayout(model)); setLayoutSerial((n) => n + 1); }); }}>Arrange</button>
             <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
+            <a className={`simulate ${running ? 'active' : ''}`} data-testid="simulate" href={running ? `#/usecase/${open.id}` : runHashOf(null)}
+              title="Run the saved use case on the simulated robot">{running ? '✎ Edit' : '▷ Simulate'}</a>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
+            <a className="runs-link" data-testid="runs-link" href="#/runs">Runs</a>
             <span className="status" data-testid="save-status">{dirty ? 'unsaved changes' : 'all changes saved'}</span>
           </>
         )}
@@ -253,7 +275,7 @@ export function App() {
       {staleNotice && !conflict && (
         <div className="message info" data-testid="stale-notice">Someone saved this use case in another tab. Saving now will ask you which version to keep.</div>
       )}
-      {!open || !model ? (
+      {route.page === 'runs' ? <RunHistory /> : !open || !model ? (
         <main className="home" data-testid="home">
           <h1>Design what your robot does</h1>
           {entries === null ? <p>Loading…</p> : entries.length === 0 ? (
@@ -263,6 +285,7 @@ export function App() {
               {entries.map((u) => <li key={u.id}><a data-testid={`open-${u.id}`} href={`#/usecase/${u.id}`}>{u.id}</a></li>)}
             </ul>
           )}
+          <p><a href="#/runs" data-testid="home-runs">Runs: what the robots do now, and the history</a></p>
           <div className="row new-usecase">
             <input data-testid="new-usecase-name" placeholder="Name of a new use case, e.g. announcer" value={newName} onChange={(e) => setNewName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && void createUseCase()} />
             <select data-testid="new-usecase-robot" value={newRobot} onChange={(e) => setNewRobot(e.target.value)}>
@@ -277,13 +300,18 @@ export function App() {
           <Sidebar model={model} robots={robots} onChange={change} />
           <div className="center">
             <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
-              <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} plannedStates={plannedStates}
+              <Canvas model={model} selection={selection} errorElements={errorElements}
+                planSteps={showRun ? session.view.planSteps : planSteps} plannedStates={showRun ? session.view.plannedStates : plannedStates}
+                currentEdge={showRun ? session.view.currentEdge : null} currentState={showRun ? session.view.currentState : null}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
-            <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
-              onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />
+            {showRun ? <Timeline session={session} /> : <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
+              onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />}
           </div>
-          <Inspector model={model} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />
+          {running ? (
+            <RunPanel usecase={open.id} problem={problem} robot={model.robot ?? ''} dirty={dirty} session={session}
+              onOpenRun={(id) => { window.location.hash = runHashOf(id); }} onClose={() => { window.location.hash = `#/usecase/${open.id}`; }} />
+          ) : <Inspector model={model} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />}
         </div>
       )}
     </div>

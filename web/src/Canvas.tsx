@@ -21,6 +21,7 @@ interface StateData extends Record<string, unknown> {
   error: boolean;
   planned: boolean;
   focused: boolean;
+  current: boolean;  // a run's belief matches this box
   onRename: (label: string) => void;
 }
 
@@ -28,9 +29,9 @@ function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
   const [editing, setEditing] = useState(false);
   const [label, setLabel] = useState(data.label);
   const classes = ['state-box', selected ? 'selected' : '', data.error ? 'has-error' : '', data.planned ? 'in-plan' : '',
-    data.focused ? 'focused' : ''].join(' ');
+    data.focused ? 'focused' : '', data.current ? 'run-current' : ''].join(' ');
   return (
-    <div className={classes} data-testid={`state-box-${id}`}
+    <div className={classes} data-testid={`state-box-${id}`} data-current={data.current ? 'true' : undefined}
       style={{ ...stateBoxSize(data.facts), ...(data.colour ? { borderTopColor: data.colour } : {}) }}>
       <Handle type="target" position={Position.Left} />
       <div className="state-title" onDoubleClick={() => { setLabel(data.label); setEditing(true); }}>
@@ -65,6 +66,7 @@ interface EdgeData extends Record<string, unknown> {
   error: boolean;
   steps: number[];
   focused: boolean;
+  current: boolean;  // a run's running action
   // Where the label goes (flow coordinates, top-left), from placeLabels.
   label?: Rect;
 }
@@ -87,14 +89,15 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
     box = { x: labelX, y: labelY };
   }
   const planned = (data?.steps.length ?? 0) > 0;
-  const stroke = data?.error ? '#d62728' : planned ? '#f5a400' : selected || data?.focused ? '#0b5cad' : data?.colour ?? '#777';
+  const current = !!data?.current;
+  const stroke = data?.error ? '#d62728' : current ? '#1a7f37' : planned ? '#f5a400' : selected || data?.focused ? '#0b5cad' : data?.colour ?? '#777';
   return (
     <>
-      <BaseEdge id={id} path={path} markerEnd={markerEnd} style={{ stroke, strokeWidth: planned || selected ? 3 : 1.6 }} />
+      <BaseEdge id={id} path={path} markerEnd={markerEnd} style={{ stroke, strokeWidth: current ? 4.5 : planned || selected ? 3 : 1.6 }} />
       <EdgeLabelRenderer>
         <div
-          className={`edge-label ${planned ? 'in-plan' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
-          data-testid={`edge-label-${id}`}
+          className={`edge-label ${planned ? 'in-plan' : ''} ${current ? 'run-current' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
+          data-testid={`edge-label-${id}`} data-current={current ? 'true' : undefined}
           style={label
             ? { width: label.width, height: label.height, transform: `translate(${box.x}px, ${box.y}px)` }
             : { transform: `translate(-50%, -50%) translate(${box.x}px, ${box.y}px)` }}
@@ -120,6 +123,9 @@ interface Props {
   errorElements: Set<string>;
   planSteps: Map<string, number[]>;
   plannedStates: Set<string>;
+  // While a run is shown: its running action's arrow and the box its belief matches.
+  currentEdge?: string | null;
+  currentState?: string | null;
   onSelect: (selection: Selection | null) => void;
   onMove: (moves: { id: string; x: number; y: number }[]) => void;
   onConnect: (source: string, target: string) => void;
@@ -134,7 +140,7 @@ export default function Canvas(props: Props) {
   return <ReactFlowProvider><FlowCanvas {...props} /></ReactFlowProvider>;
 }
 
-function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -146,11 +152,11 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
       data: {
         label: s.label || s.id, facts: s.facts ?? [], checkpoint: !!s.checkpoint, colour: colours.get(s.id),
         error: errorElements.has(s.id), planned: plannedStates.has(s.id),
-        focused: selection?.kind === 'state' && selection.id === s.id,
+        focused: selection?.kind === 'state' && selection.id === s.id, current: currentState === s.id,
         onRename: (label: string) => onRenameState(s.id, label),
       },
     })),
-    [model, colours, errorElements, plannedStates, selection, onRenameState],
+    [model, colours, errorElements, plannedStates, selection, onRenameState, currentState],
   );
   const [nodes, setNodes] = useState(derivedNodes);
   useEffect(() => setNodes(derivedNodes), [derivedNodes]);
@@ -170,10 +176,11 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
         data: { name: e.name, add: changes.add, del: changes.del, colour: colours.get(e.id), error: errorElements.has(e.id),
-          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id) },
+          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id),
+          current: currentEdge === e.id },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels],
+    [model, colours, errorElements, planSteps, selection, labels, currentEdge],
   );
 
   // Bring the element a diagnostic points at into view.

@@ -35,7 +35,7 @@ function token(): string {
   return fromUrl ?? sessionStorage.getItem('optio-token') ?? '';
 }
 
-async function call<T>(method: string, path: string, body?: unknown): Promise<T> {
+export async function call<T>(method: string, path: string, body?: unknown): Promise<T> {
   const headers: Record<string, string> = { 'X-Optio-Client': CLIENT_ID };
   const t = token();
   if (t) headers.Authorization = `Bearer ${t}`;
@@ -58,6 +58,12 @@ async function call<T>(method: string, path: string, body?: unknown): Promise<T>
     throw new ApiError(response.status, String(error.code ?? 'studio.error'), String(error.message ?? `HTTP ${response.status}`), error);
   }
   return data as T;
+}
+
+// A URL for what the browser fetches by itself (downloads, EventSource), with the token.
+export function authedUrl(path: string): string {
+  const t = token();
+  return t ? `${path}${path.includes('?') ? '&' : '?'}token=${encodeURIComponent(t)}` : path;
 }
 
 export const api = {

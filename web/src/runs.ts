@@ -399,3 +399,13 @@ export function formatDuration(seconds: number | null | undefined): string {
   const m = Math.floor(seconds / 60);
   return `${m} min ${Math.round(seconds - m * 60)} s`;
 }
+
+// Where the studio is, as far as runs go: `#/runs` (the runs page),
+// `#/usecase/ID/run` (simulate it), `#/usecase/ID/run/RUN` (a run on its canvas).
+export type RunRoute = { page: 'runs' } | { page: 'usecase'; running: boolean; run: string | null } | { page: 'other' };
+export function runRoute(hash: string): RunRoute {
+  if (/^#\/runs\/?$/.test(hash)) return { page: 'runs' };
+  const m = /^#\/usecase\/[A-Za-z0-9_-]+(\/run(?:\/([A-Za-z0-9_-]+))?)?\/?$/.exec(hash);
+  if (!m) return { page: 'other' };
+  return { page: 'usecase', running: m[1] !== undefined, run: m[2] ?? null };
+}

@@ -4,12 +4,12 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parse } from 'yaml';
-import type { UseCase } from './model';
+import type { UseCase } from '../src/model';
 import {
-  checkValue, countAtSeq, edgeFor, edgeIndex, mergeEvents, parseTrace, parseVariables, runView, type RunContext, type TraceEvent,
-} from './runs';
+  checkValue, countAtSeq, edgeFor, edgeIndex, mergeEvents, parseTrace, parseVariables, runRoute, runView, type RunContext, type TraceEvent,
+} from '../src/runs';
 
-const fixture = (name: string) => readFileSync(new URL(`../test/fixtures/runs/${name}`, import.meta.url), 'utf8');
+const fixture = (name: string) => readFileSync(new URL(`fixtures/runs/${name}`, import.meta.url), 'utf8');
 const example = (name: string) => parse(readFileSync(new URL(`../../examples/${name}`, import.meta.url), 'utf8'));
 const videocall = example('usecases/videocall.yaml') as UseCase;
 const context: RunContext = { edges: edgeIndex(fixture('videocall-manifest.json')), model: videocall, problem: 'call' };
@@ -162,5 +162,16 @@ describe('injection controls from Variables.csv', () => {
     expect(checkValue({ kind: 'bool' }, 'TRUE')).toBeNull();
     expect(checkValue({ kind: 'enum', values: ['a', 'b'] }, 'c')).toBe('expected one of a, b');
     expect(checkValue({ kind: 'string' }, '')).toBeNull();
+  });
+});
+
+describe('routes', () => {
+  it('tells the runs page, simulating a use case and a run on its canvas apart', () => {
+    expect(runRoute('#/runs')).toEqual({ page: 'runs' });
+    expect(runRoute('#/usecase/videocall')).toEqual({ page: 'usecase', running: false, run: null });
+    expect(runRoute('#/usecase/videocall/run')).toEqual({ page: 'usecase', running: true, run: null });
+    expect(runRoute('#/usecase/videocall/run/12')).toEqual({ page: 'usecase', running: true, run: '12' });
+    expect(runRoute('#/usecase/run')).toEqual({ page: 'usecase', running: false, run: null });
+    expect(runRoute('')).toEqual({ page: 'other' });
   });
 });
