@@ -257,10 +257,10 @@ export function App() {
             <a className={`simulate ${running ? 'active' : ''}`} data-testid="simulate" href={running ? `#/usecase/${open.id}` : runHashOf(null)}
               title="Run the saved use case on the simulated robot">{running ? '✎ Edit' : '▷ Simulate'}</a>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
-            <a className="runs-link" data-testid="runs-link" href="#/runs">Runs</a>
             <span className="status" data-testid="save-status">{dirty ? 'unsaved changes' : 'all changes saved'}</span>
           </>
         )}
+        <a className="runs-link" data-testid="runs-link" href="#/runs">Runs</a>
       </header>
       {message && (
         <div className={`message ${message.kind}`} data-testid={`message-${message.kind}`} onClick={() => setMessage(null)}>{message.text}</div>

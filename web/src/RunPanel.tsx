@@ -22,7 +22,7 @@ interface Props {
 const SPEEDS: { speed: Speed; label: string; title: string }[] = [
   { speed: 1, label: '×1', title: 'Real time' },
   { speed: 10, label: '×10', title: 'Ten times faster' },
-  { speed: 0, label: '⏩', title: 'As fast as possible' },
+  { speed: 0, label: 'max', title: 'As fast as possible' },
 ];
 
 export const STATUS_TEXT: Record<string, string> = {
@@ -121,8 +121,8 @@ export function RunPanel({ usecase, problem, robot, dirty, session, onOpenRun, o
               <div className="row run-controls" role="toolbar" aria-label="Run controls">
                 {controllable && (sim?.paused
                   ? <button data-testid="run-resume" onClick={() => void session.control('resume')}>▶ Resume</button>
-                  : <button data-testid="run-pause" onClick={() => void session.control('pause')}>⏸ Pause</button>)}
-                {controllable && <button data-testid="run-step" title="Let the next command finish, then pause" onClick={() => void session.control('step')}>⏭ Step</button>}
+                  : <button data-testid="run-pause" onClick={() => void session.control('pause')}>❚❚ Pause</button>)}
+                {controllable && <button data-testid="run-step" title="Let the next command finish, then pause" onClick={() => void session.control('step')}>› Step</button>}
                 <button data-testid="run-stop" className="danger-inline" onClick={() => void session.control('stop')}>■ Stop</button>
               </div>
             )}

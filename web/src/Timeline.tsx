@@ -6,7 +6,7 @@ import type { RunSession } from './runSession';
 
 const ICON: Record<EntryKind, string> = {
   run: '▶', plan: '☰', replan: '⟲', 'no-plan': '∅', fallback: '⤺', action: '◆', command: '→', variable: '≔', facts: '±',
-  divergence: '⚠', checkpoint: '⚑', alert: '🔔', robot: '🤖', warning: '!', stop: '■', goal: '✓', finished: '■',
+  divergence: '⚠', checkpoint: '⚑', alert: '‼', robot: '⚙', warning: '!', stop: '■', goal: '✓', finished: '■',
 };
 
 // Which kinds each filter shows; the notable ones are always shown.
@@ -92,11 +92,11 @@ export function Timeline({ session }: Props) {
   return (
     <section className="bottom timeline-panel" data-testid="timeline-panel" aria-label="Run timeline">
       <div className="scrubber">
-        <button data-testid="seek-prev-notable" title="Back to the previous divergence, replan or alert" aria-label="Previous divergence, replan or alert" onClick={() => notable(-1)}>⏮</button>
+        <button data-testid="seek-prev-notable" title="Back to the previous divergence, replan or alert" aria-label="Previous divergence, replan or alert" onClick={() => notable(-1)}>«</button>
         <input type="range" data-testid="scrubber" aria-label="Moment of the run shown" min={0} max={events.length} value={at}
           aria-valuetext={atEvent ? `event ${at} of ${events.length}, ${formatClock(atEvent.t_ms)}: ${atEvent.event}` : 'the start'}
           onChange={(e) => { const n = Number(e.target.value); seek(n >= events.length && session.info?.live ? null : n); }} />
-        <button data-testid="seek-next-notable" title="On to the next divergence, replan or alert" aria-label="Next divergence, replan or alert" onClick={() => notable(1)}>⏭</button>
+        <button data-testid="seek-next-notable" title="On to the next divergence, replan or alert" aria-label="Next divergence, replan or alert" onClick={() => notable(1)}>»</button>
         <span className="where" data-testid="scrubber-position" data-count={at}>
           {at}/{events.length} · {formatClock(atEvent?.t_ms ?? 0)}{atEvent ? ` · ${atEvent.event}` : ''}
         </span>
