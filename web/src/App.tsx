@@ -275,7 +275,7 @@ export function App() {
       {staleNotice && !conflict && (
         <div className="message info" data-testid="stale-notice">Someone saved this use case in another tab. Saving now will ask you which version to keep.</div>
       )}
-      {route.page === 'runs' ? <RunHistory /> : !open || !model ? (
+      {route.page === 'runs' ? <RunHistory run={route.run} /> : !open || !model ? (
         <main className="home" data-testid="home">
           <h1>Design what your robot does</h1>
           {entries === null ? <p>Loading…</p> : entries.length === 0 ? (

@@ -2,25 +2,42 @@
 // (from this studio, another tab or studio, or `optio run` on any robot link),
 // and the history of past runs. Opening one shows it on its use case's canvas:
 // live, or replayed with the scrubber.
-import { useCallback, useEffect, useRef, useState, type KeyboardEvent } from 'react';
-import { ApiError } from './api';
+import { useCallback, useEffect, useMemo, useRef, useState, type KeyboardEvent } from 'react';
+import { api, ApiError } from './api';
 import './runs.css';
-import { formatDuration } from './runs';
+import { edgeIndex, formatDuration } from './runs';
 import { runsApi, type RobotStatus, type RunInfo } from './runsApi';
-import { STATUS_TEXT } from './RunPanel';
+import { RunPanel, STATUS_TEXT } from './RunPanel';
+import { useRunSession } from './runSession';
+import { Timeline } from './Timeline';
 
 // The list is read again this often while the page is open, so runs started
 // elsewhere appear; each run's own events come over SSE once it is opened.
 const LIST_REFRESH_MS = 1000;
 
-export const runHash = (run: { id: number | string; usecase: string }) => `#/usecase/${encodeURIComponent(run.usecase)}/run/${run.id}`;
+// On its use case's canvas when the project has that use case, else on its own.
+export const runHash = (run: { id: number | string; usecase: string }, usecases: ReadonlySet<string>) =>
+  (usecases.has(run.usecase) ? `#/usecase/${encodeURIComponent(run.usecase)}/run/${run.id}` : `#/runs/${run.id}`);
+
+// A run whose use case is not in the project: its panel and timeline, no canvas.
+function RunAlone({ id }: { id: string }) {
+  const context = useMemo(() => ({ edges: edgeIndex(null), model: null, problem: '' }), []);
+  const session = useRunSession(id, context);
+  return (
+    <div className="workspace run-alone" data-testid="run-alone">
+      <div className="center"><p className="empty canvas">The use case “{session.info?.usecase}” is not in this project: its events only.</p><Timeline session={session} /></div>
+      <RunPanel usecase={session.info?.usecase ?? ''} problem={session.info?.problem ?? ''} robot="" dirty={false} session={session}
+        onOpenRun={() => { window.location.hash = '#/runs'; }} onClose={() => { window.location.hash = '#/runs'; }} />
+    </div>
+  );
+}
 
 function when(iso: string): string {
   const d = new Date(iso);
   return Number.isNaN(d.getTime()) ? iso : d.toLocaleString();
 }
 
-function RunTable({ runs, testid, label, onStop }: { runs: RunInfo[]; testid: string; label: string; onStop?: (run: RunInfo) => void }) {
+function RunTable({ runs, usecases, testid, label, onStop }: { runs: RunInfo[]; usecases: ReadonlySet<string>; testid: string; label: string; onStop?: (run: RunInfo) => void }) {
   const body = useRef<HTMLTableSectionElement>(null);
   // ↑/↓ between rows, Enter opens (rows are focusable), like a list.
   const onKey = (event: KeyboardEvent<HTMLTableSectionElement>) => {
@@ -41,9 +58,9 @@ function RunTable({ runs, testid, label, onStop }: { runs: RunInfo[]; testid: st
       </thead>
       <tbody ref={body} onKeyDown={onKey}>
         {runs.map((r) => (
-          <tr key={r.id} tabIndex={0} data-testid={`run-row-${r.id}`} data-href={runHash(r)} data-status={r.status}
-            onClick={() => { window.location.hash = runHash(r); }} aria-label={`Run ${r.id}: ${r.usecase} / ${r.problem}, ${STATUS_TEXT[r.status] ?? r.status}`}>
-            <td><a href={runHash(r)} tabIndex={-1}>{r.id}</a></td>
+          <tr key={r.id} tabIndex={0} data-testid={`run-row-${r.id}`} data-href={runHash(r, usecases)} data-status={r.status}
+            onClick={() => { window.location.hash = runHash(r, usecases); }} aria-label={`Run ${r.id}: ${r.usecase} / ${r.problem}, ${STATUS_TEXT[r.status] ?? r.status}`}>
+            <td><a href={runHash(r, usecases)} tabIndex={-1}>{r.id}</a></td>
             <td>{r.usecase}</td><td>{r.problem}</td><td>{r.robot}</td><td>{when(r.started)}</td><td>{formatDuration(r.duration_s)}</td>
             <td className={`outcome ${r.status}`}>{STATUS_TEXT[r.status] ?? r.status}</td><td>{r.replans}</td><td>{r.alerts}</td><td>{r.origin ?? ''}</td>
             {onStop && <td><button data-testid={`run-row-stop-${r.id}`} aria-label={`Stop run ${r.id}`} onClick={(e) => { e.stopPropagation(); onStop(r); }}>■ Stop</button></td>}
@@ -54,7 +71,14 @@ function RunTable({ runs, testid, label, onStop }: { runs: RunInfo[]; testid: st
   );
 }
 
-export function RunHistory() {
+export function RunHistory({ run }: { run: string | null }) {
+  return run ? <RunAlone id={run} /> : <RunLists />;
+}
+
+function RunLists() {
+  // Known before any row shows, so a row opens on its canvas when it can.
+  const [usecases, setUsecases] = useState<ReadonlySet<string> | null>(null);
+  useEffect(() => { api.listUseCases().then((list) => setUsecases(new Set(list.map((u) => u.id))), () => setUsecases(new Set())); }, []);
   const [runs, setRuns] = useState<RunInfo[] | null>(null);
   const [robots, setRobots] = useState<RobotStatus[]>([]);
   const [error, setError] = useState<string | null>(null);
@@ -95,13 +119,13 @@ export function RunHistory() {
       </section>
       <section aria-labelledby="live-heading">
         <h2 id="live-heading">Running now</h2>
-        {runs === null ? <p>Loading…</p> : live.length === 0 ? <p className="empty" data-testid="live-empty">No run is going on.</p>
-          : <RunTable runs={live} testid="live-runs" label="Runs going on now" onStop={(r) => void stop(r)} />}
+        {runs === null || usecases === null ? <p>Loading…</p> : live.length === 0 ? <p className="empty" data-testid="live-empty">No run is going on.</p>
+          : <RunTable runs={live} usecases={usecases} testid="live-runs" label="Runs going on now" onStop={(r) => void stop(r)} />}
       </section>
       <section aria-labelledby="history-heading">
         <h2 id="history-heading">History</h2>
-        {runs === null ? null : past.length === 0 ? <p className="empty" data-testid="history-empty">No run has finished in this project yet.</p>
-          : <RunTable runs={past} testid="history-runs" label="Past runs" />}
+        {runs === null || usecases === null ? null : past.length === 0 ? <p className="empty" data-testid="history-empty">No run has finished in this project yet.</p>
+          : <RunTable runs={past} usecases={usecases} testid="history-runs" label="Past runs" />}
       </section>
     </main>
   );

@@ -401,10 +401,12 @@ export function formatDuration(seconds: number | null | undefined): string {
 }
 
 // Where the studio is, as far as runs go: `#/runs` (the runs page),
-// `#/usecase/ID/run` (simulate it), `#/usecase/ID/run/RUN` (a run on its canvas).
-export type RunRoute = { page: 'runs' } | { page: 'usecase'; running: boolean; run: string | null } | { page: 'other' };
+// `#/usecase/ID/run` (simulate it), `#/usecase/ID/run/RUN` (a run on its canvas);
+// `#/runs/RUN` shows a run whose use case is not in the project (a bundle run by the CLI) without a canvas.
+export type RunRoute = { page: 'runs'; run: string | null } | { page: 'usecase'; running: boolean; run: string | null } | { page: 'other' };
 export function runRoute(hash: string): RunRoute {
-  if (/^#\/runs\/?$/.test(hash)) return { page: 'runs' };
+  const runs = /^#\/runs(?:\/([A-Za-z0-9_-]+))?\/?$/.exec(hash);
+  if (runs) return { page: 'runs', run: runs[1] ?? null };
   const m = /^#\/usecase\/[A-Za-z0-9_-]+(\/run(?:\/([A-Za-z0-9_-]+))?)?\/?$/.exec(hash);
   if (!m) return { page: 'other' };
   return { page: 'usecase', running: m[1] !== undefined, run: m[2] ?? null };

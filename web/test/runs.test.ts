@@ -167,7 +167,8 @@ describe('injection controls from Variables.csv', () => {
 
 describe('routes', () => {
   it('tells the runs page, simulating a use case and a run on its canvas apart', () => {
-    expect(runRoute('#/runs')).toEqual({ page: 'runs' });
+    expect(runRoute('#/runs')).toEqual({ page: 'runs', run: null });
+    expect(runRoute('#/runs/7')).toEqual({ page: 'runs', run: '7' });
     expect(runRoute('#/usecase/videocall')).toEqual({ page: 'usecase', running: false, run: null });
     expect(runRoute('#/usecase/videocall/run')).toEqual({ page: 'usecase', running: true, run: null });
     expect(runRoute('#/usecase/videocall/run/12')).toEqual({ page: 'usecase', running: true, run: '12' });
