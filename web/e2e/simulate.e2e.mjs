@@ -81,6 +81,9 @@ async function main() {
   cpSync(join(repo, 'examples', 'scenarios'), join(project, 'scenarios'), { recursive: true });
   cpSync(join(repo, 'examples', 'usecases', 'videocall.yaml'), join(project, 'usecases', 'videocall.yaml'));
   const history = join(project, '.optio', 'runs.sqlite');
+  // Slow enough to watch and stop a real-time run (outside the project's scenarios).
+  const slow = join(scratch, 'slow.yaml');
+  writeFileSync(slow, 'name: slow\ndurations:\n  default: 1s\n  move: 30s\n');
   const children = [];
   let studio;
   let browser;
@@ -102,10 +105,15 @@ async function main() {
       // Step one command at a time until the robot identifies the patient.
       const identifying = () => page.$$eval(`${tid('timeline')} li.command`, (items) => items.some((li) =>
         li.textContent.includes('identify_person') && ['sent', 'running'].includes(li.querySelector('[data-testid="command-status"]')?.textContent)));
+      // A step ends when a command has finished and the next one is sent (the executor
+      // sends it at once), with the clock paused again.
+      const commandWaiting = () => page.$$eval(`${tid('timeline')} li.command [data-testid="command-status"]`,
+        (items) => items.some((i) => ['sent', 'running'].includes(i.textContent)));
       for (let i = 0; i < 30 && !(await identifying()); i++) {
         const before = await eventCount(page);
         await page.click(tid('run-step'));
-        await waitFor('the step to finish a command', async () => (await eventCount(page)) > before && !!(await page.$(tid('run-resume'))));
+        await waitFor('the step to finish a command', async () => (await eventCount(page)) > before && !!(await page.$(tid('run-resume')))
+          && (await commandWaiting()));
       }
       assert(await identifying(), 'the robot is identifying the patient');
       await waitFor('the identify arrow is the current one', () => isCurrent(page, 'edge-label-identify'));
@@ -202,7 +210,7 @@ async function main() {
 
     await step('a CLI run on the project shows live in the studio and is stopped from it', async () => {
       // Real time (no --virtual-time): the moves take seconds, long enough to watch.
-      const cli = spawnLogged(optio, ['run', join(project, 'usecases', 'videocall.yaml'), '--history', history, '-q']);
+      const cli = spawnLogged(optio, ['run', join(project, 'usecases', 'videocall.yaml'), '--scenario', slow, '--history', history, '-q']);
       children.push(cli);
       await page.goto(`${studio.base}#/runs`);
       await page.waitForSelector(`${tid('live-runs')} tr[data-status="running"]`, { timeout: 15000 });
@@ -234,7 +242,7 @@ async function main() {
         });
       }));
       const url = `mqtt://127.0.0.1:${port}/clarc`;
-      const robot = spawnLogged(optio, ['robot', 'sim', '--mqtt', url, '--robot-profile', join(project, 'robots', 'clarc')]);
+      const robot = spawnLogged(optio, ['robot', 'sim', '--mqtt', url, '--robot-profile', join(project, 'robots', 'clarc'), '--scenario', slow]);
       children.push(robot);
       const cli = spawnLogged(optio, ['run', join(project, 'usecases', 'videocall.yaml'), '--robot', url, '--history', history, '-q']);
       children.push(cli);
