@@ -25,6 +25,13 @@ function EntryHead({ entry }: { entry: TimelineEntry }) {
       <span className="text">{entry.text}</span>
       {entry.kind === 'command' && entry.status && <span className={`cmd-status ${entry.status}`} data-testid="command-status">{entry.status}</span>}
       {entry.reason && entry.kind === 'command' && <span className="reason"> — {entry.reason}</span>}
+      {entry.kind === 'facts' && (
+        <span className="facts" data-testid="facts-changed">
+          {entry.added?.map((f) => <span key={`a${f}`} className="add"> +{f}</span>)}
+          {entry.deleted?.map((f) => <span key={`d${f}`} className="del"> −{f}</span>)}
+          {entry.overruled?.length ? <span className="reason"> (sensed, overruling {entry.overruled.join(' ')})</span> : null}
+        </span>
+      )}
     </>
   );
 }
@@ -40,12 +47,6 @@ function EntryDetails({ entry }: { entry: TimelineEntry }) {
       ) : null}
       {(entry.kind === 'plan' || entry.kind === 'replan') && entry.plan && (
         <ol className="mini-plan" start={0}>{entry.plan.map((a, i) => <li key={i}><code>{a}</code></li>)}</ol>
-      )}
-      {entry.kind === 'facts' && (
-        <span className="facts">
-          {entry.added?.map((f) => <span key={`a${f}`} className="add"> +{f}</span>)}
-          {entry.deleted?.map((f) => <span key={`d${f}`} className="del"> −{f}</span>)}
-        </span>
       )}
     </>
   );

@@ -262,7 +262,9 @@ export function runView(events: readonly TraceEvent[], count: number, context: R
         const deleted = normalisedAll(e.deleted);
         for (const f of deleted) belief.delete(f);
         for (const f of added) belief.add(f);
-        add(e, 'facts', { added, deleted, overruled: e.overruled });
+        // The facts show by themselves (coloured); the text says where they came from.
+        const text = e.source === 'observation' ? `observed${e.variable ? ` (${e.variable})` : ''}` : e.source === 'action' ? 'effects' : e.message ?? 'facts';
+        add(e, 'facts', { text, added, deleted, overruled: e.overruled });
         break;
       }
       case 'divergence':
