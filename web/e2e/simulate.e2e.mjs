@@ -247,9 +247,9 @@ async function main() {
       const cli = spawnLogged(optio, ['run', join(project, 'usecases', 'videocall.yaml'), '--robot', url, '--history', history, '-q']);
       children.push(cli);
       await page.goto(`${studio.base}#/runs`);
-      await waitFor('the MQTT run is live', async () => (await api(studio, 'GET', '/api/runs')).runs.some((r) => r.live && r.robot.includes('mqtt')), 20000);
+      await waitFor('the MQTT run is live', async () => (await api(studio, 'GET', '/api/runs')).runs.some((r) => r.live && r.origin === 'cli'), 20000);
       const { runs } = await api(studio, 'GET', '/api/runs');
-      const id = runs.find((r) => r.live && r.robot.includes('mqtt')).id;
+      const id = runs.find((r) => r.live && r.origin === 'cli').id;
       await page.waitForSelector(tid(`run-row-${id}`));
       await screenshot(page, 'mqtt-run-live');
       await page.click(tid(`run-row-${id}`));

@@ -60,7 +60,16 @@ export function useRunSession(id: string | null, context: RunContext): RunSessio
     return () => { cancelled = true; stop?.(); setConnected(false); };
   }, [id]);
 
-  const view = useMemo(() => runView(events, cursor ?? events.length, context), [events, cursor, context]);
+  const folded = useMemo(() => runView(events, cursor ?? events.length, context), [events, cursor, context]);
+  // The plan on the canvas keeps its identity while it stays the same, so the drawing
+  // (edge labels placed around 500 boxes) is not laid out again on every event.
+  const planKey = JSON.stringify([...folded.planSteps]);
+  const statesKey = [...folded.plannedStates].join(' ');
+  // eslint-disable-next-line react-hooks/exhaustive-deps
+  const planSteps = useMemo(() => folded.planSteps, [planKey]);
+  // eslint-disable-next-line react-hooks/exhaustive-deps
+  const plannedStates = useMemo(() => folded.plannedStates, [statesKey]);
+  const view = useMemo(() => ({ ...folded, planSteps, plannedStates }), [folded, planSteps, plannedStates]);
 
   const control = useCallback(async (action: ControlAction, speed?: Speed) => {
     if (!id) return;
