@@ -1,6 +1,6 @@
 // Optio Studio: pick or create a use case, draw it, see its diagnostics, its
 // PDDL and its plan update as you edit, and save it (with conflict detection).
-import { lazy, Suspense, useCallback, useEffect, useMemo, useRef, useState } from 'react';
+import { lazy, memo, Suspense, useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import { api, ApiError, CLIENT_ID, type Diagnostic, type PlanInfo, type RefreshResult, type RobotEntry, type UseCaseEntry } from './api';
 import { BottomPanel, type Tab } from './BottomPanel';
 import type { Selection } from './Canvas';
@@ -17,6 +17,8 @@ import { Timeline } from './Timeline';
 // studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
 const Canvas = lazy(() => import('./Canvas'));
 const loadLayout = () => import('./layout');
+// Re-rendered only when its props change (not on every event of a run shown beside it).
+const SidebarPanel = memo(Sidebar);
 
 interface Open { id: string; revision: string; saved: string }
 interface Conflict { yours: string; current: string }
@@ -297,7 +299,7 @@ export function App() {
         </main>
       ) : (
         <div className="workspace">
-          <Sidebar model={model} robots={robots} onChange={change} />
+          <SidebarPanel model={model} robots={robots} onChange={change} />
           <div className="center">
             <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
               <Canvas model={model} selection={selection} errorElements={errorElements}

@@ -1,7 +1,7 @@
 // The drawing: partial states as boxes listing their facts, actions as edges
 // labelled with their name and changes. Drag from a box's right handle to
 // another box to add an action; drag boxes to move them.
-import { useCallback, useEffect, useMemo, useState } from 'react';
+import { memo, useCallback, useEffect, useMemo, useState } from 'react';
 import {
   Background, BaseEdge, Controls, EdgeLabelRenderer, getBezierPath, Handle, MiniMap, Position, ReactFlow,
   applyNodeChanges, type Connection, type EdgeProps, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
@@ -114,6 +114,12 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
   );
 }
 
+// Whether a box shows the same (its rename callback aside).
+function sameBox(a: StateData, b: StateData): boolean {
+  return a.label === b.label && a.checkpoint === b.checkpoint && a.colour === b.colour && a.error === b.error && a.planned === b.planned
+    && a.focused === b.focused && a.current === b.current && a.facts.length === b.facts.length && a.facts.every((f, i) => f === b.facts[i]);
+}
+
 const nodeTypes = { state: StateBox };
 const edgeTypes = { action: ActionEdge };
 
@@ -136,9 +142,11 @@ interface Props {
 }
 
 // The studio loads this module (React Flow and all) lazily: App.tsx imports it with React.lazy.
-export default function Canvas(props: Props) {
+// Memoised: a run's event that changes nothing drawn does not re-render 500 boxes.
+function Canvas(props: Props) {
   return <ReactFlowProvider><FlowCanvas {...props} /></ReactFlowProvider>;
 }
+export default memo(Canvas);
 
 function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
@@ -159,14 +167,27 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
     [model, colours, errorElements, plannedStates, selection, onRenameState, currentState],
   );
   const [nodes, setNodes] = useState(derivedNodes);
-  useEffect(() => setNodes(derivedNodes), [derivedNodes]);
+  // A box whose content did not change keeps its node object (and React Flow its
+  // measured size): a run's event that moves the highlight re-renders two boxes, not all.
+  useEffect(() => setNodes((current) => {
+    const byId = new Map(current.map((n) => [n.id, n]));
+    return derivedNodes.map((d) => {
+      const c = byId.get(d.id);
+      if (!c) return d;
+      if (c.selected === d.selected && c.position.x === d.position.x && c.position.y === d.position.y && sameBox(c.data, d.data)) return c;
+      return { ...c, position: d.position, selected: d.selected, data: d.data };
+    });
+  }), [derivedNodes]);
 
   // Labels follow the boxes as they are dragged: placed from the current node positions.
+  const positions = nodes.map((n) => `${n.id}:${n.position.x},${n.position.y}`).join(' ');
   const labels = useMemo(() => {
     const facts = new Map((model.states ?? []).map((s) => [s.id, s.facts ?? []]));
     const boxes = new Map<string, Rect>(nodes.map((n) => [n.id, { ...n.position, ...stateBoxSize(facts.get(n.id) ?? []) }]));
     return placeLabels(boxes, labelRequests(model, planSteps));
-  }, [model, nodes, planSteps]);
+    // Positions, not the node objects: a highlight changes no label's place.
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [model, positions, planSteps]);
 
   const edges = useMemo<FlowEdge<EdgeData>[]>(
     () => (model.actions ?? []).map((e) => {
@@ -196,6 +217,16 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
     if (flow) window.requestAnimationFrame(() => flow.fitView({ maxZoom: 1, padding: 0.15 }));
   }, [flow, stateCount, layoutSerial]);
 
+  // Stable handlers: React Flow hands them to every box, so new ones would re-render all of them.
+  const handlers = useMemo(() => ({
+    onNodeDragStop: (_: unknown, __: unknown, dragged: Node<StateData>[]) =>
+      onMove(dragged.map((n) => ({ id: n.id, x: Math.round(n.position.x), y: Math.round(n.position.y) }))),
+    onNodeClick: (_: unknown, node: Node<StateData>) => onSelect({ kind: 'state', id: node.id }),
+    onEdgeClick: (_: unknown, edge: FlowEdge<EdgeData>) => onSelect({ kind: 'edge', id: edge.id }),
+    onPaneClick: () => onSelect(null),
+    onConnect: (c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); },
+  }), [onMove, onSelect, onConnect]);
+
   const onNodesChange = useCallback((changes: NodeChange<Node<StateData>>[]) => {
     setNodes((current) => applyNodeChanges(changes, current));
   }, []);
@@ -220,11 +251,11 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
         edgeTypes={edgeTypes}
         onInit={setFlow}
         onNodesChange={onNodesChange}
-        onNodeDragStop={(_, __, dragged) => onMove(dragged.map((n) => ({ id: n.id, x: Math.round(n.position.x), y: Math.round(n.position.y) })))}
-        onNodeClick={(_, node) => onSelect({ kind: 'state', id: node.id })}
-        onEdgeClick={(_, edge) => onSelect({ kind: 'edge', id: edge.id })}
-        onPaneClick={() => onSelect(null)}
-        onConnect={(c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); }}
+        onNodeDragStop={handlers.onNodeDragStop}
+        onNodeClick={handlers.onNodeClick}
+        onEdgeClick={handlers.onEdgeClick}
+        onPaneClick={handlers.onPaneClick}
+        onConnect={handlers.onConnect}
         deleteKeyCode={null}
         fitView
         fitViewOptions={{ maxZoom: 1, padding: 0.15 }}
