@@ -4,6 +4,8 @@
 // could not continue, interrupted on SIGINT/SIGTERM, input_error for bad input.
 #include <algorithm>
 #include <atomic>
+#include <chrono>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -35,6 +37,21 @@ namespace optio::cli {
 namespace {
 
 constexpr const char* DEFAULT_HISTORY = ".optio/runs.sqlite";
+// How often a run looks for a stop request in its history (the studio's stop button).
+constexpr std::chrono::milliseconds STOP_REQUEST_POLL{200};
+
+// The history a run records into by default: the project's
+// (PROJECT/.optio/runs.sqlite) when the use case is a file in a project's
+// `usecases/` folder, so the studio of that project sees the run; else
+// `.optio/runs.sqlite` in the current folder.
+std::string default_history_for(const std::string& input) {
+    std::error_code error;
+    const auto path = std::filesystem::absolute(input, error);
+    if (error || !std::filesystem::is_regular_file(path, error)) return DEFAULT_HISTORY;
+    const auto folder = path.parent_path();
+    if (folder.filename() != "usecases") return DEFAULT_HISTORY;
+    return (folder.parent_path() / DEFAULT_HISTORY).string();
+}
 
 struct RunArgs {
     std::string input;
@@ -46,7 +63,7 @@ struct RunArgs {
     std::string planner_command;
     double time_limit = 10.0;
     std::string trace;
-    std::string history = DEFAULT_HISTORY;
+    std::string history;  // "": default_history_for(input)
     bool no_history = false;
     bool virtual_time = false;
     bool verbose = false;
@@ -206,7 +223,8 @@ ExitCode run_command(const RunArgs& args) {
     }
     std::unique_ptr<executor::RunHistory> history;
     if (!args.no_history) {
-        auto opened = executor::RunHistory::open(args.history);
+        auto opened =
+            executor::RunHistory::open(args.history.empty() ? default_history_for(args.input) : args.history);
         if (!opened.ok()) {
             std::cerr << format_diagnostics(opened.diagnostics());
             return ExitCode::input_error;
@@ -240,9 +258,20 @@ ExitCode run_command(const RunArgs& args) {
     });
     executor::RunResult result;
     int signal = 0;
+    std::atomic<bool> stopped_from_history{false};
     {
         SignalWatcher watcher(
             [&](int caught) { execution.request_stop(caught == SIGINT ? "SIGINT" : "SIGTERM"); });
+        // The studio stops a run of another process with a row in the history (docs/executor.md).
+        std::unique_ptr<executor::StopRequestWatcher> stop_requests;
+        if (history) {
+            stop_requests = std::make_unique<executor::StopRequestWatcher>(
+                history->path(), run_id, STOP_REQUEST_POLL,
+                [&execution, &stopped_from_history](const std::string& reason) {
+                    stopped_from_history = true;
+                    execution.request_stop(reason);
+                });
+        }
         result = execution.run();
         signal = watcher.caught();
     }
@@ -250,7 +279,8 @@ ExitCode run_command(const RunArgs& args) {
     link->disconnect();
     if (sim) sim->shutdown();
     if (history && !args.quiet) std::cerr << "run " << run_id << " recorded in " << history->path() << "\n";
-    return exit_code_of(result.status, signal != 0);
+    // Stopped by a person, from a terminal or the studio: 130, as for SIGINT.
+    return exit_code_of(result.status, signal != 0 || stopped_from_history);
 }
 
 nlohmann::ordered_json run_json(const executor::RunRecord& run) {
@@ -267,6 +297,8 @@ nlohmann::ordered_json run_json(const executor::RunRecord& run) {
             {"commands", run.commands},
             {"replans", run.replans},
             {"events", run.event_count},
+            {"alerts", run.alerts},
+            {"origin", run.origin},
             {"trace_file", run.trace_file},
             {"optio_version", run.optio_version}};
 }
@@ -394,7 +426,9 @@ void register_executor_commands(CLI::App& app, Context& context) {
     run->add_option("--max-replans", run_args->max_replans, "Replans before the fallback (default 25)")
         ->check(CLI::NonNegativeNumber);
     run->add_option("--trace", run_args->trace, "Write every event as JSON lines to this file");
-    run->add_option("--history", run_args->history, "Run history database (default .optio/runs.sqlite)");
+    run->add_option("--history", run_args->history,
+                    "Run history database (default: PROJECT/.optio/runs.sqlite for a use case in "
+                    "PROJECT/usecases/, else .optio/runs.sqlite)");
     run->add_flag("--no-history", run_args->no_history, "Do not record the run");
     run->add_flag("--virtual-time", run_args->virtual_time,
                   "Simulated robot only: run in virtual time (instant, deterministic)");

@@ -63,7 +63,8 @@ private:
 constexpr const char* RUN_COLUMNS =
     "id, use_case, problem, robot, planner, started_at, finished_at, status, reason, actions, commands, "
     "replans, "
-    "trace_file, pid, optio_version, (SELECT COUNT(*) FROM events WHERE run_id = runs.id)";
+    "trace_file, pid, optio_version, (SELECT COUNT(*) FROM events WHERE run_id = runs.id), "
+    "COALESCE(origin, 'cli'), (SELECT COUNT(*) FROM events WHERE run_id = runs.id AND kind = 'alert')";
 
 RunRecord read_run(const Statement& row) {
     RunRecord run;
@@ -83,6 +84,8 @@ RunRecord read_run(const Statement& row) {
     run.pid = row.integer(13);
     run.optio_version = row.text(14);
     run.event_count = row.integer(15);
+    run.origin = row.text(16);
+    run.alerts = static_cast<int>(row.integer(17));
     // A run whose process is gone without writing its end was killed.
     if (run.status == "running" && run.pid > 0 && ::kill(static_cast<pid_t>(run.pid), 0) != 0 &&
         errno == ESRCH) {
@@ -124,6 +127,10 @@ Result<std::unique_ptr<RunHistory>> RunHistory::open(const std::string& path) {
             "CREATE TABLE IF NOT EXISTS events(run_id INTEGER NOT NULL REFERENCES runs(id), seq INTEGER NOT "
             "NULL, "
             "t_ms INTEGER, kind TEXT, message TEXT, data TEXT, PRIMARY KEY(run_id, seq))");
+        history->exec(
+            "CREATE TABLE IF NOT EXISTS stop_requests(run_id INTEGER PRIMARY KEY, reason TEXT, requested_at "
+            "TEXT)");
+        history->add_missing_columns();
     } catch (const std::exception& failure) {
         diagnostics.error("executor.history-open", SourceSpan{path, 0, 0},
                           "cannot use '" + path + "' as a run history: " + failure.what());
@@ -136,6 +143,14 @@ RunHistory::~RunHistory() {
     sqlite3_close(db_);
 }
 
+// A history written by an older optio has no `origin` column: added (its runs read as "cli").
+void RunHistory::add_missing_columns() {
+    Statement columns(db_, "PRAGMA table_info(runs)");
+    bool has_origin = false;
+    while (columns.step()) has_origin = has_origin || columns.text(1) == "origin";
+    if (!has_origin) exec("ALTER TABLE runs ADD COLUMN origin TEXT");
+}
+
 void RunHistory::exec(const char* sql) const {
     char* message = nullptr;
     if (sqlite3_exec(db_, sql, nullptr, nullptr, &message) != SQLITE_OK) {
@@ -146,10 +161,11 @@ void RunHistory::exec(const char* sql) const {
 }
 
 std::int64_t RunHistory::begin(const RunRecord& run) {
+    std::lock_guard lock(mutex_);
     Statement insert(
         db_,
         "INSERT INTO runs(use_case, problem, robot, planner, started_at, status, trace_file, pid, "
-        "optio_version) VALUES(?, ?, ?, ?, ?, 'running', ?, ?, ?)");
+        "optio_version, origin) VALUES(?, ?, ?, ?, ?, 'running', ?, ?, ?, ?)");
     insert.bind(1, run.use_case)
         .bind(2, run.problem)
         .bind(3, run.robot)
@@ -157,12 +173,14 @@ std::int64_t RunHistory::begin(const RunRecord& run) {
         .bind(5, run.started_at.empty() ? now_iso() : run.started_at)
         .bind(6, run.trace_file)
         .bind(7, run.pid != 0 ? run.pid : static_cast<std::int64_t>(::getpid()))
-        .bind(8, run.optio_version);
+        .bind(8, run.optio_version)
+        .bind(9, run.origin);
     insert.step();
     return sqlite3_last_insert_rowid(db_);
 }
 
 void RunHistory::record(std::int64_t run, const RunEvent& event) {
+    std::lock_guard lock(mutex_);
     // The run's counts grow with its events, in the same transaction, so a
     // run killed or interrupted keeps what it did; finish() writes the final ones.
     const char* counter = event.kind == EventKind::action_done    ? "actions"
@@ -198,6 +216,7 @@ void RunHistory::insert_event(std::int64_t run, const RunEvent& event) {
 }
 
 void RunHistory::finish(std::int64_t run, const RunResult& result) {
+    std::lock_guard lock(mutex_);
     Statement update(
         db_,
         "UPDATE runs SET finished_at = ?, status = ?, reason = ?, actions = ?, commands = ?, replans = ? "
@@ -213,6 +232,7 @@ void RunHistory::finish(std::int64_t run, const RunResult& result) {
 }
 
 std::vector<RunRecord> RunHistory::list(int limit) const {
+    std::lock_guard lock(mutex_);
     Statement select(db_,
                      (std::string("SELECT ") + RUN_COLUMNS + " FROM runs ORDER BY id DESC LIMIT ?").c_str());
     select.bind(1, static_cast<std::int64_t>(limit));
@@ -222,6 +242,7 @@ std::vector<RunRecord> RunHistory::list(int limit) const {
 }
 
 std::optional<RunRecord> RunHistory::find(std::int64_t run) const {
+    std::lock_guard lock(mutex_);
     Statement select(db_, (std::string("SELECT ") + RUN_COLUMNS + " FROM runs WHERE id = ?").c_str());
     select.bind(1, run);
     if (!select.step()) return std::nullopt;
@@ -229,6 +250,7 @@ std::optional<RunRecord> RunHistory::find(std::int64_t run) const {
 }
 
 std::vector<StoredEvent> RunHistory::events(std::int64_t run) const {
+    std::lock_guard lock(mutex_);
     Statement select(db_, "SELECT seq, t_ms, kind, message, data FROM events WHERE run_id = ? ORDER BY seq");
     select.bind(1, run);
     std::vector<StoredEvent> events;
@@ -237,6 +259,73 @@ std::vector<StoredEvent> RunHistory::events(std::int64_t run) const {
             {select.integer(0), select.integer(1), select.text(2), select.text(3), select.text(4)});
     }
     return events;
+}
+
+std::vector<StoredEvent> RunHistory::events_after(std::int64_t run, std::int64_t after, int limit) const {
+    std::lock_guard lock(mutex_);
+    Statement select(db_,
+                     "SELECT seq, t_ms, kind, message, data FROM events WHERE run_id = ? AND seq > ? "
+                     "ORDER BY seq LIMIT ?");
+    select.bind(1, run).bind(2, after).bind(3, static_cast<std::int64_t>(limit));
+    std::vector<StoredEvent> events;
+    while (select.step()) {
+        events.push_back(
+            {select.integer(0), select.integer(1), select.text(2), select.text(3), select.text(4)});
+    }
+    return events;
+}
+
+void RunHistory::request_stop(std::int64_t run, const std::string& reason) {
+    std::lock_guard lock(mutex_);
+    Statement insert(db_,
+                     "INSERT OR IGNORE INTO stop_requests(run_id, reason, requested_at) VALUES(?, ?, ?)");
+    insert.bind(1, run).bind(2, reason).bind(3, now_iso());
+    insert.step();
+}
+
+std::optional<std::string> RunHistory::stop_requested(std::int64_t run) const {
+    std::lock_guard lock(mutex_);
+    Statement select(db_, "SELECT reason FROM stop_requests WHERE run_id = ?");
+    select.bind(1, run);
+    if (!select.step()) return std::nullopt;
+    return select.text(0);
+}
+
+StopRequestWatcher::StopRequestWatcher(std::string history_path, std::int64_t run,
+                                       std::chrono::milliseconds interval,
+                                       std::function<void(const std::string&)> on_request) {
+    thread_ = std::thread(
+        [this, path = std::move(history_path), run, interval, on_request = std::move(on_request)] {
+            auto opened = RunHistory::open(path);
+            if (!opened.ok()) return;  // the run records into it, so it opened before; nothing to watch
+            const auto history = std::move(opened).value();
+            std::unique_lock lock(mutex_);
+            while (!done_) {
+                lock.unlock();
+                std::optional<std::string> reason;
+                try {
+                    reason = history->stop_requested(run);
+                } catch (const std::exception&) {
+                    // Busy or damaged for a moment: asked again at the next tick.
+                }
+                lock.lock();
+                if (reason && !done_) {
+                    lock.unlock();
+                    on_request(*reason);
+                    return;
+                }
+                wake_.wait_for(lock, interval, [this] { return done_; });
+            }
+        });
+}
+
+StopRequestWatcher::~StopRequestWatcher() {
+    {
+        std::lock_guard lock(mutex_);
+        done_ = true;
+    }
+    wake_.notify_all();
+    if (thread_.joinable()) thread_.join();
 }
 
 }  // namespace optio::executor

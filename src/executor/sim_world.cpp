@@ -32,4 +32,15 @@ std::map<std::string, std::set<std::string>> default_sim_world(const Mission& mi
     return world;
 }
 
+std::vector<robot::sim::ActionSignature> sim_repertoire(const rules::Catalogue& catalogue) {
+    std::vector<robot::sim::ActionSignature> actions;
+    actions.reserve(catalogue.low_actions.size());
+    for (const auto& action : catalogue.low_actions) {
+        robot::sim::ActionSignature signature{action.name, {}};
+        for (const auto& parameter : action.parameters) signature.parameters.push_back(parameter.name);
+        actions.push_back(std::move(signature));
+    }
+    return actions;
+}
+
 }  // namespace optio::executor

@@ -11,9 +11,15 @@
 #include <string>
 
 #include "executor/mission.h"
+#include "robot/sim/simulated_robot.h"
 
 namespace optio::executor {
 
 [[nodiscard]] std::map<std::string, std::set<std::string>> default_sim_world(const Mission& mission);
+
+// The simulated robot's repertoire from a robot profile's LowActions
+// catalogue, so the simulator (`optio run --robot sim`, `optio robot sim`, the
+// studio) refuses a command the robot does not have, as a real robot would.
+[[nodiscard]] std::vector<robot::sim::ActionSignature> sim_repertoire(const rules::Catalogue& catalogue);
 
 }  // namespace optio::executor

@@ -4,8 +4,10 @@
 // copies these values to and from the wire.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +32,16 @@ struct HttpRequest {
     }
 };
 
+// A streamed answer (the runs' server-sent events): the adapter sends each
+// chunk next() gives as soon as it has it. next() waits up to `timeout`:
+// "" when nothing came (the adapter may send a keep-alive comment), nullopt
+// when the stream has ended.
+class ChunkSource {
+public:
+    virtual ~ChunkSource() = default;
+    [[nodiscard]] virtual std::optional<std::string> next(std::chrono::milliseconds timeout) = 0;
+};
+
 struct HttpResponse {
     int status = 200;
     // "; charset=utf-8" is part of every type on purpose: it also keeps
@@ -42,6 +54,8 @@ struct HttpResponse {
     // and holds `stream_slot` (the client's share of the stream limits) while it does.
     bool event_stream = false;
     std::shared_ptr<void> stream_slot;
+    // Set for a run's events: streamed from this source instead (holding `stream_slot` too).
+    std::shared_ptr<ChunkSource> chunks;
 };
 
 }  // namespace optio::server

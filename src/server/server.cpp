@@ -143,6 +143,10 @@ struct StudioServer::Impl {
     void send(HttpResponse out, httplib::Response& response) {
         response.status = out.status;
         for (const auto& [key, value] : out.headers) response.set_header(key, value);
+        if (out.chunks) {
+            stream_chunks(response, std::move(out.chunks), std::move(out.stream_slot), out.content_type);
+            return;
+        }
         if (out.event_stream) {
             stream_events(response, std::move(out.stream_slot));
             return;
@@ -160,6 +164,38 @@ struct StudioServer::Impl {
                 sink.write(body->data() + offset, length);
                 return true;
             });
+    }
+
+    // A run's events: each chunk as soon as the source has it; a keep-alive
+    // comment after 15 s of silence; the server's shutdown ends it within 250 ms.
+    void stream_chunks(httplib::Response& response, std::shared_ptr<ChunkSource> source,
+                       std::shared_ptr<void> slot, const std::string& content_type) {
+        response.set_header("Cache-Control", "no-cache");
+        response.set_header("X-Accel-Buffering", "no");
+        response.set_chunked_content_provider(
+            content_type.empty() ? std::string("text/event-stream") : content_type,
+            [this, source, silent = std::chrono::milliseconds(0)](std::size_t,
+                                                                  httplib::DataSink& sink) mutable {
+                constexpr std::chrono::milliseconds TICK{250};
+                constexpr std::chrono::milliseconds KEEP_ALIVE{15'000};
+                while (!stopping) {
+                    auto chunk = source->next(TICK);
+                    if (!chunk) {
+                        sink.done();
+                        return true;
+                    }
+                    if (chunk->empty()) {
+                        silent += TICK;
+                        if (silent < KEEP_ALIVE) continue;
+                        *chunk = ": keep-alive\n\n";
+                    }
+                    silent = std::chrono::milliseconds(0);
+                    return sink.write(chunk->data(), chunk->size());
+                }
+                return false;
+            },
+            // The slot (the client's share of the stream limits) goes with the stream.
+            [source, slot = std::move(slot)](bool) {});
     }
 
     void stream_events(httplib::Response& response, std::shared_ptr<void> slot) {

@@ -8,7 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "core/version.h"
+#include "server/api_support.h"
 #include "server/json_yaml.h"
+#include "server/runs_api.h"
+#include "server/studio_api_route.h"
 
 namespace optio::server {
 
@@ -16,29 +19,6 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 namespace {
-
-// Thrown while handling one request; handle() turns it into the response.
-struct ApiError {
-    int status;
-    std::string code;
-    std::string message;
-    json extra = json::object();
-};
-
-HttpResponse json_response(int status, const json& body) {
-    HttpResponse response;
-    response.status = status;
-    // Replace invalid UTF-8 (echoed from a request) instead of throwing.
-    response.body = body.dump(-1, ' ', false, json::error_handler_t::replace);
-    return response;
-}
-
-HttpResponse error_response(int status, const std::string& code, const std::string& message,
-                            const json& extra = json::object()) {
-    json error = {{"code", code}, {"message", message}};
-    for (const auto& [key, value] : extra.items()) error[key] = value;
-    return json_response(status, {{"error", error}});
-}
 
 std::vector<std::string> split_path(const std::string& path) {
     std::vector<std::string> segments;
@@ -53,115 +33,6 @@ std::vector<std::string> split_path(const std::string& path) {
     }
     if (!current.empty()) segments.push_back(std::move(current));
     return segments;
-}
-
-const char* type_name(const json& value) {
-    return value.type_name();
-}
-
-// The DOM parser of nlohmann, keeping where it stopped: json::parse drops the
-// position of an error that is not a parse_error (out_of_range 406, a number
-// such as 1e999 that overflows a double).
-class LocatingParser : public nlohmann::detail::json_sax_dom_parser<json> {
-public:
-    explicit LocatingParser(json& result) : json_sax_dom_parser(result, true) {}
-    template <class Exception>
-    bool parse_error(std::size_t position, const std::string& token, const Exception& error) {
-        position_ = position;
-        return json_sax_dom_parser::parse_error(position, token, error);  // throws `error`
-    }
-    [[nodiscard]] std::size_t position() const { return position_; }
-
-private:
-    std::size_t position_ = 0;
-};
-
-constexpr int MAX_JSON_DEPTH = 256;
-
-// Where the body nests arrays and objects deeper than MAX_JSON_DEPTH, if it does
-// (one pass over the text, outside strings).
-std::optional<std::size_t> too_deep_at(const std::string& text) {
-    int depth = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (c == '\\') {
-                ++i;
-            } else if (c == '"') {
-                in_string = false;
-            }
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > MAX_JSON_DEPTH) return i;
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
-    return std::nullopt;
-}
-
-ApiError bad_json(const std::string& text, std::size_t offset, std::string detail) {
-    const auto [line, column] = line_column_of(text, offset);
-    return ApiError{
-        400,
-        "studio.bad-json",
-        "request body, line " + std::to_string(line) + ", column " + std::to_string(column) + ": " + detail,
-        {{"line", line}, {"column", column}}};
-}
-
-json parse_body(const HttpRequest& request) {
-    if (request.body.empty()) {
-        throw ApiError{400, "studio.empty-body", "request body: expected a JSON object, got nothing"};
-    }
-    if (const auto deep = too_deep_at(request.body)) {
-        throw bad_json(request.body, *deep,
-                       "arrays and objects nested deeper than " + std::to_string(MAX_JSON_DEPTH) + " levels");
-    }
-    json body;
-    LocatingParser parser(body);
-    try {
-        json::sax_parse(request.body, &parser);
-    } catch (const json::exception& error) {
-        // Keep nlohmann's explanation, drop its exception prefix and position (we give ours).
-        std::string detail = error.what();
-        if (auto bracket = detail.find("] ");
-            detail.rfind("[json.exception.", 0) == 0 && bracket != std::string::npos) {
-            detail = detail.substr(bracket + 2);
-        }
-        if (auto colon = detail.find(": ");
-            detail.rfind("parse error", 0) == 0 && colon != std::string::npos) {
-            detail = detail.substr(colon + 2);
-        }
-        const std::size_t position = parser.position();
-        throw bad_json(request.body, position == 0 ? 0 : position - 1, detail);
-    }
-    if (!body.is_object()) {
-        throw ApiError{400, "studio.bad-body",
-                       std::string("request body: expected a JSON object, got ") + type_name(body)};
-    }
-    return body;
-}
-
-std::string string_field(const json& body, const std::string& name, bool required) {
-    auto it = body.find(name);
-    if (it == body.end() || it->is_null()) {
-        if (required) {
-            throw ApiError{400,
-                           "studio.missing-field",
-                           "request body: field '" + name + "' is required",
-                           {{"field", name}}};
-        }
-        return {};
-    }
-    if (!it->is_string()) {
-        throw ApiError{400,
-                       "studio.bad-field",
-                       "request body: field '" + name + "' must be a string, got " + type_name(*it),
-                       {{"field", name}}};
-    }
-    return it->get<std::string>();
 }
 
 // The YAML text of a use case from a body with "model" (JSON) or "text" (YAML).
@@ -339,40 +210,6 @@ std::optional<std::string> normalise_origin(const std::string& text) {
     return scheme + "://" + host + (port.empty() ? "" : ":" + port);
 }
 
-// One request on its way to a route's handler.
-struct StudioApi::Call {
-    const HttpRequest& request;
-    const Route& route;
-    std::vector<std::string> params;  // the {} segments of the route's pattern, in order
-    std::string client;               // X-Optio-Client: which tab, echoed in events
-
-    void publish(EventHub& events, const std::string& type, json data) const {
-        data["client"] = client;
-        events.publish(type, data.dump());
-    }
-};
-
-struct StudioApi::Route {
-    std::string method;
-    std::vector<std::string> pattern;  // path segments; "{}" matches any one segment
-    std::size_t body_limit;            // 0: the route takes no body (one sent is ignored)
-    HttpResponse (StudioApi::*handler)(const Call&);
-
-    [[nodiscard]] bool matches(const std::vector<std::string>& segments,
-                               std::vector<std::string>& params) const {
-        if (segments.size() != pattern.size()) return false;
-        params.clear();
-        for (std::size_t i = 0; i < pattern.size(); ++i) {
-            if (pattern[i] == "{}") {
-                params.push_back(segments[i]);
-            } else if (pattern[i] != segments[i]) {
-                return false;
-            }
-        }
-        return true;
-    }
-};
-
 // Every API route. Bodies: a use case or a robot's files up to 8 MiB, a rename a few bytes.
 const std::vector<StudioApi::Route>& StudioApi::routes() {
     static const std::vector<Route> table = {
@@ -396,6 +233,17 @@ const std::vector<StudioApi::Route>& StudioApi::routes() {
         {"POST", {"api", "robots", "{}", "rename"}, 16 * KIB, &StudioApi::rename_robot},
         {"PUT", {"api", "robots", "{}", "files", "{}"}, 8 * MIB, &StudioApi::write_robot_file},
         {"DELETE", {"api", "robots", "{}", "files", "{}"}, 0, &StudioApi::delete_robot_file},
+        // After robots/{}: a later row wins, so "status" is this route, not a profile.
+        {"GET", {"api", "robots", "status"}, 0, &StudioApi::robots_status},
+        {"GET", {"api", "runs"}, 0, &StudioApi::list_runs},
+        {"POST", {"api", "runs"}, 64 * KIB, &StudioApi::start_run},
+        {"GET", {"api", "runs", "{}"}, 0, &StudioApi::read_run},
+        {"GET", {"api", "runs", "{}", "events"}, 0, &StudioApi::run_events},
+        {"GET", {"api", "runs", "{}", "trace.jsonl"}, 0, &StudioApi::run_trace},
+        {"POST", {"api", "runs", "{}", "control"}, 16 * KIB, &StudioApi::control_run},
+        {"POST", {"api", "runs", "{}", "inject"}, 16 * KIB, &StudioApi::inject_run},
+        {"POST", {"api", "runs", "{}", "scenario"}, 16 * KIB, &StudioApi::record_scenario},
+        {"GET", {"api", "scenarios"}, 0, &StudioApi::list_scenarios},
     };
     return table;
 }
@@ -438,7 +286,8 @@ StudioApi::StudioApi(ApiOptions options)
     : options_(std::move(options)),
       project_(options_.project_dir),
       service_(project_),
-      streams_(options_.max_streams_per_client, options_.max_streams) {
+      streams_(options_.max_streams_per_client, options_.max_streams),
+      runs_(std::make_shared<RunRegistry>(project_.root())) {
     std::error_code error;
     if (!options_.web_dir.empty() && fs::is_directory(options_.web_dir, error)) {
         web_root_ = fs::canonical(options_.web_dir, error);

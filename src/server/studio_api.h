@@ -12,6 +12,9 @@
 //   GET  /api/robots, /api/robots/{name}; POST /api/robots; DELETE; POST .../rename;
 //   PUT|DELETE /api/robots/{name}/files/{file}
 //   GET  /api/events                     server-sent events (streamed by the adapter)
+//   GET|POST /api/runs; GET /api/runs/{id}, .../events (SSE), .../trace.jsonl;
+//   POST /api/runs/{id}/control | inject | scenario; GET /api/scenarios;
+//   GET  /api/robots/status              (runs_api.cpp)
 //   GET  anything else                   the built web app (index.html for app routes)
 //
 // Every request passes the same checks, once, before its route's handler
@@ -27,6 +30,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -40,6 +44,9 @@
 #include "server/use_case_service.h"
 
 namespace optio::server {
+
+class RunRegistry;
+class SimulationSession;
 
 struct ApiOptions {
     std::filesystem::path project_dir;
@@ -101,13 +108,28 @@ private:
     HttpResponse rename_robot(const Call& call);
     HttpResponse write_robot_file(const Call& call);
     HttpResponse delete_robot_file(const Call& call);
+    // Runs (runs_api.cpp).
+    HttpResponse list_runs(const Call& call);
+    HttpResponse start_run(const Call& call);
+    HttpResponse read_run(const Call& call);
+    HttpResponse run_events(const Call& call);
+    HttpResponse control_run(const Call& call);
+    HttpResponse inject_run(const Call& call);
+    HttpResponse run_trace(const Call& call);
+    HttpResponse record_scenario(const Call& call);
+    HttpResponse list_scenarios(const Call& call);
+    HttpResponse robots_status(const Call& call);
+    // The simulation of this studio with that id; 404 unknown run, 409 not
+    // live (when must_be_live) or not this studio's.
+    std::shared_ptr<SimulationSession> own_session(std::int64_t id, bool must_be_live);
 
     ApiOptions options_;
     Project project_;
     UseCaseService service_;
     EventHub events_;
-    ClientQuota streams_;             // open event streams
-    std::filesystem::path web_root_;  // canonical, or empty when absent
+    ClientQuota streams_;                // open event streams
+    std::filesystem::path web_root_;     // canonical, or empty when absent
+    std::shared_ptr<RunRegistry> runs_;  // shared with the run event streams
 };
 
 }  // namespace optio::server

@@ -5,10 +5,12 @@
 #include "robot/clock.h"
 #include "robot/sim/simulated_robot.h"
 #include "robot/sim_link.h"
+#include "scenario_of.h"
 
 using namespace optio;
 using namespace optio::robot;
 using namespace optio::robot::sim;
+using optio::robot::sim::testing::scenario_of;
 
 namespace {
 
@@ -36,12 +38,6 @@ struct Recorder {
         return out;
     }
 };
-
-Scenario scenario_of(const std::string& yaml) {
-    auto result = read_scenario(yaml);
-    if (!result.ok()) throw std::runtime_error(format_diagnostics(result.diagnostics()));
-    return std::move(result).value();
-}
 
 }  // namespace
 

@@ -2,3 +2,5 @@ optio_test(server DEPS optio_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_j
 # The fuzz target's property checks replay its seeds and saved crashes in CTest
 # (test_fuzz_regressions.cpp); its LLVMFuzzerTestOneInput is simply unused here.
 target_sources(test_server PRIVATE "${PROJECT_SOURCE_DIR}/fuzz/server_handler.cpp")
+# The runs tests start the real `optio` (a CLI run, a studio to kill).
+add_dependencies(test_server optio)

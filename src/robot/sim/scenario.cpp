@@ -238,7 +238,7 @@ private:
             error("scenario.fault", item, "a fault is a map with 'command' and 'fail' or 'never_answer'");
             return;
         }
-        check_keys(item, {"command", "fail", "never_answer", "reason"}, "fault");
+        check_keys(item, {"command", "fail", "never_answer", "reason", "nth"}, "fault");
         CommandFault fault;
         fault.span = span(item);
         if (!item["command"]) {
@@ -257,6 +257,16 @@ private:
             fault.fail_times = value;
         }
         if (const auto never = item["never_answer"]) fault.never_answer = to_lower(scalar(never)) == "true";
+        if (const auto nth = item["nth"]) {
+            const auto text = scalar(nth);
+            int value = 0;
+            const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+            if (ec != std::errc() || ptr != text.data() + text.size() || value < 1) {
+                error("scenario.nth", nth, "'nth' is a whole number from 1 (got '" + text + "')");
+            } else {
+                fault.nth = value;
+            }
+        }
         if (const auto reason = item["reason"]) fault.reason = scalar(reason);
         if (fault.fail_times == 0 && !fault.never_answer) {
             error("scenario.fault-empty", item, "fault does nothing: give 'fail: N' or 'never_answer: true'");

@@ -60,6 +60,9 @@ struct CommandFault {
     CommandPattern command;
     int fail_times = 0;         // fail the first N matching commands
     bool never_answer = false;  // accept, then never report done or failed
+    // 0: from the first matching command (fail the first N; never answer any).
+    // n: from the n-th on (fail the n-th to the (n+N-1)-th; never answer the n-th only).
+    int nth = 0;
     std::string reason = "simulated failure";
     SourceSpan span;
 };

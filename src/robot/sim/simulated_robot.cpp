@@ -130,8 +130,9 @@ void SimulatedRobot::run_locked(const LowCommand& command, Millis now, Pending& 
         const auto& fault = scenario_.faults[f];
         if (!fault.command.matches(command)) continue;
         const int seen = ++fault_counts_[f];
-        if (fault.never_answer) running.answer = false;
-        if (seen <= fault.fail_times && failure.empty()) failure = fault.reason;
+        const int first = fault.nth > 0 ? fault.nth : 1;
+        if (fault.never_answer && (fault.nth == 0 || seen == fault.nth)) running.answer = false;
+        if (seen >= first && seen < first + fault.fail_times && failure.empty()) failure = fault.reason;
     }
     if (stuck_) running.answer = false;
     for (std::size_t e = 0; e < scenario_.events.size(); ++e) {
@@ -209,6 +210,58 @@ void SimulatedRobot::stop() {
     }
     for (const auto timer : cancel) clock_.cancel(timer);
     emit(pending);
+}
+
+std::vector<RunningCommand> SimulatedRobot::running() const {
+    std::lock_guard lock(mutex_);
+    std::vector<RunningCommand> out;
+    for (const auto& [id, running] : running_) {
+        const auto& record = history_[running.history_index];
+        out.push_back({record.command, record.started, running.answer, running.history_index});
+    }
+    std::sort(out.begin(), out.end(), [](const RunningCommand& a, const RunningCommand& b) {
+        return a.history_index < b.history_index;
+    });
+    return out;
+}
+
+std::size_t SimulatedRobot::fail_running(const std::string& reason) {
+    Pending pending;
+    std::vector<TimerId> cancel;
+    {
+        std::lock_guard lock(mutex_);
+        if (shut_down_ || stuck_) return 0;
+        for (auto& [id, running] : running_) {
+            auto& record = history_[running.history_index];
+            record.outcome = CommandOutcome::failed;
+            record.reason = reason;
+            record.finished = clock_.now();
+            if (running.timer != 0) cancel.push_back(running.timer);
+            print_line("failed: " + reason + " (injected)");
+            pending.emplace_back(CommandResult{id, CommandOutcome::failed, reason});
+        }
+        running_.clear();
+    }
+    for (const auto timer : cancel) clock_.cancel(timer);
+    emit(pending);
+    return pending.size();
+}
+
+std::size_t SimulatedRobot::hang_running() {
+    std::vector<TimerId> cancel;
+    {
+        std::lock_guard lock(mutex_);
+        if (shut_down_) return 0;
+        for (auto& [id, running] : running_) {
+            if (!running.answer) continue;
+            running.answer = false;
+            if (running.timer != 0) cancel.push_back(running.timer);
+            running.timer = 0;
+            print_line("hangs: " + command_text(history_[running.history_index].command) + " (injected)");
+        }
+    }
+    for (const auto timer : cancel) clock_.cancel(timer);
+    return cancel.size();
 }
 
 void SimulatedRobot::set_variable(const std::string& name, const std::string& value) {

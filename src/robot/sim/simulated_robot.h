@@ -27,6 +27,14 @@ struct ExecutedCommand {
     std::string reason;
 };
 
+// A command running now (accepted, not yet answered).
+struct RunningCommand {
+    LowCommand command;
+    Millis started{0};
+    bool will_answer = true;        // false: it hangs (a fault, an injection, a stuck robot)
+    std::size_t history_index = 0;  // its place in history()
+};
+
 // A low-level action of the robot's profile (LowActions.csv): its name and
 // the names of its parameters, in order.
 struct ActionSignature {
@@ -58,6 +66,14 @@ public:
     void execute(const LowCommand& command);
     // Stops every running command; each is reported failed with reason "stopped".
     void stop();
+    // The commands running now, oldest first.
+    [[nodiscard]] std::vector<RunningCommand> running() const;
+    // Injection (the studio): every running command fails now with `reason`;
+    // returns how many did. A stuck robot answers nothing: 0.
+    std::size_t fail_running(const std::string& reason);
+    // Injection: every running command never answers (the executor's timeout
+    // applies; stop() still ends them); returns how many now hang.
+    std::size_t hang_running();
     // Sets a variable and publishes the update (also used to inject values by hand).
     void set_variable(const std::string& name, const std::string& value);
     // Tells the world that a fact became true, for `when: {fact: ...}` triggers.
