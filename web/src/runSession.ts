@@ -31,6 +31,8 @@ export function useRunSession(id: string | null, context: RunContext): RunSessio
   const [connected, setConnected] = useState(false);
   const [error, setError] = useState<string | null>(null);
   const current = useRef<string | null>(null);
+  const connectedRef = useRef(false);
+  useEffect(() => { connectedRef.current = connected; }, [connected]);
 
   useEffect(() => {
     current.current = id;
@@ -75,7 +77,14 @@ export function useRunSession(id: string | null, context: RunContext): RunSessio
     if (!id) return;
     try {
       const r = await runsApi.control(id, action, speed);
-      if (current.current === id) { setInfo(r.run); if (r.run.sim) setSim(r.run.sim); }
+      // The pause state comes from the stream's `control` events: the answer to a step
+      // was made when the step began, and may arrive after the event of its end.
+      if (current.current !== id) return;
+      setInfo(r.run);
+      if (!connectedRef.current) {
+        const now = await runsApi.read(id);
+        if (current.current === id && now.run.sim) setSim(now.run.sim);
+      }
     } catch (e) { setError(describe(e)); }
   }, [id]);
 
