@@ -83,7 +83,7 @@ async function main() {
   const history = join(project, '.optio', 'runs.sqlite');
   // Slow enough to watch and stop a real-time run (outside the project's scenarios).
   const slow = join(scratch, 'slow.yaml');
-  writeFileSync(slow, 'name: slow\ndurations:\n  default: 1s\n  move: 30s\n');
+  writeFileSync(slow, 'name: slow\ndurations:\n  default: 1s\n  move: 4s\n');
   const children = [];
   let studio;
   let browser;
@@ -210,19 +210,23 @@ async function main() {
 
     await step('a CLI run on the project shows live in the studio and is stopped from it', async () => {
       // Real time (no --virtual-time): the moves take seconds, long enough to watch.
+      const before = new Set((await api(studio, 'GET', '/api/runs')).runs.map((r) => r.id));
       const cli = spawnLogged(optio, ['run', join(project, 'usecases', 'videocall.yaml'), '--scenario', slow, '--history', history, '-q']);
       children.push(cli);
       await page.goto(`${studio.base}#/runs`);
-      await page.waitForSelector(`${tid('live-runs')} tr[data-status="running"]`, { timeout: 15000 });
+      let id = null;
+      await waitFor('the CLI run is listed live', async () => {
+        id = (await api(studio, 'GET', '/api/runs')).runs.find((r) => r.live && !before.has(r.id))?.id ?? null;
+        return id !== null && !!(await page.$(`${tid('live-runs')} ${tid(`run-row-${id}`)}`));
+      });
       await screenshot(page, 'cli-run-live');
-      const id = (await page.getAttribute(`${tid('live-runs')} tbody tr`, 'data-testid')).replace('run-row-', '');
       await page.click(tid(`run-row-${id}`));
       await page.waitForSelector(tid('timeline'));
       const seen = await eventCount(page);
       await waitFor('its events come live', async () => (await eventCount(page)) > seen);
       await page.click(tid('run-stop'));
-      const { code } = await cli.exited;
-      assert(code !== 0, 'the CLI run ended early');
+      const { code } = await Promise.race([cli.exited, new Promise((r) => setTimeout(() => r({ code: 'still running' }), 15000))]);
+      assert(code !== 0 && code !== 'still running', `the CLI run ended early (${code})`);
       await waitFor('the studio shows it stopped', async () => (await runStatus(page)) === 'stopped', 15000);
       const { run } = await runOf(studio, id);
       assert(run.status === 'stopped' && run.origin === 'cli', `status stopped, origin cli: ${run.status} ${run.origin}`);
@@ -244,20 +248,23 @@ async function main() {
       const url = `mqtt://127.0.0.1:${port}/clarc`;
       const robot = spawnLogged(optio, ['robot', 'sim', '--mqtt', url, '--robot-profile', join(project, 'robots', 'clarc'), '--scenario', slow]);
       children.push(robot);
+      const before = new Set((await api(studio, 'GET', '/api/runs')).runs.map((r) => r.id));
       const cli = spawnLogged(optio, ['run', join(project, 'usecases', 'videocall.yaml'), '--robot', url, '--history', history, '-q']);
       children.push(cli);
       await page.goto(`${studio.base}#/runs`);
-      await waitFor('the MQTT run is live', async () => (await api(studio, 'GET', '/api/runs')).runs.some((r) => r.live && r.origin === 'cli'), 20000);
-      const { runs } = await api(studio, 'GET', '/api/runs');
-      const id = runs.find((r) => r.live && r.origin === 'cli').id;
+      let id = null;
+      await waitFor('the MQTT run is live', async () => {
+        id = (await api(studio, 'GET', '/api/runs')).runs.find((r) => r.live && r.origin === 'cli' && !before.has(r.id))?.id ?? null;
+        return id !== null;
+      }, 20000);
       await page.waitForSelector(tid(`run-row-${id}`));
       await screenshot(page, 'mqtt-run-live');
       await page.click(tid(`run-row-${id}`));
       await page.waitForSelector(tid('timeline'));
       await waitFor('commands sent to the MQTT robot', async () => (await page.locator(`${tid('timeline')} li.command`).count()) > 0, 15000);
       await page.click(tid('run-stop'));
-      const { code } = await cli.exited;
-      assert(code !== 0, `the CLI run ended early (${code})`);
+      const { code } = await Promise.race([cli.exited, new Promise((r) => setTimeout(() => r({ code: 'still running' }), 15000))]);
+      assert(code !== 0 && code !== 'still running', `the CLI run ended early (${code})`);
       await waitFor('the studio shows it stopped', async () => (await runStatus(page)) === 'stopped', 15000);
       await screenshot(page, 'mqtt-run-stopped');
       robot.kill('SIGTERM');
