@@ -258,6 +258,9 @@ async function main() {
         return id !== null;
       }, 20000);
       await page.waitForSelector(tid(`run-row-${id}`));
+      // The robots list: the robot of the live run, with its status and the run.
+      await waitFor('the robot listed with its status and run', async () => (await page.$$eval(`${tid('robots-status')} li`,
+        (items, run) => items.some((li) => li.dataset.state && li.textContent.includes(`run ${run}`)), id)));
       await screenshot(page, 'mqtt-run-live');
       await page.click(tid(`run-row-${id}`));
       await page.waitForSelector(tid('timeline'));

@@ -75,18 +75,26 @@ export function RunHistory({ run }: { run: string | null }) {
   return run ? <RunAlone id={run} /> : <RunLists />;
 }
 
+export function robotsOfLiveRuns(runs: RunInfo[]): RobotStatus[] {
+  const byRobot = new Map<string, (number | string)[]>();
+  for (const r of runs) if (r.live) byRobot.set(r.robot, [...(byRobot.get(r.robot) ?? []), r.id]);
+  return [...byRobot].map(([robot, ids]) => ({ robot, state: 'online', detail: 'in a live run', runs: ids }));
+}
+
 function RunLists() {
   // Known before any row shows, so a row opens on its canvas when it can.
   const [usecases, setUsecases] = useState<ReadonlySet<string> | null>(null);
   useEffect(() => { api.listUseCases().then((list) => setUsecases(new Set(list.map((u) => u.id))), () => setUsecases(new Set())); }, []);
   const [runs, setRuns] = useState<RunInfo[] | null>(null);
-  const [robots, setRobots] = useState<RobotStatus[]>([]);
+  const [robots, setRobots] = useState<RobotStatus[] | null>(null);
   const [error, setError] = useState<string | null>(null);
 
   const load = useCallback(() => {
     runsApi.list().then((r) => { setRuns(r); setError(null); }, (e) => setError(e instanceof ApiError ? e.message : 'The studio does not answer.'));
-    runsApi.robotsStatus().then(setRobots, () => {});
+    // Without the status route (an older studio), the robots of the live runs are shown.
+    runsApi.robotsStatus().then(setRobots, () => setRobots(null));
   }, []);
+  const shownRobots = robots ?? robotsOfLiveRuns(runs ?? []);
   useEffect(() => {
     load();
     const timer = window.setInterval(load, LIST_REFRESH_MS);
@@ -104,9 +112,9 @@ function RunLists() {
       {error && <p className="problem" role="alert" data-testid="runs-error">{error}</p>}
       <section aria-labelledby="robots-heading">
         <h2 id="robots-heading">Robots</h2>
-        {robots.length === 0 ? <p className="empty" data-testid="robots-empty">No robot seen: none is on a broker of the project's profiles, and no run is live.</p> : (
+        {shownRobots.length === 0 ? <p className="empty" data-testid="robots-empty">No robot seen: none is on a broker of the project's profiles, and no run is live.</p> : (
           <ul className="robots" data-testid="robots-status">
-            {robots.map((r) => (
+            {shownRobots.map((r) => (
               <li key={`${r.robot}-${r.link ?? ''}`} data-testid={`robot-${r.robot}`} data-state={r.state} className={`robot ${r.state}`}>
                 <b>{r.robot}</b> <span className="state">{r.state}</span>
                 {r.current && <span> · {r.current}</span>}
