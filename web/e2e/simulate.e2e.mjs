@@ -189,6 +189,21 @@ async function main() {
       assert(lines.length === events.length && lines.at(-1).event === 'run_finished', 'every event, one per line');
     });
 
+    await step('make the running command fail: the command fails and the run plans around it', async () => {
+      await startSimulation(page, studio.base, { paused: true });
+      await page.waitForSelector(tid('inject-command-fail'));
+      await waitFor('a command is running', async () => !(await page.isDisabled(tid('inject-command-fail'))));
+      await page.click(tid('inject-command-fail'));
+      await page.click(tid('run-resume'));
+      await waitFor('the run ends', async () => ['goals-reached', 'fallback-reached', 'failed'].includes(await runStatus(page)), 30000);
+      const statuses = await page.$$eval(`${tid('timeline')} li.command [data-testid="command-status"]`, (items) => items.map((i) => i.textContent));
+      assert(statuses.includes('failed'), `a command failed: ${statuses.join(', ')}`);
+      const kinds = await page.$$eval(`${tid('timeline')} > li`, (items) => items.map((i) => i.className.split(' ')[0]));
+      assert(kinds.includes('alert') && (kinds.includes('replan') || kinds.includes('fallback') || kinds.includes('no-plan')),
+        `the failure is an alert, then a replan or the fallback: ${[...new Set(kinds)].join(', ')}`);
+      await screenshot(page, 'command-made-to-fail');
+    });
+
     await step('two tabs watch one run: both see every event', async () => {
       const id = await startSimulation(page, studio.base, { scenario: 'videocall-call-cancelled', speed: '10', paused: true });
       const second = await context.newPage();
