@@ -129,19 +129,12 @@ SimulationSession::~SimulationSession() {
 }
 
 void SimulationSession::on_event(const executor::RunEvent& event) {
-    std::string error;
-    try {
-        history_->record(id_, event);
-    } catch (const std::exception& failure) {
-        error = failure.what();
-    }
     if (event.kind == executor::EventKind::facts_changed) {
         for (const auto& fact : event.added) sim_->observe_fact(fact);
     }
     bool pause_now = false;
     {
         std::lock_guard lock(mutex_);
-        if (!error.empty() && history_error_.empty()) history_error_ = error;
         events_.emplace_back(static_cast<std::int64_t>(event.sequence), executor::event_to_json(event));
         if (stepping_ && ends_a_command(event.kind)) {
             stepping_ = false;
@@ -153,7 +146,14 @@ void SimulationSession::on_event(const executor::RunEvent& event) {
         clock_->pause();
         bump_control();
     }
+    // This studio's streams first; then the history, for everyone else (and the record).
     changed_.notify_all();
+    try {
+        history_->record(id_, event);
+    } catch (const std::exception& failure) {
+        std::lock_guard lock(mutex_);
+        if (history_error_.empty()) history_error_ = failure.what();
+    }
 }
 
 void SimulationSession::bump_control() {

@@ -228,13 +228,13 @@ const std::vector<StudioApi::Route>& StudioApi::routes() {
         {"POST", {"api", "refresh"}, 8 * MIB, &StudioApi::run_service},
         {"GET", {"api", "robots"}, 0, &StudioApi::list_robots},
         {"POST", {"api", "robots"}, 8 * MIB, &StudioApi::create_robot},
+        // Before robots/{}: the first matching row runs, so "status" is this route, not a profile.
+        {"GET", {"api", "robots", "status"}, 0, &StudioApi::robots_status},
         {"GET", {"api", "robots", "{}"}, 0, &StudioApi::read_robot},
         {"DELETE", {"api", "robots", "{}"}, 0, &StudioApi::delete_robot},
         {"POST", {"api", "robots", "{}", "rename"}, 16 * KIB, &StudioApi::rename_robot},
         {"PUT", {"api", "robots", "{}", "files", "{}"}, 8 * MIB, &StudioApi::write_robot_file},
         {"DELETE", {"api", "robots", "{}", "files", "{}"}, 0, &StudioApi::delete_robot_file},
-        // After robots/{}: a later row wins, so "status" is this route, not a profile.
-        {"GET", {"api", "robots", "status"}, 0, &StudioApi::robots_status},
         {"GET", {"api", "runs"}, 0, &StudioApi::list_runs},
         {"POST", {"api", "runs"}, 64 * KIB, &StudioApi::start_run},
         {"GET", {"api", "runs", "{}"}, 0, &StudioApi::read_run},

@@ -26,6 +26,18 @@ inline const std::string EXAMPLES = std::string(OPTIO_SOURCE_DIR) + "/examples";
 using optio::testing::spawn_optio;
 using optio::testing::wait_exit;
 
+// PROJECT/usecases/videocall.yaml, robots/clarc/, scenarios/*.yaml from examples/.
+inline std::filesystem::path make_runs_project(const std::string& prefix) {
+    namespace fs = std::filesystem;
+    const auto root = make_temp_dir(prefix);
+    fs::create_directories(root / "usecases");
+    fs::create_directories(root / "robots");
+    fs::copy_file(EXAMPLES + "/usecases/videocall.yaml", root / "usecases" / "videocall.yaml");
+    fs::copy(EXAMPLES + "/robots/clarc", root / "robots" / "clarc", fs::copy_options::recursive);
+    fs::copy(EXAMPLES + "/scenarios", root / "scenarios", fs::copy_options::recursive);
+    return root;
+}
+
 struct Answer {
     int status = 0;
     nlohmann::json body;
