@@ -1,7 +1,7 @@
 // The drawing: partial states as boxes listing their facts, actions as edges
 // labelled with their name and changes. Drag from a box's right handle to
 // another box to add an action; drag boxes to move them.
-import { useCallback, useEffect, useMemo, useState } from 'react';
+import { memo, useCallback, useEffect, useMemo, useState } from 'react';
 import {
   Background, BaseEdge, Controls, EdgeLabelRenderer, getBezierPath, Handle, MiniMap, Position, ReactFlow,
   applyNodeChanges, type Connection, type EdgeProps, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
@@ -21,6 +21,7 @@ interface StateData extends Record<string, unknown> {
   error: boolean;
   planned: boolean;
   focused: boolean;
+  current: boolean;  // a run's belief matches this box
   onRename: (label: string) => void;
 }
 
@@ -28,9 +29,9 @@ function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
   const [editing, setEditing] = useState(false);
   const [label, setLabel] = useState(data.label);
   const classes = ['state-box', selected ? 'selected' : '', data.error ? 'has-error' : '', data.planned ? 'in-plan' : '',
-    data.focused ? 'focused' : ''].join(' ');
+    data.focused ? 'focused' : '', data.current ? 'run-current' : ''].join(' ');
   return (
-    <div className={classes} data-testid={`state-box-${id}`}
+    <div className={classes} data-testid={`state-box-${id}`} data-current={data.current ? 'true' : undefined}
       style={{ ...stateBoxSize(data.facts), ...(data.colour ? { borderTopColor: data.colour } : {}) }}>
       <Handle type="target" position={Position.Left} />
       <div className="state-title" onDoubleClick={() => { setLabel(data.label); setEditing(true); }}>
@@ -65,6 +66,7 @@ interface EdgeData extends Record<string, unknown> {
   error: boolean;
   steps: number[];
   focused: boolean;
+  current: boolean;  // a run's running action
   // Where the label goes (flow coordinates, top-left), from placeLabels.
   label?: Rect;
 }
@@ -87,14 +89,15 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
     box = { x: labelX, y: labelY };
   }
   const planned = (data?.steps.length ?? 0) > 0;
-  const stroke = data?.error ? '#d62728' : planned ? '#f5a400' : selected || data?.focused ? '#0b5cad' : data?.colour ?? '#777';
+  const current = !!data?.current;
+  const stroke = data?.error ? '#d62728' : current ? '#1a7f37' : planned ? '#f5a400' : selected || data?.focused ? '#0b5cad' : data?.colour ?? '#777';
   return (
     <>
-      <BaseEdge id={id} path={path} markerEnd={markerEnd} style={{ stroke, strokeWidth: planned || selected ? 3 : 1.6 }} />
+      <BaseEdge id={id} path={path} markerEnd={markerEnd} style={{ stroke, strokeWidth: current ? 4.5 : planned || selected ? 3 : 1.6 }} />
       <EdgeLabelRenderer>
         <div
-          className={`edge-label ${planned ? 'in-plan' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
-          data-testid={`edge-label-${id}`}
+          className={`edge-label ${planned ? 'in-plan' : ''} ${current ? 'run-current' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
+          data-testid={`edge-label-${id}`} data-current={current ? 'true' : undefined}
           style={label
             ? { width: label.width, height: label.height, transform: `translate(${box.x}px, ${box.y}px)` }
             : { transform: `translate(-50%, -50%) translate(${box.x}px, ${box.y}px)` }}
@@ -111,6 +114,12 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
   );
 }
 
+// Whether a box shows the same (its rename callback aside).
+function sameBox(a: StateData, b: StateData): boolean {
+  return a.label === b.label && a.checkpoint === b.checkpoint && a.colour === b.colour && a.error === b.error && a.planned === b.planned
+    && a.focused === b.focused && a.current === b.current && a.facts.length === b.facts.length && a.facts.every((f, i) => f === b.facts[i]);
+}
+
 const nodeTypes = { state: StateBox };
 const edgeTypes = { action: ActionEdge };
 
@@ -120,6 +129,9 @@ interface Props {
   errorElements: Set<string>;
   planSteps: Map<string, number[]>;
   plannedStates: Set<string>;
+  // While a run is shown: its running action's arrow and the box its belief matches.
+  currentEdge?: string | null;
+  currentState?: string | null;
   onSelect: (selection: Selection | null) => void;
   onMove: (moves: { id: string; x: number; y: number }[]) => void;
   onConnect: (source: string, target: string) => void;
@@ -130,11 +142,13 @@ interface Props {
 }
 
 // The studio loads this module (React Flow and all) lazily: App.tsx imports it with React.lazy.
-export default function Canvas(props: Props) {
+// Memoised: a run's event that changes nothing drawn does not re-render 500 boxes.
+function Canvas(props: Props) {
   return <ReactFlowProvider><FlowCanvas {...props} /></ReactFlowProvider>;
 }
+export default memo(Canvas);
 
-function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -146,21 +160,34 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
       data: {
         label: s.label || s.id, facts: s.facts ?? [], checkpoint: !!s.checkpoint, colour: colours.get(s.id),
         error: errorElements.has(s.id), planned: plannedStates.has(s.id),
-        focused: selection?.kind === 'state' && selection.id === s.id,
+        focused: selection?.kind === 'state' && selection.id === s.id, current: currentState === s.id,
         onRename: (label: string) => onRenameState(s.id, label),
       },
     })),
-    [model, colours, errorElements, plannedStates, selection, onRenameState],
+    [model, colours, errorElements, plannedStates, selection, onRenameState, currentState],
   );
   const [nodes, setNodes] = useState(derivedNodes);
-  useEffect(() => setNodes(derivedNodes), [derivedNodes]);
+  // A box whose content did not change keeps its node object (and React Flow its
+  // measured size): a run's event that moves the highlight re-renders two boxes, not all.
+  useEffect(() => setNodes((current) => {
+    const byId = new Map(current.map((n) => [n.id, n]));
+    return derivedNodes.map((d) => {
+      const c = byId.get(d.id);
+      if (!c) return d;
+      if (c.selected === d.selected && c.position.x === d.position.x && c.position.y === d.position.y && sameBox(c.data, d.data)) return c;
+      return { ...c, position: d.position, selected: d.selected, data: d.data };
+    });
+  }), [derivedNodes]);
 
   // Labels follow the boxes as they are dragged: placed from the current node positions.
+  const positions = nodes.map((n) => `${n.id}:${n.position.x},${n.position.y}`).join(' ');
   const labels = useMemo(() => {
     const facts = new Map((model.states ?? []).map((s) => [s.id, s.facts ?? []]));
     const boxes = new Map<string, Rect>(nodes.map((n) => [n.id, { ...n.position, ...stateBoxSize(facts.get(n.id) ?? []) }]));
     return placeLabels(boxes, labelRequests(model, planSteps));
-  }, [model, nodes, planSteps]);
+    // Positions, not the node objects: a highlight changes no label's place.
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+  }, [model, positions, planSteps]);
 
   const edges = useMemo<FlowEdge<EdgeData>[]>(
     () => (model.actions ?? []).map((e) => {
@@ -170,10 +197,11 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
         data: { name: e.name, add: changes.add, del: changes.del, colour: colours.get(e.id), error: errorElements.has(e.id),
-          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id) },
+          steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id),
+          current: currentEdge === e.id },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels],
+    [model, colours, errorElements, planSteps, selection, labels, currentEdge],
   );
 
   // Bring the element a diagnostic points at into view.
@@ -188,6 +216,16 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
   useEffect(() => {
     if (flow) window.requestAnimationFrame(() => flow.fitView({ maxZoom: 1, padding: 0.15 }));
   }, [flow, stateCount, layoutSerial]);
+
+  // Stable handlers: React Flow hands them to every box, so new ones would re-render all of them.
+  const handlers = useMemo(() => ({
+    onNodeDragStop: (_: unknown, __: unknown, dragged: Node<StateData>[]) =>
+      onMove(dragged.map((n) => ({ id: n.id, x: Math.round(n.position.x), y: Math.round(n.position.y) }))),
+    onNodeClick: (_: unknown, node: Node<StateData>) => onSelect({ kind: 'state', id: node.id }),
+    onEdgeClick: (_: unknown, edge: FlowEdge<EdgeData>) => onSelect({ kind: 'edge', id: edge.id }),
+    onPaneClick: () => onSelect(null),
+    onConnect: (c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); },
+  }), [onMove, onSelect, onConnect]);
 
   const onNodesChange = useCallback((changes: NodeChange<Node<StateData>>[]) => {
     setNodes((current) => applyNodeChanges(changes, current));
@@ -213,11 +251,11 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
         edgeTypes={edgeTypes}
         onInit={setFlow}
         onNodesChange={onNodesChange}
-        onNodeDragStop={(_, __, dragged) => onMove(dragged.map((n) => ({ id: n.id, x: Math.round(n.position.x), y: Math.round(n.position.y) })))}
-        onNodeClick={(_, node) => onSelect({ kind: 'state', id: node.id })}
-        onEdgeClick={(_, edge) => onSelect({ kind: 'edge', id: edge.id })}
-        onPaneClick={() => onSelect(null)}
-        onConnect={(c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); }}
+        onNodeDragStop={handlers.onNodeDragStop}
+        onNodeClick={handlers.onNodeClick}
+        onEdgeClick={handlers.onEdgeClick}
+        onPaneClick={handlers.onPaneClick}
+        onConnect={handlers.onConnect}
         deleteKeyCode={null}
         fitView
         fitViewOptions={{ maxZoom: 1, padding: 0.15 }}
