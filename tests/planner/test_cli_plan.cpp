@@ -74,5 +74,14 @@ TEST(CliPlan, JsonAndOutFile) {
     std::remove(file.c_str());
 }
 
+TEST(CliPlan, AxiomsAreCountedInTheStatistics) {
+    CliRun r = optio_plan(pair("derived_recursive"));
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_NE(r.err.find("axioms: "), std::string::npos) << r.err;
+    EXPECT_EQ(r.err.find("axioms: 0\n"), std::string::npos) << r.err;
+    CliRun j = optio_plan(pair("videocall") + " --json");
+    EXPECT_NE(j.out.find("\"axioms\": 0"), std::string::npos) << j.out;
+}
+
 }  // namespace
 }  // namespace optio::planner
