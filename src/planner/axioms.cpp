@@ -4,8 +4,13 @@
 
 namespace optio::planner {
 
-AxiomEvaluator::AxiomEvaluator(const GroundTask& task)
+AxiomEvaluator::AxiomEvaluator(const GroundTask& task, const std::vector<char>& derived_predicate)
     : derived_mask_((task.fact_count() + 63) / 64, 0), watchers_(task.fact_count()) {
+    for (std::size_t f = 0; f < task.fact_count(); ++f) {
+        const pddl::PredicateId p = task.facts[f].predicate;
+        if (p.valid() && p.index() < derived_predicate.size() && derived_predicate[p.index()])
+            derived_mask_[f >> 6] |= std::uint64_t{1} << (f & 63);
+    }
     std::vector<std::uint32_t> stratum_of_fact(task.fact_count(), UINT32_MAX);
     for (const GroundAxiom& axiom : task.axioms) {
         derived_mask_[axiom.head.index() >> 6] |= std::uint64_t{1} << (axiom.head.index() & 63);
@@ -78,7 +83,8 @@ void AxiomEvaluator::evaluate(State& state) const {
 }
 
 void split_axioms(GroundTask& task, std::size_t real_actions,
-                  const std::vector<std::uint32_t>& stratum_of_schema) {
+                  const std::vector<std::uint32_t>& stratum_of_schema,
+                  const std::vector<char>& derived_predicate) {
     std::vector<GroundAction> actions;
     actions.reserve(task.actions.size());
     for (GroundAction& action : task.actions) {
@@ -95,7 +101,7 @@ void split_axioms(GroundTask& task, std::size_t real_actions,
     task.actions = std::move(actions);
     std::stable_sort(task.axioms.begin(), task.axioms.end(),
                      [](const GroundAxiom& a, const GroundAxiom& b) { return a.stratum < b.stratum; });
-    if (!task.axioms.empty()) task.axiom_evaluator = std::make_shared<const AxiomEvaluator>(task);
+    task.axiom_evaluator = std::make_shared<const AxiomEvaluator>(task, derived_predicate);
 }
 
 }  // namespace optio::planner

@@ -27,8 +27,10 @@ namespace optio::planner {
 
 class AxiomEvaluator {
 public:
-    // Reads task.axioms (sorted by stratum); keeps its own copy of what it needs.
-    explicit AxiomEvaluator(const GroundTask& task);
+    // Reads task.axioms (sorted by stratum); keeps its own copy of what it needs. Every fact of a
+    // predicate marked in `derived_predicate` (by pddl::PredicateId) is derived, also one no
+    // axiom reaches: a state that lists it (a replanner's state) gets it recomputed, false.
+    AxiomEvaluator(const GroundTask& task, const std::vector<char>& derived_predicate);
 
     // Replaces the derived facts of `state` by those its basic facts and values imply.
     void evaluate(State& state) const;
@@ -68,6 +70,7 @@ private:
 // out of task.actions into task.axioms, each with the stratum of its schema (`stratum_of_schema`,
 // indexed by schema - real_actions), sorted by stratum; builds task.axiom_evaluator.
 void split_axioms(GroundTask& task, std::size_t real_actions,
-                  const std::vector<std::uint32_t>& stratum_of_schema);
+                  const std::vector<std::uint32_t>& stratum_of_schema,
+                  const std::vector<char>& derived_predicate);
 
 }  // namespace optio::planner

@@ -80,6 +80,8 @@ public:
         result.real_actions = out_.actions.size();
         for (std::size_t i = 0; i < out_.axioms.size(); ++i) add_pseudo_actions(i, strata[i], result.strata);
         result.introduced_predicates = introduced_;
+        result.derived_predicate.assign(out_.predicates.size(), 0);
+        for (const pddl::Axiom& a : out_.axioms) result.derived_predicate[a.predicate.index()] = 1;
         result.domain = std::move(out_);
         return result;
     }

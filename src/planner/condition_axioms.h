@@ -40,6 +40,7 @@ struct CompiledConditions {
     std::optional<pddl::Problem> problem;   // set if the goal was rewritten
     std::size_t real_actions = 0;           // actions before the pseudo-actions
     std::vector<std::uint32_t> strata;      // stratum of each pseudo-action
+    std::vector<char> derived_predicate;    // per predicate of `domain`: defined by axioms
     std::size_t introduced_predicates = 0;  // derived predicates made for conditions
 };
 

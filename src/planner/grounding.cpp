@@ -1125,7 +1125,7 @@ Result<GroundTask> ground(const pddl::Domain& domain, const pddl::Problem& probl
         }
         Grounder grounder(compiled->domain, compiled->problem ? *compiled->problem : problem, options);
         GroundTask task = grounder.run();
-        split_axioms(task, compiled->real_actions, compiled->strata);
+        split_axioms(task, compiled->real_actions, compiled->strata, compiled->derived_predicate);
         return task;
     } catch (const DiagnosticError& error) {
         return Result<GroundTask>(error.diagnostic());

@@ -154,5 +154,17 @@ TEST(Axioms, TheReplannerPlansFromAStateWithDerivedFacts) {
     EXPECT_EQ(r.plan->steps.size(), 4u);
 }
 
+TEST(Axioms, ADerivedAtomListedInAStateIsRecomputedEvenWhereNoAxiomReachesIt) {
+    // (powered n6) has no ground axiom: nothing can power n6. Listed in the replanner's state,
+    // it leaves the grounded universe (a re-grounding from that state) and must still be false.
+    const auto t = testing::load(testing::fixture("domain_ok_derived_recursive.pddl"),
+                                 testing::fixture("problem_unsolvable_derived_recursive.pddl"));
+    Result<Replanner> replanner = Replanner::create(t.domain, t.problem);
+    ASSERT_TRUE(replanner.ok()) << format_diagnostics(replanner.diagnostics());
+    const std::vector<pddl::GroundAtom> atoms{testing::atom(t, "powered", {"n6"})};
+    const PlanResult r = replanner.value().plan_from(atoms, {});
+    EXPECT_EQ(r.status, PlanStatus::unsolvable) << format_diagnostics(r.diagnostics);
+}
+
 }  // namespace
 }  // namespace optio::planner
