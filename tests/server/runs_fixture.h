@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -122,6 +123,8 @@ protected:
         EXPECT_EQ(answer.status, 201) << answer.body.dump();
         return answer.body.value("id", std::int64_t{0});
     }
+    // The robots of GET /api/robots/status, by value (safe to loop over).
+    nlohmann::json robots_status() { return call("GET", "/api/robots/status").body["robots"]; }
     Answer control(std::int64_t id, const nlohmann::json& body) {
         return call("POST", "/api/runs/" + std::to_string(id) + "/control", body);
     }
@@ -171,13 +174,18 @@ protected:
         }
         return out;
     }
-    // The last command sent that has no result yet (done, failed, timed out, cancelled).
+    // The last command the robot accepted (so it runs there: command_sent may
+    // come just before the robot has it) that has no result yet (done,
+    // failed, timed out, cancelled).
     static std::optional<nlohmann::json> running_command(const std::vector<SseEvent>& events) {
         std::optional<nlohmann::json> running;
+        std::map<std::string, nlohmann::json> sent;  // command id -> its command_sent
         for (const auto& event : events) {
             if (event.type != "run") continue;
             const std::string kind = event.data.value("event", "");
-            if (kind == "command_sent") running = event.data;
+            if (kind == "command_sent") sent[event.data.value("command_id", "")] = event.data;
+            if (kind == "command_accepted" && sent.count(event.data.value("command_id", "")) != 0)
+                running = sent[event.data.value("command_id", "")];
             if (running &&
                 (kind == "command_done" || kind == "command_failed" || kind == "command_timeout" ||
                  kind == "command_cancelled") &&

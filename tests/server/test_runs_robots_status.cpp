@@ -26,8 +26,7 @@ TEST_F(RunsRobotsStatus, ARobotOfALiveRunIsListedWithItsRuns) {
     EXPECT_TRUE(found) << status.body.dump();
     ASSERT_EQ(control(id, {{"action", "stop"}}).status, 200);
     Follower(*api_, id).to_end();
-    for (const auto& robot : call("GET", "/api/robots/status").body["robots"])
-        EXPECT_NE(robot["robot"], "simulator");
+    for (const auto& robot : robots_status()) EXPECT_NE(robot["robot"], "simulator");
 }
 
 TEST_F(RunsRobotsStatus, AProfileWhoseBrokerCannotBeReachedIsOffline) {
