@@ -167,6 +167,7 @@ private:
     std::uint64_t ticks_ = 0;
 
     std::vector<bool> static_predicate_;
+    std::vector<bool> promoted_predicate_;  // static in the domain, ground as fluents (options)
     std::vector<bool> static_function_;
     std::vector<bool> relevant_function_;
     std::vector<char> is_of_type_;  // [type * objects + object]
@@ -225,6 +226,12 @@ void Grounder::classify_symbols() {
         if (e.kind == EffectKind::add || e.kind == EffectKind::del)
             static_predicate_[e.predicate.index()] = false;
         if (e.kind >= EffectKind::assign) static_function_[e.function.index()] = false;
+    }
+    promoted_predicate_.assign(domain_.predicates.size(), false);
+    for (pddl::PredicateId p : options_.fluent_predicates) {
+        if (p.index() >= static_predicate_.size() || !static_predicate_[p.index()]) continue;
+        static_predicate_[p.index()] = false;
+        promoted_predicate_[p.index()] = true;
     }
     // Relevant: appears in a condition, or feeds a relevant variable (fixpoint).
     for (const pddl::Action& a : domain_.actions) mark_condition_functions(domain_.formulas, a.precondition);
@@ -1090,6 +1097,7 @@ GroundTask Grounder::run() {
         if (static_function_[v.function.index()])
             index.static_values[symbol_key(v.function.value(), v.args)] = v.value;
     index.static_predicate = static_predicate_;
+    index.promoted_predicate = promoted_predicate_;
     index.static_function = static_function_;
     index.relevant_function = relevant_function_;
     return task;

@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <optional>
+#include <vector>
 
 #include "core/result.h"
 #include "pddl/ast.h"
@@ -27,6 +28,10 @@ namespace optio::planner {
 struct GroundingOptions {
     std::optional<std::chrono::steady_clock::time_point> deadline;  // gives planner.time-limit
     std::size_t max_dnf_alternatives = 4096;
+    // Predicates that no action changes but that are ground as fluent facts
+    // anyway (not folded away): the replanner's observed static predicates,
+    // whose atoms the world changes. Marked in GroundingIndex::promoted_predicate.
+    std::vector<pddl::PredicateId> fluent_predicates;
 };
 
 // Diagnostics: planner.time-limit, planner.nonlinear-expression,

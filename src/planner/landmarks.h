@@ -34,6 +34,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "core/strong_id.h"
@@ -78,8 +79,19 @@ struct LandmarkOptions {
     std::uint64_t work_budget = 300'000'000;
 };
 
+// What find_landmarks reads from the task alone (its delete relaxation, the
+// units h^2 mutexes are computed over), built once per task and reused for
+// any state and goal on it: the replanner's searches then pay only for what
+// depends on the state. The task must outlive it.
+struct LandmarkPreparation;
+[[nodiscard]] std::shared_ptr<const LandmarkPreparation> prepare_landmarks(const GroundTask& task);
+
 [[nodiscard]] LandmarkGraph find_landmarks(const GroundTask& task, const State& initial,
                                            const Condition& goal, const LandmarkOptions& options = {});
+// The same from a preparation of this task (the result is the same).
+[[nodiscard]] LandmarkGraph find_landmarks(const GroundTask& task, const LandmarkPreparation& prepared,
+                                           const State& initial, const Condition& goal,
+                                           const LandmarkOptions& options = {});
 
 class LandmarkCount {
 public:
@@ -103,12 +115,12 @@ private:
     [[nodiscard]] bool is_true(const Landmark& l, const State& state) const;
     void apply_orderings(const State& state, std::uint64_t* status) const;
 
+    const GroundTask& task_;
     const LandmarkGraph& graph_;
     std::size_t words_;                         // per bit set
     std::vector<std::uint32_t> goals_;          // goal landmarks
     std::vector<std::uint32_t> with_children_;  // landmarks with greedy-necessary children
     std::vector<std::uint32_t> with_reasonable_;
-    std::vector<std::vector<FactId>> adds_;  // operator -> every fact it may add
 };
 
 }  // namespace optio::planner

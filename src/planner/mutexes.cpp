@@ -6,13 +6,6 @@
 namespace optio::planner {
 namespace {
 
-// An action, or one of its conditional effects together with the action's own effects.
-struct PairUnit {
-    std::vector<FactId> pre;
-    std::vector<FactId> add;
-    std::vector<FactId> del;  // unconditional deletes not re-added
-};
-
 std::vector<FactId> sorted_union(std::vector<FactId> a, const std::vector<FactId>& b) {
     a.insert(a.end(), b.begin(), b.end());
     std::sort(a.begin(), a.end());
@@ -20,8 +13,10 @@ std::vector<FactId> sorted_union(std::vector<FactId> a, const std::vector<FactId
     return a;
 }
 
-std::vector<PairUnit> pair_units(const GroundTask& task) {
-    std::vector<PairUnit> units;
+}  // namespace
+
+std::vector<MutexUnit> mutex_units(const GroundTask& task) {
+    std::vector<MutexUnit> units;
     units.reserve(task.actions.size());
     for (const GroundAction& a : task.actions) {
         auto deletes = [&](const std::vector<FactId>& add) {
@@ -30,21 +25,19 @@ std::vector<PairUnit> pair_units(const GroundTask& task) {
                 if (std::find(add.begin(), add.end(), f) == add.end()) del.push_back(f);
             return del;
         };
-        PairUnit base{sorted_union({}, a.precondition.positive), sorted_union({}, a.add), {}};
+        MutexUnit base{sorted_union({}, a.precondition.positive), sorted_union({}, a.add), {}};
         base.del = deletes(base.add);
         units.push_back(base);
         // Conditional deletes are left out: that only widens what is reachable.
         for (const ConditionalEffect& ce : a.conditional) {
             if (ce.add.empty()) continue;
-            PairUnit u{sorted_union(base.pre, ce.condition.positive), sorted_union(base.add, ce.add), {}};
+            MutexUnit u{sorted_union(base.pre, ce.condition.positive), sorted_union(base.add, ce.add), {}};
             u.del = deletes(u.add);
             units.push_back(std::move(u));
         }
     }
     return units;
 }
-
-}  // namespace
 
 std::size_t MutexTable::pair_count() const {
     if (!computed()) return 0;
@@ -61,6 +54,13 @@ std::size_t MutexTable::pair_count() const {
 }
 
 MutexTable find_mutexes(const GroundTask& task, const State& state, const MutexOptions& options) {
+    const std::size_t n = task.fact_count();
+    if (n == 0 || n > options.max_facts) return MutexTable{};
+    return find_mutexes(task, mutex_units(task), state, options);
+}
+
+MutexTable find_mutexes(const GroundTask& task, const std::vector<MutexUnit>& units, const State& state,
+                        const MutexOptions& options) {
     MutexTable table;
     const std::size_t n = task.fact_count();
     if (n == 0 || n > options.max_facts) return table;
@@ -89,14 +89,13 @@ MutexTable find_mutexes(const GroundTask& task, const State& state, const MutexO
     for (std::size_t a : initial)
         for (std::size_t b : initial) set_pair(a, b);
 
-    const std::vector<PairUnit> units = pair_units(task);
     std::vector<std::uint64_t> visited_at(units.size(), 0);  // 0: never visited (ticks start at 1)
     std::vector<std::uint64_t> carried(words);
     std::uint64_t work = 0;
     for (bool changed = true; changed;) {
         changed = false;
         for (std::size_t u = 0; u < units.size(); ++u) {
-            const PairUnit& unit = units[u];
+            const MutexUnit& unit = units[u];
             if (visited_at[u] != 0) {
                 bool stale = unit.pre.empty() && singles_changed_at > visited_at[u];
                 for (FactId p : unit.pre)

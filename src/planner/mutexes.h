@@ -24,6 +24,13 @@ struct MutexOptions {
     std::uint64_t work_budget = 300'000'000;  // 64-bit word operations of the fixpoint
 };
 
+// An action (or one of its conditional effects with the action's own effects)
+// as h^2 reads it; depends on the task alone, so it can be built once per task.
+struct MutexUnit {
+    std::vector<FactId> pre;
+    std::vector<FactId> add;
+    std::vector<FactId> del;  // unconditional deletes not re-added
+};
 class MutexTable {
 public:
     MutexTable() = default;
@@ -37,13 +44,19 @@ public:
     [[nodiscard]] std::size_t pair_count() const;
 
 private:
-    friend MutexTable find_mutexes(const GroundTask&, const State&, const MutexOptions&);
+    friend MutexTable find_mutexes(const GroundTask&, const std::vector<MutexUnit>&, const State&,
+                                   const MutexOptions&);
     std::size_t facts_ = 0;
     std::size_t words_ = 0;                 // per row; 0 = not computed
     std::vector<std::uint64_t> reachable_;  // row a, bit b: {a, b} reachable together
 };
 
+[[nodiscard]] std::vector<MutexUnit> mutex_units(const GroundTask& task);
+
 [[nodiscard]] MutexTable find_mutexes(const GroundTask& task, const State& state,
                                       const MutexOptions& options = {});
+// The same with the units of mutex_units(task), built beforehand.
+[[nodiscard]] MutexTable find_mutexes(const GroundTask& task, const std::vector<MutexUnit>& units,
+                                      const State& state, const MutexOptions& options = {});
 
 }  // namespace optio::planner

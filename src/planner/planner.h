@@ -34,6 +34,7 @@
 //   - The Domain passed to create() must outlive the Replanner.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -177,6 +178,10 @@ public:
     void set_options(const PlanOptions& options) { options_ = options; }
 
 private:
+    // Grounds `problem` (static predicates in promoted_ as fluents) and makes it the task.
+    bool reground(pddl::Problem problem, std::optional<std::chrono::steady_clock::time_point> deadline,
+                  PlanResult& result);
+
     Replanner(const pddl::Domain& domain, pddl::Problem problem, PlanOptions options)
         : domain_(&domain), problem_(std::move(problem)), options_(options) {}
 
@@ -186,6 +191,8 @@ private:
     std::unique_ptr<GroundTask> task_;
     std::shared_ptr<ReplanState> state_;        // rebuilt with task_
     std::shared_ptr<PreparedSearch> prepared_;  // for task_ and the last goal; reset with task_
+    // Static predicates whose atoms a complete state changed: ground as fluents from then on.
+    std::vector<pddl::PredicateId> promoted_;
     std::size_t regroundings_ = 0;
     std::size_t preparations_ = 0;
 };

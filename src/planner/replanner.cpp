@@ -132,6 +132,11 @@ struct ReplanState {
     std::vector<double> static_numbers;
     // The base init's static atoms in order, each with its static_true entry.
     std::vector<std::pair<pddl::GroundAtom, std::uint32_t>> static_init;
+    // The base init's atoms of promoted predicates (static in the domain, ground
+    // as fluents), each with its fact: with StateAtoms::fluent they keep their
+    // initial truth when not listed, as static atoms do.
+    std::vector<std::pair<pddl::GroundAtom, FactId>> promoted_init;
+    std::vector<char> listed;     // per fact, scratch
     SymbolTable fluent_position;  // base init_fluents -> position (last one wins)
     // The base problem, restated in place on every call (for the validator).
     pddl::Problem stated;
@@ -154,6 +159,11 @@ struct ReplanState {
         static_true.reserve(index.static_true.size());
         for (const auto& key : index.static_true) put_key(static_true, key, 0);
         for (const pddl::GroundAtom& a : problem.init) {
+            if (index.promoted_predicate[a.predicate.index()]) {
+                const std::uint32_t entry = facts.find(a.predicate.value(), a.args);
+                if (entry != SymbolTable::NONE) promoted_init.emplace_back(a, FactId(facts.value(entry)));
+                continue;
+            }
             if (!index.static_predicate[a.predicate.index()]) continue;
             const std::uint32_t entry = static_true.find(a.predicate.value(), a.args);
             if (entry != SymbolTable::NONE) static_init.emplace_back(a, entry);
@@ -189,11 +199,23 @@ struct ReplanState {
         }
     }
 
-    // Whether every static atom true in the base init is listed in `atoms`.
-    bool lists_every_static_atom(const std::vector<pddl::GroundAtom>& atoms) {
+    // Marks in `listed` the facts of the universe that `atoms` lists.
+    void mark_listed(const std::vector<pddl::GroundAtom>& atoms) {
+        listed.assign(facts.size(), 0);
+        for (const pddl::GroundAtom& a : atoms) {
+            const std::uint32_t entry = facts.find(a.predicate.value(), a.args);
+            if (entry != SymbolTable::NONE) listed[facts.value(entry)] = 1;
+        }
+    }
+
+    // The predicates of the static atoms true in the base init that `atoms` does not list.
+    std::vector<pddl::PredicateId> unlisted_static_predicates(const std::vector<pddl::GroundAtom>& atoms) {
         mark_given(atoms);
-        return std::all_of(static_init.begin(), static_init.end(),
-                           [&](const auto& item) { return given[item.second] != 0; });
+        std::vector<pddl::PredicateId> out;
+        for (const auto& [atom, entry] : static_init)
+            if (!given[entry] && std::find(out.begin(), out.end(), atom.predicate) == out.end())
+                out.push_back(atom.predicate);
+        return out;
     }
 
     void restate(pddl::Problem& p, const pddl::Problem& base, const std::vector<pddl::GroundAtom>& atoms,
@@ -205,6 +227,9 @@ struct ReplanState {
             mark_given(atoms);
             for (const auto& [atom, entry] : static_init)
                 if (!given[entry]) p.init.push_back(atom);
+            mark_listed(atoms);
+            for (const auto& [atom, fact] : promoted_init)
+                if (!this->listed[fact.index()]) p.init.push_back(atom);
         }
         p.init.insert(p.init.end(), atoms.begin(), atoms.end());
         p.init_fluents = base.init_fluents;
@@ -269,10 +294,117 @@ Result<Replanner> Replanner::create(const pddl::Domain& domain, const pddl::Prob
     GroundingOptions go;
     if (options.time_limit_seconds) go.deadline = deadline_of(options, Clock::now());
     Result<GroundTask> grounded = ground(domain, problem, go);
-    if (!grounded.ok()) return Result<Replanner>(grounded.diagnostics());
+    if (!grounded.ok()) return Result<Replanner>(grounded.diagnostics());  // no predicate promoted yet
     replanner.task_ = std::make_unique<GroundTask>(std::move(grounded).value());
     replanner.state_ = std::make_shared<ReplanState>(*replanner.task_, replanner.problem_);
     return replanner;
+}
+
+namespace {
+
+// The caller's state and goal in the current grounding.
+struct MappedState {
+    bool inside = true;  // in the grounded universe, but for `deleted`
+    // Complete states: the predicates of static atoms true in the grounding
+    // that the state no longer holds (the world changed what no action does).
+    std::vector<pddl::PredicateId> deleted;
+    std::vector<FactId> facts;
+    std::vector<double> values;
+    Condition target;
+    bool goal_impossible = false;
+};
+
+MappedState map_state(const GroundTask& task, ReplanState& mapping,
+                      const std::vector<pddl::GroundAtom>& atoms,
+                      const std::vector<pddl::FluentValue>& fluents, const std::optional<GoalSpec>& goal,
+                      StateAtoms listed) {
+    using Place = ReplanState::Place;
+    MappedState m;
+    m.facts.reserve(atoms.size());
+    for (const pddl::GroundAtom& a : atoms) {
+        FactId f;
+        switch (mapping.place(task, a, f)) {
+            case Place::fact: m.facts.push_back(f); break;
+            case Place::static_true: break;
+            case Place::static_false:
+            case Place::outside: m.inside = false; break;
+        }
+    }
+    if (listed == StateAtoms::complete) {
+        m.deleted = mapping.unlisted_static_predicates(atoms);
+    } else {
+        // Unlisted atoms of promoted predicates keep their initial truth, as static ones do.
+        for (const auto& [atom, fact] : mapping.promoted_init) m.facts.push_back(fact);
+    }
+    m.values = task.initial_values;
+    for (const pddl::FluentValue& v : fluents) {
+        if (task.index.static_function[v.function.index()]) {
+            const std::uint32_t entry = mapping.static_values.find(v.function.value(), v.args);
+            if (entry == SymbolTable::NONE ||
+                mapping.static_numbers[mapping.static_values.value(entry)] != v.value)
+                m.inside = false;
+            continue;
+        }
+        const std::uint32_t entry = mapping.numeric_vars.find(v.function.value(), v.args);
+        if (entry != SymbolTable::NONE) m.values[mapping.numeric_vars.value(entry)] = v.value;
+    }
+    m.target = task.goal;
+    m.goal_impossible = task.goal_impossible;
+    if (!goal) return m;
+    m.target = Condition{};
+    m.goal_impossible = false;
+    for (const pddl::GroundAtom& a : goal->atoms) {
+        FactId f;
+        switch (mapping.place(task, a, f)) {
+            case Place::fact: m.target.positive.push_back(f); break;
+            case Place::static_true: break;
+            // Outside the universe: unreachable from inside it.
+            case Place::static_false:
+            case Place::outside: m.goal_impossible = true; break;
+        }
+    }
+    for (const pddl::GroundAtom& a : goal->negated) {
+        FactId f;
+        switch (mapping.place(task, a, f)) {
+            case Place::fact: m.target.negative.push_back(f); break;
+            case Place::static_true: m.goal_impossible = true; break;
+            case Place::static_false:
+            case Place::outside: break;  // never true
+        }
+    }
+    for (const NumericGoal& g : goal->numeric) {
+        const std::uint32_t entry = mapping.numeric_vars.find(g.function.value(), g.args);
+        if (entry == SymbolTable::NONE) {
+            m.inside = false;  // not tracked by this grounding: re-ground with the goal
+            continue;
+        }
+        NumericCondition c;
+        c.expression.constant = -g.value;
+        c.expression.terms.emplace_back(NumericVarId(mapping.numeric_vars.value(entry)), 1.0);
+        c.comparator = g.comparator;
+        m.target.numeric.push_back(std::move(c));
+    }
+    return m;
+}
+
+}  // namespace
+
+bool Replanner::reground(pddl::Problem problem, std::optional<Clock::time_point> deadline,
+                         PlanResult& result) {
+    GroundingOptions go;
+    go.deadline = deadline;
+    go.fluent_predicates = promoted_;
+    Result<GroundTask> grounded = ground(*domain_, problem, go);
+    if (!grounded.ok()) {
+        result = grounding_failure(grounded);
+        return false;
+    }
+    task_ = std::make_unique<GroundTask>(std::move(grounded).value());
+    problem_ = std::move(problem);
+    ++regroundings_;
+    prepared_.reset();  // a new task object (its address may even be the old one's)
+    state_ = std::make_shared<ReplanState>(*task_, problem_);
+    return true;
 }
 
 PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
@@ -281,114 +413,52 @@ PlanResult Replanner::plan_from(const std::vector<pddl::GroundAtom>& atoms,
     const auto start = Clock::now();
     const auto deadline = deadline_of(options_, start);
     PlanResult result;
-    ReplanState* mapping = state_.get();
-    using Place = ReplanState::Place;
-
-    // Does the state (and goal) stay inside the grounded universe?
-    bool inside = true;
-    std::vector<FactId> facts;
-    facts.reserve(atoms.size());
-    for (const pddl::GroundAtom& a : atoms) {
-        FactId f;
-        switch (mapping->place(*task_, a, f)) {
-            case Place::fact: facts.push_back(f); break;
-            case Place::static_true: break;
-            case Place::static_false:
-            case Place::outside: inside = false; break;
-        }
-    }
-    // A complete state that no longer holds a static atom of the grounding
-    // contradicts the ground task: re-ground from the state.
-    if (inside && listed == StateAtoms::complete && !mapping->lists_every_static_atom(atoms)) inside = false;
-    std::vector<double> values = task_->initial_values;
-    for (const pddl::FluentValue& v : fluents) {
-        if (task_->index.static_function[v.function.index()]) {
-            const std::uint32_t entry = mapping->static_values.find(v.function.value(), v.args);
-            if (entry == SymbolTable::NONE ||
-                mapping->static_numbers[mapping->static_values.value(entry)] != v.value)
-                inside = false;
-            continue;
-        }
-        const std::uint32_t entry = mapping->numeric_vars.find(v.function.value(), v.args);
-        if (entry != SymbolTable::NONE) values[mapping->numeric_vars.value(entry)] = v.value;
-    }
-    Condition target = task_->goal;
-    bool goal_impossible = task_->goal_impossible;
-    if (goal) {
-        target = Condition{};
-        goal_impossible = false;
-        for (const pddl::GroundAtom& a : goal->atoms) {
-            FactId f;
-            switch (mapping->place(*task_, a, f)) {
-                case Place::fact: target.positive.push_back(f); break;
-                case Place::static_true: break;
-                // Outside the universe: unreachable from inside it.
-                case Place::static_false:
-                case Place::outside: goal_impossible = true; break;
-            }
-        }
-        for (const pddl::GroundAtom& a : goal->negated) {
-            FactId f;
-            switch (mapping->place(*task_, a, f)) {
-                case Place::fact: target.negative.push_back(f); break;
-                case Place::static_true: goal_impossible = true; break;
-                case Place::static_false:
-                case Place::outside: break;  // never true
-            }
-        }
-        for (const NumericGoal& g : goal->numeric) {
-            const std::uint32_t entry = mapping->numeric_vars.find(g.function.value(), g.args);
-            if (entry == SymbolTable::NONE) {
-                inside = false;  // not tracked by this grounding: re-ground with the goal
-                continue;
-            }
-            NumericCondition c;
-            c.expression.constant = -g.value;
-            c.expression.terms.emplace_back(NumericVarId(mapping->numeric_vars.value(entry)), 1.0);
-            c.comparator = g.comparator;
-            target.numeric.push_back(std::move(c));
-        }
-    }
+    const std::size_t regroundings_before = regroundings_;
 
     try {
-        if (!inside) {
-            pddl::Problem stated = problem_;
-            mapping->restate(stated, problem_, atoms, fluents, goal, listed);
-            GroundingOptions go;
-            go.deadline = deadline;
-            Result<GroundTask> grounded = ground(*domain_, stated, go);
-            if (!grounded.ok()) {
-                result = grounding_failure(grounded);
-                return result;
+        MappedState m = map_state(*task_, *state_, atoms, fluents, goal, listed);
+        if (!m.deleted.empty()) {
+            // The world changed atoms that no action changes: from now on their
+            // predicates are ground as fluents, so this change and the later
+            // ones (deleted again, added back) are changes of the state, not of
+            // the task. Ground the same problem once with them as fluents: its
+            // universe is the old one plus their atoms.
+            for (pddl::PredicateId p : m.deleted)
+                if (std::find(promoted_.begin(), promoted_.end(), p) == promoted_.end())
+                    promoted_.push_back(p);
+            if (m.inside) {
+                if (!reground(problem_, deadline, result)) return result;
+                m = map_state(*task_, *state_, atoms, fluents, goal, listed);
             }
-            task_ = std::make_unique<GroundTask>(std::move(grounded).value());
-            problem_ = std::move(stated);
-            ++regroundings_;
-            prepared_.reset();  // a new task object (its address may even be the old one's)
-            state_ = std::make_shared<ReplanState>(*task_, problem_);
-            mapping = state_.get();
-            facts = task_->initial_facts;
-            values = task_->initial_values;
-            target = task_->goal;
-            goal_impossible = task_->goal_impossible;
-            result.statistics.grounding_seconds = std::chrono::duration<double>(Clock::now() - start).count();
         }
+        if (!m.inside || !m.deleted.empty()) {
+            // The state or the goal leaves the universe: ground the problem as stated now.
+            pddl::Problem stated = problem_;
+            state_->restate(stated, problem_, atoms, fluents, goal, listed);
+            if (!reground(std::move(stated), deadline, result)) return result;
+            m.facts = task_->initial_facts;
+            m.values = task_->initial_values;
+            m.target = task_->goal;
+            m.goal_impossible = task_->goal_impossible;
+        }
+        if (regroundings_ != regroundings_before)
+            result.statistics.grounding_seconds = std::chrono::duration<double>(Clock::now() - start).count();
         // The validator checks the plan against the lifted problem as stated now.
-        mapping->restate(mapping->stated, problem_, atoms, fluents, goal, listed);
+        state_->restate(state_->stated, problem_, atoms, fluents, goal, listed);
         fill_task_statistics(*task_, result.statistics);
-        if (goal_impossible) {
+        if (m.goal_impossible) {
             result.status = PlanStatus::unsolvable;
         } else {
-            std::sort(target.positive.begin(), target.positive.end());
+            std::sort(m.target.positive.begin(), m.target.positive.end());
             // Only the greedy search (also ehc's fallback) uses the prepared parts.
             const bool greedy =
                 options_.algorithm == SearchAlgorithm::gbfs || options_.algorithm == SearchAlgorithm::ehc;
-            if (greedy && (!prepared_ || !prepared_->serves(*task_, target))) {
-                prepared_ = std::make_shared<PreparedSearch>(*task_, target);
+            if (greedy && (!prepared_ || !prepared_->serves(*task_, m.target))) {
+                prepared_ = std::make_shared<PreparedSearch>(*task_, m.target);
                 ++preparations_;
             }
-            solve(*task_, make_state(*task_, facts, values), target, options_, deadline, *domain_,
-                  mapping->stated, result, greedy ? prepared_ : nullptr);
+            solve(*task_, make_state(*task_, m.facts, m.values), m.target, options_, deadline, *domain_,
+                  state_->stated, result, greedy ? prepared_ : nullptr);
         }
     } catch (const std::bad_alloc&) {
         result = PlanResult{};

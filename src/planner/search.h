@@ -27,9 +27,11 @@ namespace optio::planner {
 enum class SearchAlgorithm { ehc, gbfs, wastar, astar };
 
 class Heuristic;
+struct LandmarkPreparation;
 
 // What gbfs builds from the task and the goal alone (the FF heuristic's
-// relaxed task, the successor generator), kept to be reused by later searches
+// relaxed task, the successor generator, the landmark generation's relaxed
+// task and h^2 units), kept to be reused by later searches
 // on the same task and goal: the replanner's, which then pay only for what
 // depends on the state (the landmarks). Not thread-safe: one search at a time.
 class PreparedSearch {
@@ -45,12 +47,15 @@ public:
     }
     [[nodiscard]] Heuristic& heuristic() const { return *heuristic_; }
     [[nodiscard]] const SuccessorGenerator& generator() const { return generator_; }
+    // The task's parts of the landmark generation, built on first use.
+    [[nodiscard]] const LandmarkPreparation& landmarks() const;
 
 private:
     const GroundTask* task_;
     Condition goal_;
     std::unique_ptr<Heuristic> heuristic_;
     SuccessorGenerator generator_;
+    mutable std::shared_ptr<const LandmarkPreparation> landmarks_;
 };
 
 struct SearchOptions {

@@ -105,8 +105,11 @@ struct GroundingIndex {
     std::unordered_set<std::string> static_true;                 // static atoms true in init
     std::unordered_map<std::string, double> static_values;       // static function values
     std::vector<bool> static_predicate;                          // per pddl predicate
-    std::vector<bool> static_function;                           // per pddl function
-    std::vector<bool> relevant_function;                         // kept in the state
+    // Per pddl predicate: no action changes it, but it was ground as fluent
+    // facts (GroundingOptions::fluent_predicates); never static_predicate.
+    std::vector<bool> promoted_predicate;
+    std::vector<bool> static_function;    // per pddl function
+    std::vector<bool> relevant_function;  // kept in the state
 };
 
 struct GroundTask {

@@ -16,25 +16,13 @@ void set(std::uint64_t* bits, std::size_t i) {
 }  // namespace
 
 LandmarkCount::LandmarkCount(const GroundTask& task, const LandmarkGraph& graph)
-    : graph_(graph), words_(std::max<std::size_t>(1, (graph.size() + 63) / 64)) {
+    : task_(task), graph_(graph), words_(std::max<std::size_t>(1, (graph.size() + 63) / 64)) {
     for (std::size_t i = 0; i < graph.size(); ++i) {
         const Landmark& l = graph.landmarks[i];
         const auto id = static_cast<std::uint32_t>(i);
         if (l.goal) goals_.push_back(id);
         if (!l.children.empty()) with_children_.push_back(id);
         if (!l.reasonable_parents.empty()) with_reasonable_.push_back(id);
-    }
-    adds_.resize(task.actions.size());
-    for (std::size_t a = 0; a < task.actions.size(); ++a) {
-        const GroundAction& action = task.actions[a];
-        std::vector<FactId>& out = adds_[a];
-        for (FactId f : action.add)
-            if (!graph.by_fact[f.index()].empty()) out.push_back(f);
-        for (const ConditionalEffect& ce : action.conditional)
-            for (FactId f : ce.add)
-                if (!graph.by_fact[f.index()].empty()) out.push_back(f);
-        std::sort(out.begin(), out.end());
-        out.erase(std::unique(out.begin(), out.end()), out.end());
     }
 }
 
@@ -113,12 +101,17 @@ void LandmarkCount::preferred(const std::uint64_t* status, const State& state,
                               const std::vector<OperatorId>& applicable, std::vector<OperatorId>& out) const {
     const std::uint64_t* future = status + words_;
     out.clear();
+    auto reaches_future = [&](FactId f) {
+        if (state.has(f)) return false;
+        const auto& ls = graph_.by_fact[f.index()];
+        return std::any_of(ls.begin(), ls.end(), [&](LandmarkId l) { return test(future, l.index()); });
+    };
     for (OperatorId op : applicable) {
-        const bool helps = std::any_of(adds_[op.index()].begin(), adds_[op.index()].end(), [&](FactId f) {
-            if (state.has(f)) return false;
-            const auto& ls = graph_.by_fact[f.index()];
-            return std::any_of(ls.begin(), ls.end(), [&](LandmarkId l) { return test(future, l.index()); });
-        });
+        const GroundAction& action = task_.actions[op.index()];
+        bool helps = std::any_of(action.add.begin(), action.add.end(), reaches_future);
+        for (std::size_t c = 0; c < action.conditional.size() && !helps; ++c)
+            helps = std::any_of(action.conditional[c].add.begin(), action.conditional[c].add.end(),
+                                reaches_future);
         if (helps) out.push_back(op);
     }
 }

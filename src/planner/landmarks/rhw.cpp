@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "planner/heuristics/relaxed_units.h"
@@ -15,13 +16,13 @@ using heuristics::RelaxedTask;
 
 class Generator {
 public:
-    Generator(const GroundTask& task, const State& initial, const Condition& goal,
+    Generator(const GroundTask& task, const RelaxedTask& relaxed, const State& initial, const Condition& goal,
               const LandmarkOptions& options)
         : task_(task),
           initial_(initial),
           goal_(goal),
           options_(options),
-          relaxed_(heuristics::build_relaxed_task(task, false)),
+          relaxed_(relaxed),
           reached_(task.fact_count(), 0),
           counter_(relaxed_.units.size(), 0),
           blocked_(relaxed_.units.size(), 0) {}
@@ -242,7 +243,7 @@ private:
     const State& initial_;
     const Condition& goal_;
     const LandmarkOptions& options_;
-    RelaxedTask relaxed_;
+    const RelaxedTask& relaxed_;
     std::vector<char> reached_;
     std::vector<std::uint32_t> counter_;
     std::vector<std::uint32_t> blocked_;
@@ -292,11 +293,35 @@ const Landmark* LandmarkGraph::find(const std::vector<FactId>& disjunction) cons
     return nullptr;
 }
 
+struct LandmarkPreparation {
+    explicit LandmarkPreparation(const GroundTask& task)
+        : task(task), relaxed(heuristics::build_relaxed_task(task, false)) {}
+    // Built on first use: only tasks with orderings to find need them.
+    const std::vector<MutexUnit>& units() const {
+        if (!mutex_units) mutex_units = planner::mutex_units(task);
+        return *mutex_units;
+    }
+    const GroundTask& task;
+    RelaxedTask relaxed;
+    mutable std::optional<std::vector<MutexUnit>> mutex_units;
+};
+
+std::shared_ptr<const LandmarkPreparation> prepare_landmarks(const GroundTask& task) {
+    return std::make_shared<const LandmarkPreparation>(task);
+}
+
 LandmarkGraph find_landmarks(const GroundTask& task, const State& initial, const Condition& goal,
                              const LandmarkOptions& options) {
-    LandmarkGraph graph = Generator(task, initial, goal, options).run();
+    return find_landmarks(task, LandmarkPreparation(task), initial, goal, options);
+}
+
+LandmarkGraph find_landmarks(const GroundTask& task, const LandmarkPreparation& prepared,
+                             const State& initial, const Condition& goal, const LandmarkOptions& options) {
+    LandmarkGraph graph = Generator(task, prepared.relaxed, initial, goal, options).run();
     if (options.reasonable_orderings && !graph.unsolvable && graph.size() > 1) {
-        const MutexTable mutexes = find_mutexes(task, initial);
+        const MutexTable mutexes = task.fact_count() <= MutexOptions{}.max_facts
+                                       ? find_mutexes(task, prepared.units(), initial)
+                                       : MutexTable{};
         if (mutexes.computed()) add_reasonable_orderings(task, mutexes, graph);
     }
     return graph;

@@ -159,15 +159,15 @@ constexpr std::uint64_t PORTFOLIO_SLICE = 1000;
 SearchResult greedy_best_first(const GroundTask& task, const State& initial, const Condition& goal,
                                const SearchOptions& options) {
     const auto start = std::chrono::steady_clock::now();
+    const std::shared_ptr<PreparedSearch> prepared = prepared_for(options, task, goal);
     std::optional<LandmarkGraph> graph;
     std::optional<LandmarkCount> landmark_count;
     if (options.goal_count_queues && options.landmarks) {
-        graph = find_landmarks(task, initial, goal);
+        graph = find_landmarks(task, prepared->landmarks(), initial, goal);
         SearchResult unsolvable;
         if (graph->unsolvable) return finished(unsolvable, SearchOutcome::unsolvable, start);
         if (graph->size() > 0) landmark_count.emplace(task, *graph);
     }
-    const std::shared_ptr<PreparedSearch> prepared = prepared_for(options, task, goal);
     const SharedParts shared{prepared->heuristic(), prepared->generator(),
                              landmark_count ? &*landmark_count : nullptr};
     const Guidance guidance{options.goal_count_queues, options.landmark_preferred};

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "planner/heuristic.h"
+#include "planner/landmarks.h"
 #include "planner/search/search_space.h"
 
 namespace optio::planner {
@@ -31,6 +32,11 @@ PreparedSearch::PreparedSearch(const GroundTask& task, const Condition& goal)
       generator_(task) {}
 
 PreparedSearch::~PreparedSearch() = default;
+
+const LandmarkPreparation& PreparedSearch::landmarks() const {
+    if (!landmarks_) landmarks_ = prepare_landmarks(*task_);
+    return *landmarks_;
+}
 
 SearchResult run_search(const GroundTask& task, const State& initial, const Condition& goal,
                         const SearchOptions& options) {
