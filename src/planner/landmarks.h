@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "core/strong_id.h"
+#include "planner/mutexes.h"
 #include "planner/task.h"
 
 namespace optio::planner {
@@ -85,6 +86,8 @@ struct LandmarkOptions {
 // depends on the state. The task must outlive it.
 struct LandmarkPreparation;
 [[nodiscard]] std::shared_ptr<const LandmarkPreparation> prepare_landmarks(const GroundTask& task);
+// Its h^2 units (mutexes.h: mutex_units), built on first use.
+[[nodiscard]] const std::vector<MutexUnit>& prepared_mutex_units(const LandmarkPreparation& prepared);
 
 [[nodiscard]] LandmarkGraph find_landmarks(const GroundTask& task, const State& initial,
                                            const Condition& goal, const LandmarkOptions& options = {});

@@ -150,4 +150,82 @@ MutexTable find_mutexes(const GroundTask& task, const std::vector<MutexUnit>& un
     return table;
 }
 
+std::size_t plan_length_bound(const GroundTask& task, const std::vector<MutexUnit>& units, const State& state,
+                              const std::vector<FactId>& goal, std::size_t limit, std::uint64_t work_budget) {
+    const std::size_t n = task.fact_count();
+    const std::size_t words = (n + 63) / 64;
+    if (n == 0) return 0;
+    std::uint64_t per_layer = n * words;  // the copy of the layer
+    for (const MutexUnit& unit : units)
+        per_layer += (unit.pre.size() * unit.pre.size() + unit.add.size()) * words;
+    if (limit > 0 && per_layer > work_budget / limit) return 0;
+
+    std::vector<std::uint64_t> layer(n * words, 0);
+    auto test = [&](const std::vector<std::uint64_t>& rows, std::size_t a, std::size_t b) {
+        return ((rows[a * words + (b >> 6)] >> (b & 63)) & 1u) != 0;
+    };
+    auto set = [&](std::vector<std::uint64_t>& rows, std::size_t a, std::size_t b) {
+        rows[a * words + (b >> 6)] |= std::uint64_t{1} << (b & 63);
+        rows[b * words + (a >> 6)] |= std::uint64_t{1} << (a & 63);
+    };
+    std::vector<std::size_t> initial;
+    for (std::size_t f = 0; f < n; ++f)
+        if (state.has(FactId(f))) initial.push_back(f);
+    for (std::size_t a : initial)
+        for (std::size_t b : initial) set(layer, a, b);
+    auto goal_reachable = [&] {
+        for (std::size_t i = 0; i < goal.size(); ++i)
+            for (std::size_t j = i; j < goal.size(); ++j)
+                if (!test(layer, goal[i].index(), goal[j].index())) return false;
+        return true;
+    };
+
+    std::vector<std::uint64_t> next;
+    std::vector<std::uint64_t> carried(words);
+    for (std::size_t k = 0; k < limit; ++k) {
+        if (goal_reachable()) return k;
+        next = layer;  // every pair of layer k persists into layer k + 1 (no-ops)
+        bool changed = false;
+        for (const MutexUnit& unit : units) {
+            bool applicable = true;
+            for (std::size_t i = 0; i < unit.pre.size() && applicable; ++i)
+                for (std::size_t j = i; j < unit.pre.size() && applicable; ++j)
+                    applicable = test(layer, unit.pre[i].index(), unit.pre[j].index());
+            if (!applicable) continue;
+            // Facts of layer k beside the whole precondition, and not deleted, hold beside the adds.
+            std::fill(carried.begin(), carried.end(), 0);
+            if (unit.pre.empty()) {
+                for (std::size_t f = 0; f < n; ++f)
+                    if (test(layer, f, f)) carried[f >> 6] |= std::uint64_t{1} << (f & 63);
+            } else {
+                std::copy(&layer[unit.pre.front().index() * words],
+                          &layer[unit.pre.front().index() * words] + words, carried.begin());
+                for (std::size_t i = 1; i < unit.pre.size(); ++i)
+                    for (std::size_t w = 0; w < words; ++w)
+                        carried[w] &= layer[unit.pre[i].index() * words + w];
+            }
+            for (FactId d : unit.del) carried[d.index() >> 6] &= ~(std::uint64_t{1} << (d.index() & 63));
+            for (FactId p : unit.add) {
+                for (FactId q : unit.add)
+                    if (!test(next, p.index(), q.index())) {
+                        set(next, p.index(), q.index());
+                        changed = true;
+                    }
+                for (std::size_t w = 0; w < words; ++w) {
+                    std::uint64_t fresh = carried[w] & ~next[p.index() * words + w];
+                    while (fresh != 0) {
+                        const std::size_t q = w * 64 + static_cast<std::size_t>(__builtin_ctzll(fresh));
+                        fresh &= fresh - 1;
+                        set(next, p.index(), q);
+                        changed = true;
+                    }
+                }
+            }
+        }
+        if (!changed) return limit;  // a fixpoint without the goal pairs: no plan at all
+        layer.swap(next);
+    }
+    return limit;
+}
+
 }  // namespace optio::planner

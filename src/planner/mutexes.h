@@ -55,6 +55,18 @@ private:
 
 [[nodiscard]] MutexTable find_mutexes(const GroundTask& task, const State& state,
                                       const MutexOptions& options = {});
+// A lower bound on the length of every plan from `state` that makes all of
+// `goal` true: the first layer of h^2's layered (Graphplan-like) expansion in
+// which every pair of goal facts is reachable, counted up to `limit` (returned
+// when the goal pairs are not reachable within `limit` layers; a pair not
+// reachable at layer k cannot hold after k steps of any plan). Returns 0, no
+// information, when the layers would cost more than `work_budget` 64-bit word
+// operations. Negative, numeric and conditional-delete parts are ignored,
+// which only makes the bound lower. Deterministic.
+[[nodiscard]] std::size_t plan_length_bound(const GroundTask& task, const std::vector<MutexUnit>& units,
+                                            const State& state, const std::vector<FactId>& goal,
+                                            std::size_t limit, std::uint64_t work_budget = 4'000'000);
+
 // The same with the units of mutex_units(task), built beforehand.
 [[nodiscard]] MutexTable find_mutexes(const GroundTask& task, const std::vector<MutexUnit>& units,
                                       const State& state, const MutexOptions& options = {});

@@ -5,6 +5,8 @@
 #include <new>
 
 #include "planner/grounding.h"
+#include "planner/landmarks.h"
+#include "planner/mutexes.h"
 #include "planner/solving.h"
 #if OPTIO_HAVE_PDDL_VALIDATOR
 #include "pddl/validator.h"
@@ -107,6 +109,23 @@ void validate(const pddl::Domain& domain, const pddl::Problem& problem, PlanResu
 #endif
 }
 
+// Whether no plan is shorter than `found`, by h^2's layered bound: then the
+// shortening A* could not find a strictly cheaper plan, and is not run (the
+// plan returned is the same). Unit-cost tasks only: the bound counts steps.
+bool provably_shortest(const GroundTask& task, const State& initial, const Condition& goal,
+                       const SearchResult& found, const std::shared_ptr<PreparedSearch>& prepared) {
+    if (task.has_costs || goal.positive.empty()) return false;
+    // A disjunctive goal adds an artificial step (cost 0) to every plan; a
+    // shortest one needs only one of them.
+    const bool artificial = std::any_of(task.actions.begin(), task.actions.end(),
+                                        [](const GroundAction& a) { return a.artificial(); });
+    const auto steps = static_cast<std::size_t>(found.cost) + (artificial ? 1 : 0);
+    const std::vector<MutexUnit> own = prepared ? std::vector<MutexUnit>{} : mutex_units(task);
+    const std::vector<MutexUnit>& units = prepared ? prepared_mutex_units(prepared->landmarks()) : own;
+    const auto bound = plan_length_bound(task, units, initial, goal.positive, steps);
+    return bound >= steps;
+}
+
 // Every search of one solve counts in the run's statistics.
 void add_search_statistics(PlanStatistics& total, const SearchResult& search) {
     total.expansions += search.statistics.expansions;
@@ -141,7 +160,8 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
     best.cost = plan_cost(task, best.plan);
 
     if (options.shorten_small_tasks && options.algorithm != SearchAlgorithm::astar &&
-        task.actions.size() <= SHORTEN_MAX_ACTIONS) {
+        task.actions.size() <= SHORTEN_MAX_ACTIONS &&
+        !provably_shortest(task, initial, goal, best, so.prepared)) {
         // Only strictly cheaper plans pass the bound; exhausting it proves the first plan optimal.
         SearchOptions shorter = so;
         shorter.algorithm = SearchAlgorithm::astar;

@@ -310,6 +310,10 @@ std::shared_ptr<const LandmarkPreparation> prepare_landmarks(const GroundTask& t
     return std::make_shared<const LandmarkPreparation>(task);
 }
 
+const std::vector<MutexUnit>& prepared_mutex_units(const LandmarkPreparation& prepared) {
+    return prepared.units();
+}
+
 LandmarkGraph find_landmarks(const GroundTask& task, const State& initial, const Condition& goal,
                              const LandmarkOptions& options) {
     return find_landmarks(task, LandmarkPreparation(task), initial, goal, options);
