@@ -39,12 +39,30 @@ PlanStatus from_planner(planner::PlanStatus status) {
     return PlanStatus::error;
 }
 
+namespace {
+
+// The predicates the mission's low-to-high rules add or delete in the belief.
+std::vector<pddl::PredicateId> observed_predicates(const Mission& mission) {
+    std::vector<pddl::PredicateId> out;
+    for (const rules::LowToHighRule& rule : mission.rules.low_to_high)
+        for (const rules::Effect& effect : rule.effects) {
+            if (effect.numeric() || effect.effective_target() != rules::Target::state) continue;
+            const auto predicate = mission.domain->find_predicate(effect.name);
+            if (predicate && std::find(out.begin(), out.end(), *predicate) == out.end())
+                out.push_back(*predicate);
+        }
+    return out;
+}
+
+}  // namespace
+
 Result<std::unique_ptr<ReplannerSource>> ReplannerSource::create(const Mission& mission,
                                                                  planner::PlanOptions options) {
-    auto replanner = planner::Replanner::create(*mission.domain, *mission.problem, options);
+    auto observed = observed_predicates(mission);
+    auto replanner = planner::Replanner::create(*mission.domain, *mission.problem, options, observed);
     if (!replanner.ok()) return replanner.diagnostics();
     return std::unique_ptr<ReplannerSource>(
-        new ReplannerSource(mission, std::move(replanner).value(), options));
+        new ReplannerSource(mission, std::move(replanner).value(), options, std::move(observed)));
 }
 
 bool ReplannerSource::exclude(const pddl::PlanStep& step) {
@@ -54,7 +72,7 @@ bool ReplannerSource::exclude(const pddl::PlanStep& step) {
     ExcludedTask task = exclude_ground_actions(*domain_, excluded);
     pddl::Problem problem = *problem_;
     problem.init.insert(problem.init.end(), task.atoms.begin(), task.atoms.end());
-    auto replanner = planner::Replanner::create(*task.domain, problem, options_);
+    auto replanner = planner::Replanner::create(*task.domain, problem, options_, observed_);
     if (!replanner.ok()) return false;
     excluded_ = std::move(excluded);
     replanner_ = std::move(replanner).value();

@@ -1,9 +1,11 @@
 // PlanSources backed by the planner module:
 //  - ReplannerSource: the embedded planner's Replanner, grounded once when
 //    made; every call plans from the belief (facts and fluents) with the same
-//    ground task, towards the problem's goal or a GoalSet. The belief is the
-//    whole state: when it contradicts the ground task (an observed change to
-//    a static atom or function) the task is re-grounded from the belief;
+//    ground task, towards the problem's goal or a GoalSet. Predicates that the
+//    low-to-high rules add or delete are ground as fluent facts even where no
+//    action changes them, so what the robot observes of them is state. The
+//    belief is the whole state: when it contradicts the ground task otherwise
+//    (a static atom or function changed) the task is re-grounded from it;
 //  - ExternalSource: any PDDL planner binary; each call writes the belief as
 //    a problem's initial state (an external planner cannot keep a ground task).
 #pragma once
@@ -31,14 +33,17 @@ public:
     [[nodiscard]] const planner::Replanner& replanner() const { return replanner_; }
 
 private:
-    ReplannerSource(const Mission& mission, planner::Replanner replanner, planner::PlanOptions options)
+    ReplannerSource(const Mission& mission, planner::Replanner replanner, planner::PlanOptions options,
+                    std::vector<pddl::PredicateId> observed)
         : domain_(mission.domain),
           problem_(mission.problem),
           options_(options),
+          observed_(std::move(observed)),
           replanner_(std::move(replanner)) {}
     std::shared_ptr<const pddl::Domain> domain_;
     std::shared_ptr<const pddl::Problem> problem_;
     planner::PlanOptions options_;
+    std::vector<pddl::PredicateId> observed_;  // predicates the low-to-high rules set (see create)
     std::vector<pddl::PlanStep> excluded_;
     ExcludedTask excluded_task_;  // owns the domain the replanner grounds once something is excluded
     planner::Replanner replanner_;

@@ -21,16 +21,20 @@
 //     StateAtoms::fluent (the default) atoms of static predicates may be
 //     omitted: they keep their initial truth. With StateAtoms::complete (the
 //     executor's belief) `atoms` is the whole state: a static atom true in the
-//     grounding and not listed is false, and the task is re-grounded.
+//     grounding and not listed is false. The first time that happens for a
+//     predicate, the same problem is ground again with that predicate as
+//     fluent facts (GroundingOptions::fluent_predicates), and its atoms are
+//     part of the state from then on: later deletions, and atoms added back,
+//     need no grounding.
 //   - `fluents` gives numeric values; functions not listed keep the problem's
 //     initial values.
 //   - Re-grounding happens only when the state or goal leaves the grounded
 //     universe: a true fluent atom that grounding found unreachable, a static
-//     atom that was false in the initial state (or, complete, a static atom
-//     true in the initial state that is no longer listed), a static function with a new
+//     atom that was false in the initial state, a static function with a new
 //     value, or a numeric goal on a function the search does not track. Then
 //     the task is re-grounded from that state (and goal) once, and kept for
-//     the next calls. statistics().regroundings counts these.
+//     the next calls. statistics().regroundings counts these and the
+//     groundings that make a static predicate fluent (above).
 //   - The Domain passed to create() must outlive the Replanner.
 #pragma once
 
@@ -164,8 +168,12 @@ enum class StateAtoms {
 
 class Replanner {
 public:
+    // `observed`: predicates that no action changes but the world may (the
+    // executor's low-to-high rules set them); they are ground as fluent facts
+    // from the start, so their changes never need a grounding.
     [[nodiscard]] static Result<Replanner> create(const pddl::Domain& domain, const pddl::Problem& problem,
-                                                  PlanOptions options = {});
+                                                  PlanOptions options = {},
+                                                  std::vector<pddl::PredicateId> observed = {});
     [[nodiscard]] PlanResult plan_from(const std::vector<pddl::GroundAtom>& atoms,
                                        const std::vector<pddl::FluentValue>& fluents,
                                        const std::optional<GoalSpec>& goal = std::nullopt,

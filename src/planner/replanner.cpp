@@ -289,12 +289,14 @@ struct ReplanState {
 // ---------------------------------------------------------------- replanning
 
 Result<Replanner> Replanner::create(const pddl::Domain& domain, const pddl::Problem& problem,
-                                    PlanOptions options) {
+                                    PlanOptions options, std::vector<pddl::PredicateId> observed) {
     Replanner replanner(domain, problem, options);
+    replanner.promoted_ = std::move(observed);
     GroundingOptions go;
+    go.fluent_predicates = replanner.promoted_;
     if (options.time_limit_seconds) go.deadline = deadline_of(options, Clock::now());
     Result<GroundTask> grounded = ground(domain, problem, go);
-    if (!grounded.ok()) return Result<Replanner>(grounded.diagnostics());  // no predicate promoted yet
+    if (!grounded.ok()) return Result<Replanner>(grounded.diagnostics());
     replanner.task_ = std::make_unique<GroundTask>(std::move(grounded).value());
     replanner.state_ = std::make_shared<ReplanState>(*replanner.task_, replanner.problem_);
     return replanner;

@@ -1,6 +1,7 @@
 // An observed change to an atom no action changes (a static atom) reaches the
-// next plan: the belief is the whole state, and when it contradicts the ground
-// task the embedded planner is re-grounded from it.
+// next plan: the belief is the whole state. A predicate that the low-to-high
+// rules set is ground as fluent facts from the start, so such a change is a
+// change of the state and needs no grounding.
 // examples/usecases/search.yaml: maybe_in is static; looking in a hall where
 // nobody is deletes that hall's maybe_in.
 #include <algorithm>
@@ -31,7 +32,7 @@ TEST(StaticAtomsObserved, ThePlanFollowsADeletedStaticAtom) {
     ASSERT_TRUE(belief.remove(atom_of(run.mission, "maybe_in", {"resident07", "hall_01"})));
     const auto second = (*source)->plan(belief, goals);
     ASSERT_EQ(second.status, PlanStatus::found);
-    EXPECT_EQ((*source)->replanner().regroundings(), 1u) << "the ground task contradicted the belief";
+    EXPECT_EQ((*source)->replanner().regroundings(), 0u) << "maybe_in, set by a rule, is state";
     for (const auto& step : second.plan.steps) {
         EXPECT_EQ(belief.to_string(step).find("hall_01 resident07"), std::string::npos)
             << "the new plan still looks in hall_01: " << belief.to_string(step);
@@ -43,10 +44,12 @@ TEST(StaticAtomsObserved, ThePlanFollowsADeletedStaticAtom) {
     }
     EXPECT_TRUE(goal_set_holds(goals, future));
 
-    // The same belief again: the re-grounded task agrees with it, no new grounding.
+    // The atom added back: the state again, the first plan again.
+    ASSERT_TRUE(belief.add(atom_of(run.mission, "maybe_in", {"resident07", "hall_01"})));
     const auto third = (*source)->plan(belief, goals);
     ASSERT_EQ(third.status, PlanStatus::found);
-    EXPECT_EQ((*source)->replanner().regroundings(), 1u);
+    EXPECT_EQ(third.plan.steps, first.plan.steps);
+    EXPECT_EQ((*source)->replanner().regroundings(), 0u);
 }
 
 TEST(StaticAtomsObserved, ASearchFoundInTheLastHallDetectsOncePerHallAndReplansOncePerMiss) {
