@@ -135,6 +135,20 @@ TEST(ReplanningObservedStatic, FromEveryStateOfARunThePlansEqualFreshGroundings)
     EXPECT_EQ(replanner->regroundings(), 1u);
 }
 
+TEST(ReplanningObservedStatic, PredicatesNamedAtCreationAreStateFromTheStart) {
+    const Loaded t = load_fixture("search");
+    Result<Replanner> replanner =
+        Replanner::create(t.domain, t.problem, PlanOptions{}, {*t.domain.find_predicate("maybe_in")});
+    ASSERT_TRUE(replanner.ok());
+    World world(t);
+    expect_fresh_plan(*replanner, t, world, "the initial state");
+    world.remove("maybe_in", {"ana", "hall1"});
+    expect_fresh_plan(*replanner, t, world, "ana not in hall1");
+    world.add("maybe_in", {"ana", "hall1"});
+    expect_fresh_plan(*replanner, t, world, "ana maybe in hall1 again");
+    EXPECT_EQ(replanner->regroundings(), 0u);
+}
+
 TEST(ReplanningObservedStatic, ListedFluentAtomsKeepPromotedAtomsAtTheirInitialTruth) {
     const Loaded t = load_fixture("search");
     Result<Replanner> replanner = Replanner::create(t.domain, t.problem);
