@@ -17,6 +17,7 @@
 
 #include <chrono>
 #include <optional>
+#include <vector>
 
 #include "core/result.h"
 #include "pddl/ast.h"
@@ -31,6 +32,10 @@ struct GroundingOptions {
     std::size_t max_dnf_before_axioms = 256;
     // Resource guard, above the former: never reached unless max_dnf_before_axioms is raised.
     std::size_t max_dnf_alternatives = 4096;
+    // Predicates that no action changes but that are ground as fluent facts
+    // anyway (not folded away): the replanner's observed static predicates,
+    // whose atoms the world changes. Marked in GroundingIndex::promoted_predicate.
+    std::vector<pddl::PredicateId> fluent_predicates;
 };
 
 // Derived predicates (the domain's axioms, and those made for large conditions) become

@@ -21,19 +21,24 @@
 //     StateAtoms::fluent (the default) atoms of static predicates may be
 //     omitted: they keep their initial truth. With StateAtoms::complete (the
 //     executor's belief) `atoms` is the whole state: a static atom true in the
-//     grounding and not listed is false, and the task is re-grounded.
+//     grounding and not listed is false. The first time that happens for a
+//     predicate, the same problem is ground again with that predicate as
+//     fluent facts (GroundingOptions::fluent_predicates), and its atoms are
+//     part of the state from then on: later deletions, and atoms added back,
+//     need no grounding.
 //   - `fluents` gives numeric values; functions not listed keep the problem's
 //     initial values.
 //   - Re-grounding happens only when the state or goal leaves the grounded
 //     universe: a true fluent atom that grounding found unreachable, a static
-//     atom that was false in the initial state (or, complete, a static atom
-//     true in the initial state that is no longer listed), a static function with a new
+//     atom that was false in the initial state, a static function with a new
 //     value, or a numeric goal on a function the search does not track. Then
 //     the task is re-grounded from that state (and goal) once, and kept for
-//     the next calls. statistics().regroundings counts these.
+//     the next calls. statistics().regroundings counts these and the
+//     groundings that make a static predicate fluent (above).
 //   - The Domain passed to create() must outlive the Replanner.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -164,8 +169,12 @@ enum class StateAtoms {
 
 class Replanner {
 public:
+    // `observed`: predicates that no action changes but the world may (the
+    // executor's low-to-high rules set them); they are ground as fluent facts
+    // from the start, so their changes never need a grounding.
     [[nodiscard]] static Result<Replanner> create(const pddl::Domain& domain, const pddl::Problem& problem,
-                                                  PlanOptions options = {});
+                                                  PlanOptions options = {},
+                                                  std::vector<pddl::PredicateId> observed = {});
     [[nodiscard]] PlanResult plan_from(const std::vector<pddl::GroundAtom>& atoms,
                                        const std::vector<pddl::FluentValue>& fluents,
                                        const std::optional<GoalSpec>& goal = std::nullopt,
@@ -178,6 +187,10 @@ public:
     void set_options(const PlanOptions& options) { options_ = options; }
 
 private:
+    // Grounds `problem` (static predicates in promoted_ as fluents) and makes it the task.
+    bool reground(pddl::Problem problem, std::optional<std::chrono::steady_clock::time_point> deadline,
+                  PlanResult& result);
+
     Replanner(const pddl::Domain& domain, pddl::Problem problem, PlanOptions options)
         : domain_(&domain), problem_(std::move(problem)), options_(options) {}
 
@@ -187,6 +200,8 @@ private:
     std::unique_ptr<GroundTask> task_;
     std::shared_ptr<ReplanState> state_;        // rebuilt with task_
     std::shared_ptr<PreparedSearch> prepared_;  // for task_ and the last goal; reset with task_
+    // Static predicates whose atoms a complete state changed: ground as fluents from then on.
+    std::vector<pddl::PredicateId> promoted_;
     std::size_t regroundings_ = 0;
     std::size_t preparations_ = 0;
 };
