@@ -389,6 +389,8 @@ const std::vector<StudioApi::Route>& StudioApi::routes() {
         {"POST", {"api", "compile"}, 8 * MIB, &StudioApi::run_service},
         {"POST", {"api", "plan"}, 8 * MIB, &StudioApi::run_service},
         {"POST", {"api", "refresh"}, 8 * MIB, &StudioApi::run_service},
+        {"POST", {"api", "rules", "read"}, 8 * MIB, &StudioApi::rules_service},
+        {"POST", {"api", "rules", "write"}, 8 * MIB, &StudioApi::rules_service},
         {"GET", {"api", "robots"}, 0, &StudioApi::list_robots},
         {"POST", {"api", "robots"}, 8 * MIB, &StudioApi::create_robot},
         {"GET", {"api", "robots", "{}"}, 0, &StudioApi::read_robot},
@@ -761,6 +763,14 @@ HttpResponse StudioApi::run_service(const Call& call) {
     const std::string problem = string_field(body, "problem", false);
     if (what == "refresh") return json_response(200, service_.refresh(text, file_name, problem));
     return json_response(200, service_.plan(text, file_name, problem));
+}
+
+// The rule editors' reader and writer: the rules library behind the API.
+HttpResponse StudioApi::rules_service(const Call& call) {
+    const json body = parse_body(call.request);
+    if (call.route.pattern[2] == "read")
+        return json_response(200, service_.read_rules(string_field(body, "text", true)));
+    return json_response(200, service_.write_rules(body));
 }
 
 HttpResponse StudioApi::list_robots(const Call&) {

@@ -94,6 +94,7 @@ private:
     HttpResponse rename_use_case(const Call& call);
     HttpResponse bundle_use_case(const Call& call);
     HttpResponse run_service(const Call& call);
+    HttpResponse rules_service(const Call& call);
     HttpResponse list_robots(const Call& call);
     HttpResponse create_robot(const Call& call);
     HttpResponse read_robot(const Call& call);

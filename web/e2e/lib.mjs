@@ -3,10 +3,11 @@
 // steps that keep going after a failure, screenshots, and the studio and
 // Debian's Chromium started the same way in every suite.
 import { spawn } from 'node:child_process';
-import { mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { cpSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
 process.env.PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD = '1';
@@ -142,4 +143,25 @@ export function finish(error) {
   const failed = results.filter((r) => !r.ok).length + (error && !results.some((r) => !r.ok) ? 1 : 0);
   console.log(`${results.filter((r) => r.ok).length} passed, ${failed} failed`);
   process.exit(failed === 0 ? 0 : 1);
+}
+
+// The folders and flags every suite takes: `--optio PATH` (default: the
+// build's binary) and `--keep` (leave the scratch project behind).
+export function suiteOptions(argv = process.argv.slice(2)) {
+  const webDir = resolve(dirname(fileURLToPath(import.meta.url)), '..');
+  const repo = resolve(webDir, '..');
+  const optioArg = argv.indexOf('--optio');
+  const optio = resolve(optioArg >= 0 ? argv[optioArg + 1] : join(repo, 'build/src/cli/optio'));
+  return { webDir, repo, optio, keep: argv.includes('--keep') };
+}
+
+// A scratch project folder holding the example robots (and, when asked, the
+// example use cases); returns { scratch, project }.
+export function scratchProject(repo, prefix, useCases = []) {
+  const scratch = mkdtempSync(join(tmpdir(), prefix));
+  const project = join(scratch, 'project');
+  mkdirSync(join(project, 'usecases'), { recursive: true });
+  cpSync(join(repo, 'examples', 'robots'), join(project, 'robots'), { recursive: true });
+  for (const f of useCases) cpSync(join(repo, 'examples', 'usecases', f), join(project, 'usecases', f));
+  return { scratch, project };
 }

@@ -7,13 +7,12 @@
 // A screenshot of each step goes to web/test-output/. Exits non-zero on failure.
 // Other suites live beside it as <feature>.e2e.mjs (scripts/test.sh runs them
 // all), built from lib.mjs, with screenshots in web/test-output/<feature>/.
-import { cpSync, mkdirSync, mkdtempSync, rmSync, existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { cpSync, rmSync, existsSync } from 'node:fs';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { crossOriginWrites } from './cross_origin.mjs';
 import {
-  addFact, assert, finish, launchChromium, planLines, results, sameLines, screenshot, screenshotsTo, settledBox, startStudio,
+  addFact, assert, finish, launchChromium, planLines, results, sameLines, scratchProject, screenshot, screenshotsTo, settledBox, startStudio,
   step, tid, waitFor,
 } from './lib.mjs';
 const here = dirname(fileURLToPath(import.meta.url));
@@ -47,10 +46,7 @@ async function main() {
   if (!existsSync(optio)) throw new Error(`no optio binary at ${optio}: build it first (cmake --build build --target optio)`);
   if (!existsSync(join(webDir, 'dist', 'index.html'))) throw new Error('web/dist is missing: run `npm run build` first');
   screenshotsTo(outDir);
-  const scratch = mkdtempSync(join(tmpdir(), 'optio-e2e-'));
-  const project = join(scratch, 'project');
-  mkdirSync(join(project, 'usecases'), { recursive: true });
-  cpSync(join(repo, 'examples', 'robots'), join(project, 'robots'), { recursive: true });
+  const { scratch, project } = scratchProject(repo, 'optio-e2e-');
   let studio;
   let browser;
   try {
@@ -151,9 +147,10 @@ async function main() {
         await page.click(tid('edge-add'));
         await page.waitForSelector(tid('edge-inspector'));
       }
-      // say_menu sets what it does explicitly: the menu was said (and nothing is removed).
+      // say_menu sets what it does explicitly: the menu was said (and nothing is removed:
+      // the compiled default changes, which the box copies, delete nothing here).
       await page.check(tid('edge-explicit'));
-      await page.click(tid('edge-del-facts-remove-0'));
+      assert((await page.$(tid('edge-del-facts'))) === null, 'say_menu deletes nothing');
       await page.fill(tid('edge-add-input'), '(menu_said hall_announce)');
       await page.click(tid('declare-predicate'));
       await waitFor('say_menu adds menu_said', async () => (await page.textContent(tid('edge-add-facts'))).includes('(menu_said hall_announce)'));

@@ -6,7 +6,7 @@ import { BottomPanel, type Tab } from './BottomPanel';
 import type { Selection } from './Canvas';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
-import { elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { compiledEdges, elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
 
 // The heavy parts load on demand, so the first screen needs only React and the
 // studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
@@ -161,6 +161,8 @@ export function App() {
     return () => window.removeEventListener('beforeunload', onLeave);
   }, [dirty]);
 
+  // What the server compiled each arrow to: the arrows show this, never a guess.
+  const compiled = useMemo(() => compiledEdges(result?.edges), [result]);
   const errorElements = useMemo(() => new Set((result?.diagnostics ?? []).filter((d) => d.severity === 'error' && d.element).map((d) => d.element)), [result]);
   const planSteps = useMemo(() => {
     const map = new Map<string, number[]>();
@@ -232,7 +234,7 @@ export function App() {
           <>
             <button data-testid="undo" title="Undo (Ctrl+Z)" disabled={!history?.past.length} onClick={() => setHistory((h) => (h ? undo(h) : h))}>↶ Undo</button>
             <button data-testid="redo" title="Redo (Ctrl+Shift+Z)" disabled={!history?.future.length} onClick={() => setHistory((h) => (h ? redo(h) : h))}>↷ Redo</button>
-            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { void loadLayout().then(({ autoLayout }) => { change(autoLayout(model)); setLayoutSerial((n) => n + 1); }); }}>Arrange</button>
+            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { void loadLayout().then(({ autoLayout }) => { change(autoLayout(model, compiled)); setLayoutSerial((n) => n + 1); }); }}>Arrange</button>
             <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
@@ -277,13 +279,13 @@ export function App() {
           <Sidebar model={model} robots={robots} onChange={change} />
           <div className="center">
             <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
-              <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} plannedStates={plannedStates}
+              <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} compiled={compiled} plannedStates={plannedStates}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
             <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />
           </div>
-          <Inspector model={model} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />
+          <Inspector model={model} compiled={compiled} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />
         </div>
       )}
     </div>

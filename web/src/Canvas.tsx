@@ -9,7 +9,7 @@ import {
 } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { stateBoxSize, placeLabels, type Rect } from './geometry';
-import { edgeChanges, labelRequests, optionColours, type UseCase } from './model';
+import { edgeArguments, edgeChanges, edgeNeedsRule, labelRequests, optionColours, type CompiledEdges, type UseCase } from './model';
 
 export interface Selection { kind: 'state' | 'edge'; id: string }
 
@@ -59,8 +59,13 @@ function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
 
 interface EdgeData extends Record<string, unknown> {
   name: string;
+  args: string;  // the compiled parameters' objects, "(charging_base, hall_announce)"
+  // The compiled changes (model.ts edgeChanges): what the server says this arrow does.
   add: string[];
   del: string[];
+  numeric: string[];
+  pending: boolean;
+  needsRule: boolean;
   colour?: string;
   error: boolean;
   steps: number[];
@@ -101,10 +106,14 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
         >
           <div className="edge-name">
             {planned && <span className="step-numbers" data-testid={`edge-steps-${id}`}>{data!.steps.join(', ')}</span>}
-            <b>{data?.name}</b>
+            <b data-testid={`edge-heading-${id}`}>{data?.name}</b>
+            {data?.needsRule && <span className="no-rule" data-testid={`edge-no-rule-${id}`} title="No translation rule decomposes this action: the robot would be sent nothing. Write its rule under Translation rules."> ⚠</span>}
           </div>
-          {data?.add.map((f) => <div key={`a${f}`} className="add" title={f}>+ {f}</div>)}
-          {data?.del.map((f) => <div key={`d${f}`} className="del" title={f}>− {f}</div>)}
+          {data?.args && <div className="args" title={data.args} data-testid={`edge-args-${id}`}>{data.args}</div>}
+          {data?.add.map((f) => <div key={`a${f}`} className="add" title={f} data-testid={`edge-change-${id}`}>+ {f}</div>)}
+          {data?.del.map((f) => <div key={`d${f}`} className="del" title={f} data-testid={`edge-change-${id}`}>− {f}</div>)}
+          {data?.numeric.map((f) => <div key={`n${f}`} className="num" title={f} data-testid={`edge-change-${id}`}>{f}</div>)}
+          {data?.pending && <div className="pending" title="being checked">…</div>}
         </div>
       </EdgeLabelRenderer>
     </>
@@ -119,6 +128,8 @@ interface Props {
   selection: Selection | null;
   errorElements: Set<string>;
   planSteps: Map<string, number[]>;
+  // The server's compiled arrows (check/refresh answer): what each label shows.
+  compiled: CompiledEdges;
   plannedStates: Set<string>;
   onSelect: (selection: Selection | null) => void;
   onMove: (moves: { id: string; x: number; y: number }[]) => void;
@@ -134,7 +145,7 @@ export default function Canvas(props: Props) {
   return <ReactFlowProvider><FlowCanvas {...props} /></ReactFlowProvider>;
 }
 
-function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+function FlowCanvas({ model, selection, errorElements, planSteps, compiled, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -159,21 +170,22 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
   const labels = useMemo(() => {
     const facts = new Map((model.states ?? []).map((s) => [s.id, s.facts ?? []]));
     const boxes = new Map<string, Rect>(nodes.map((n) => [n.id, { ...n.position, ...stateBoxSize(facts.get(n.id) ?? []) }]));
-    return placeLabels(boxes, labelRequests(model, planSteps));
-  }, [model, nodes, planSteps]);
+    return placeLabels(boxes, labelRequests(model, planSteps, compiled));
+  }, [model, nodes, planSteps, compiled]);
 
   const edges = useMemo<FlowEdge<EdgeData>[]>(
     () => (model.actions ?? []).map((e) => {
-      const changes = edgeChanges(model, e);
+      const changes = edgeChanges(e, compiled);
       return {
         id: e.id, source: e.source, target: e.target, type: 'action',
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
-        data: { name: e.name, add: changes.add, del: changes.del, colour: colours.get(e.id), error: errorElements.has(e.id),
+        data: { name: e.name, args: edgeArguments(e, compiled), add: changes.add, del: changes.del, numeric: changes.numeric, pending: changes.pending,
+          needsRule: edgeNeedsRule(e, compiled), colour: colours.get(e.id), error: errorElements.has(e.id),
           steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id) },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels],
+    [model, colours, errorElements, planSteps, selection, labels, compiled],
   );
 
   // Bring the element a diagnostic points at into view.

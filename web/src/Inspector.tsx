@@ -2,11 +2,13 @@
 // and the problems (where the robot starts and what it must achieve).
 import { useState } from 'react';
 import { FactInput, FactList } from './FactInput';
-import { addEdge, addState, edgeChanges, removeEdge, removeState, slug, updateEdge, updateProblem, updateState, type UseCase } from './model';
+import { EdgeInspector } from './EdgeInspector';
+import { addEdge, addState, removeState, slug, updateProblem, updateState, type CompiledEdges, type UseCase } from './model';
 import type { Selection } from './Canvas';
 
 interface Props {
   model: UseCase;
+  compiled: CompiledEdges;
   selection: Selection | null;
   problem: string;
   onChange: (model: UseCase) => void;
@@ -14,7 +16,7 @@ interface Props {
   onProblem: (name: string) => void;
 }
 
-export function Inspector({ model, selection, problem, onChange, onSelect, onProblem }: Props) {
+export function Inspector({ model, compiled, selection, problem, onChange, onSelect, onProblem }: Props) {
   const [stateLabel, setStateLabel] = useState('');
   const [edgeSource, setEdgeSource] = useState('');
   const [edgeTarget, setEdgeTarget] = useState('');
@@ -92,36 +94,7 @@ export function Inspector({ model, selection, problem, onChange, onSelect, onPro
         </section>
       )}
 
-      {edge && (
-        <section className="selected" data-testid="edge-inspector">
-          <h3>Action <code>{edge.id}</code></h3>
-          <label>Action name <input data-testid="edge-edit-name" value={edge.name} onChange={(e) => onChange(updateEdge(model, edge.id, { name: slug(e.target.value) }))} /></label>
-          <p className="help">From <b>{states.find((s) => s.id === edge.source)?.label ?? edge.source}</b> to <b>{states.find((s) => s.id === edge.target)?.label ?? edge.target}</b>.</p>
-          <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
-            onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>
-          <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={edge.add !== undefined || edge.delete !== undefined}
-            onChange={(e) => {
-              const derived = edgeChanges(model, { ...edge, add: undefined, delete: undefined });
-              onChange(updateEdge(model, edge.id, e.target.checked ? { add: derived.add, delete: derived.del } : { add: undefined, delete: undefined }));
-            }} /> Set the changes myself (otherwise: what differs between the two situations)</label>
-          {(edge.add !== undefined || edge.delete !== undefined) ? (
-            <>
-              <h4>Becomes true</h4>
-              <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
-              <FactInput model={model} testId="edge-add-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
-              <h4>Stops being true</h4>
-              <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
-              <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
-            </>
-          ) : (
-            <ul className="changes">
-              {edgeChanges(model, edge).add.map((f) => <li key={`a${f}`} className="add">+ {f}</li>)}
-              {edgeChanges(model, edge).del.map((f) => <li key={`d${f}`} className="del">− {f}</li>)}
-            </ul>
-          )}
-          <button className="danger" data-testid="edge-delete" onClick={() => { onChange(removeEdge(model, edge.id)); onSelect(null); }}>Delete this action</button>
-        </section>
-      )}
+      {edge && <EdgeInspector model={model} edge={edge} compiled={compiled} onChange={onChange} onSelect={onSelect} />}
 
       <section data-testid="problem-editor">
         <h3>Start and goal</h3>

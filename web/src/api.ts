@@ -1,5 +1,5 @@
 // The only way the web app talks to Optio: the studio's HTTP API (docs/api.md).
-import type { UseCase } from './model';
+import type { CompiledEdge, UseCase } from './model';
 
 export interface Diagnostic {
   code: string;
@@ -14,7 +14,7 @@ export interface Diagnostic {
 export interface PlanStep { index: number; text: string; action: string; args: string[]; edge: string | null; source?: string; target?: string }
 export interface PlanInfo { status: string; message?: string; problem?: string; steps: PlanStep[]; numbered?: string; time_ms?: number }
 export interface BundleFile { name: string; kind: 'domain' | 'problem' | 'rules' | 'manifest'; problem?: string; text: string }
-export interface RefreshResult { ok: boolean; diagnostics: Diagnostic[]; files: BundleFile[]; plan: PlanInfo; time_ms: number }
+export interface RefreshResult { ok: boolean; diagnostics: Diagnostic[]; files: BundleFile[]; plan: PlanInfo; edges?: CompiledEdge[]; time_ms: number }
 export interface UseCaseEntry { id: string; revision: string; file: string }
 export interface UseCaseDocument { id: string; revision: string; text: string; model: UseCase | null; parse_error?: { message: string; line: number; column: number } }
 export interface RobotEntry { name: string; files: { name: string; revision: string }[] }

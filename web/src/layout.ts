@@ -1,11 +1,11 @@
 // Automatic layout with dagre, in a module of its own: the studio loads it
 // (and dagre) only when someone presses Arrange (see App.tsx).
 import dagre from '@dagrejs/dagre';
-import { edgeLabelSize, stateBoxSize } from './geometry';
-import { edgeChanges, type UseCase } from './model';
+import { stateBoxSize } from './geometry';
+import { labelSize, type CompiledEdges, type UseCase } from './model';
 
 // Automatic layout (dagre, left to right); returns the model with new positions.
-export function autoLayout(model: UseCase): UseCase {
+export function autoLayout(model: UseCase, compiled?: CompiledEdges): UseCase {
   // Edge labels get their own room: dagre places each label like a small node
   // in a rank of its own between the two boxes, with the label's real size
   // (geometry.ts), so the column between two ranks is wide enough for the
@@ -16,8 +16,7 @@ export function autoLayout(model: UseCase): UseCase {
   for (const s of model.states ?? []) graph.setNode(s.id, stateBoxSize(s.facts ?? []));
   for (const e of model.actions ?? []) {
     if (!graph.hasNode(e.source) || !graph.hasNode(e.target)) continue;
-    const changes = edgeChanges(model, e);
-    const size = edgeLabelSize(e.name, changes.add, changes.del);
+    const size = labelSize(e, compiled);
     graph.setEdge(e.source, e.target, { width: size.width + 12, height: size.height + 12, labelpos: 'c' }, e.id);
   }
   dagre.layout(graph);

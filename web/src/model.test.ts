@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addEdge, addState, declarePredicate, edgeChanges, emptyUseCase, factProblem, factSuggestions,
+  addEdge, addState, compiledEdges, declarePredicate, edgeArguments, edgeChanges, edgeNeedsRule, emptyUseCase, factProblem, factSuggestions,
   formatFact, historyOf, isSubtype, normaliseFact, parseFact, push, redo, removeState, typeTree, undo, UseCase,
   uniqueId, elementKind, optionColours,
 } from './model';
@@ -98,14 +98,25 @@ describe('drawing edits', () => {
     expect(m.states?.map((s) => s.id)).toEqual(['b']);
     expect(m.actions).toEqual([]);
   });
-  it('derives an edge\'s changes from its two states', () => {
+  it('shows an arrow\'s changes as the server compiled them, never a guess of its own', () => {
     const m: UseCase = {
       ...announcer(),
-      states: [{ id: 'a', facts: ['(robot_at charging_base)'] }, { id: 'b', facts: ['(robot_at hall_announce)'] }],
+      states: [{ id: 'a', facts: ['(robot_at charging_base)', '(sound_played hall_announce)'] }, { id: 'b', facts: ['(robot_at hall_announce)'] }],
       actions: [{ id: 'go', name: 'move', source: 'a', target: 'b' }],
     };
-    expect(edgeChanges(m, m.actions![0])).toEqual({ add: ['(robot_at hall_announce)'], del: ['(robot_at charging_base)'] });
-    expect(edgeChanges(m, { ...m.actions![0], add: ['(menu_said hall_announce)'] })).toEqual({ add: ['(menu_said hall_announce)'], del: [] });
+    const edge = m.actions![0];
+    // Before the first answer: pending, nothing invented (the old guess deleted (sound_played ...)).
+    expect(edgeChanges(edge)).toEqual({ add: [], del: [], numeric: [], pending: true });
+    const compiled = compiledEdges([{
+      id: 'go', action: 'move', given: false, add: ['(robot_at hall_announce)'], delete: ['(robot_at charging_base)'], numeric: [],
+      parameters: [{ name: '?point1', type: 'point', object: 'charging_base' }, { name: '?point2', type: 'point', object: 'hall_announce' }],
+      kind: 'nominal', compiled: true, rules: 0, needs_rule: true,
+    }]);
+    expect(edgeChanges(edge, compiled)).toEqual({ add: ['(robot_at hall_announce)'], del: ['(robot_at charging_base)'], numeric: [], pending: false });
+    expect(edgeArguments(edge, compiled)).toBe('(charging_base, hall_announce)');
+    expect(edgeNeedsRule(edge, compiled)).toBe(true);
+    // Explicit changes are shown as written.
+    expect(edgeChanges({ ...edge, add: ['(menu_said hall_announce)'] }, compiled)).toEqual({ add: ['(menu_said hall_announce)'], del: [], numeric: [], pending: false });
   });
   it('lays out left to right along the edges', () => {
     let m = announcer();

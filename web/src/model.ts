@@ -191,12 +191,58 @@ export function allIds(model: UseCase): string[] {
   return [...(model.states ?? []).map((s) => s.id), ...(model.actions ?? []).map((e) => e.id)];
 }
 
-// Changes of an edge: the explicit ones, else target facts minus source facts.
-export function edgeChanges(model: UseCase, edge: Edge): { add: string[]; del: string[] } {
-  if (edge.add || edge.delete) return { add: edge.add ?? [], del: edge.delete ?? [] };
-  const source = (model.states ?? []).find((s) => s.id === edge.source)?.facts ?? [];
-  const target = (model.states ?? []).find((s) => s.id === edge.target)?.facts ?? [];
-  return { add: target.filter((f) => !source.includes(f)), del: source.filter((f) => !target.includes(f)) };
+// What the server compiled an arrow to (the `edges` of the check/compile/refresh
+// answer, docs/api.md): the one source of truth for what an arrow shows.
+export interface CompiledParameter { name: string; type: string; object: string }
+export interface CompiledEdge {
+  id: string;
+  action: string;
+  given: boolean;
+  add: string[];
+  delete: string[];
+  numeric: string[];
+  parameters: CompiledParameter[];
+  kind: 'nominal' | 'handler' | 'recovery';
+  compiled: boolean;
+  rules: number;
+  needs_rule: boolean;
+}
+export type CompiledEdges = ReadonlyMap<string, CompiledEdge>;
+
+export interface EdgeChanges { add: string[]; del: string[]; numeric: string[]; pending: boolean }
+
+export function hasExplicitChanges(edge: Edge): boolean {
+  return edge.add !== undefined || edge.delete !== undefined || edge.numeric !== undefined;
+}
+
+// Changes of an edge: the explicit ones as written, else what the server
+// compiled them to. The studio never guesses the default changes itself: until
+// the first answer for a new arrow arrives they are `pending` (shown as "…").
+export function edgeChanges(edge: Edge, compiled?: CompiledEdges): EdgeChanges {
+  if (hasExplicitChanges(edge)) return { add: edge.add ?? [], del: edge.delete ?? [], numeric: edge.numeric ?? [], pending: false };
+  const c = compiled?.get(edge.id);
+  if (!c) return { add: [], del: [], numeric: [], pending: true };
+  return { add: c.add, del: c.delete, numeric: c.numeric, pending: false };
+}
+
+// The objects an arrow's compiled parameters stand for, in the compiled order:
+// "(charging_base, hall_announce)" under the action's name on the label.
+export function edgeArguments(edge: Edge, compiled?: CompiledEdges): string {
+  const c = compiled?.get(edge.id);
+  return c && c.parameters.length > 0 ? `(${c.parameters.map((p) => p.object).join(', ')})` : '';
+}
+
+export function edgeNeedsRule(edge: Edge, compiled?: CompiledEdges): boolean {
+  return compiled?.get(edge.id)?.needs_rule ?? false;
+}
+
+// The lines of an arrow's label after its heading.
+export function changeLines(changes: EdgeChanges, args = ''): string[] {
+  return [...(args ? [args] : []), ...changes.add.map((f) => `+ ${f}`), ...changes.del.map((f) => `− ${f}`), ...changes.numeric, ...(changes.pending ? ['…'] : [])];
+}
+
+export function compiledEdges(list: readonly CompiledEdge[] | undefined): Map<string, CompiledEdge> {
+  return new Map((list ?? []).map((e) => [e.id, e]));
 }
 
 // --- edits: each returns a new model, the old one is left untouched (undo keeps it) ---
@@ -265,17 +311,19 @@ export function stateRects(model: UseCase): Map<string, Rect> {
 }
 
 // The label of each edge with its size, in model order (the placement order).
-export function labelRequests(model: UseCase, planSteps: ReadonlyMap<string, number[]> = new Map()): LabelRequest[] {
-  return (model.actions ?? []).map((e) => {
-    const changes = edgeChanges(model, e);
-    return { id: e.id, source: e.source, target: e.target, size: edgeLabelSize(e.name, changes.add, changes.del, planSteps.get(e.id) ?? []) };
-  });
+export function labelRequests(model: UseCase, planSteps: ReadonlyMap<string, number[]> = new Map(), compiled?: CompiledEdges): LabelRequest[] {
+  return (model.actions ?? []).map((e) => ({ id: e.id, source: e.source, target: e.target, size: labelSize(e, compiled, planSteps.get(e.id) ?? []) }));
+}
+
+export function labelSize(edge: Edge, compiled?: CompiledEdges, steps: readonly number[] = []) {
+  const heading = edge.name + (edgeNeedsRule(edge, compiled) ? ' ⚠' : '');
+  return edgeLabelSize(heading, changeLines(edgeChanges(edge, compiled), edgeArguments(edge, compiled)), [], steps);
 }
 
 // Boxes and labels as the canvas draws them for this model.
-export function canvasRects(model: UseCase, planSteps?: ReadonlyMap<string, number[]>): { boxes: Map<string, Rect>; labels: Map<string, Rect> } {
+export function canvasRects(model: UseCase, planSteps?: ReadonlyMap<string, number[]>, compiled?: CompiledEdges): { boxes: Map<string, Rect>; labels: Map<string, Rect> } {
   const boxes = stateRects(model);
-  return { boxes, labels: placeLabels(boxes, labelRequests(model, planSteps)) };
+  return { boxes, labels: placeLabels(boxes, labelRequests(model, planSteps, compiled)) };
 }
 
 // --- undo / redo ---

@@ -1,0 +1,66 @@
+// The selected arrow: its action name, what it changes and the parameters of
+// the action it compiles to. Everything shown comes from the server's compiled
+// answer (model.ts edgeChanges), so what is shown is what compiles.
+import { FactInput, FactList } from './FactInput';
+import { edgeChanges, hasExplicitChanges, removeEdge, slug, updateEdge, type CompiledEdges, type Edge, type UseCase } from './model';
+import type { Selection } from './Canvas';
+
+interface Props {
+  model: UseCase;
+  edge: Edge;
+  compiled: CompiledEdges;
+  onChange: (model: UseCase) => void;
+  onSelect: (selection: Selection | null) => void;
+}
+
+export function EdgeInspector({ model, edge, compiled, onChange, onSelect }: Props) {
+  const states = model.states ?? [];
+  const explicit = hasExplicitChanges(edge);
+  const changes = edgeChanges(edge, compiled);
+  const info = compiled.get(edge.id);
+  const labelOf = (id: string) => states.find((s) => s.id === id)?.label || id;
+  return (
+    <section className="selected" data-testid="edge-inspector">
+      <h3>Action <code>{edge.name}</code></h3>
+      <label>Action name <input data-testid="edge-edit-name" value={edge.name} onChange={(e) => onChange(updateEdge(model, edge.id, { name: slug(e.target.value) }))} /></label>
+      <p className="help">From <b>{labelOf(edge.source)}</b> to <b>{labelOf(edge.target)}</b>.</p>
+      {info && info.parameters.length > 0 && (
+        <div data-testid="edge-parameters">
+          <h4>Parameters of {edge.name}</h4>
+          <ol className="parameters">
+            {info.parameters.map((p) => <li key={p.name}><code>{p.name.replace(/^\?/, '')}</code> <small>a {p.type}, here {p.object}</small></li>)}
+          </ol>
+        </div>
+      )}
+      {info?.needs_rule && (
+        <p className="hint" data-testid="edge-needs-rule">No translation rule decomposes <b>{edge.name}</b> yet: the robot would be sent nothing. Write one under <b>Translation rules</b>, or tick the box below if it has nothing to send.</p>
+      )}
+      <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
+        onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>
+      <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={explicit} disabled={!explicit && changes.pending}
+        onChange={(e) => onChange(updateEdge(model, edge.id, e.target.checked
+          // The changes written down are exactly those shown (the compiled ones), so ticking changes nothing that compiles.
+          ? { add: changes.add, delete: changes.del, numeric: changes.numeric.length ? changes.numeric : undefined }
+          : { add: undefined, delete: undefined, numeric: undefined }))} /> Set the changes myself (otherwise: what differs between the two situations)</label>
+      {explicit ? (
+        <>
+          <h4>Becomes true</h4>
+          <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
+          <FactInput model={model} testId="edge-add-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
+          <h4>Stops being true</h4>
+          <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
+          <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
+        </>
+      ) : (
+        <ul className="changes" data-testid="edge-derived-changes">
+          {changes.add.map((f) => <li key={`a${f}`} className="add">+ {f}</li>)}
+          {changes.del.map((f) => <li key={`d${f}`} className="del">− {f}</li>)}
+          {changes.numeric.map((f) => <li key={`n${f}`} className="num">{f}</li>)}
+          {changes.pending && <li className="pending">being checked…</li>}
+          {!changes.pending && changes.add.length + changes.del.length + changes.numeric.length === 0 && <li className="empty">changes nothing</li>}
+        </ul>
+      )}
+      <button className="danger" data-testid="edge-delete" onClick={() => { onChange(removeEdge(model, edge.id)); onSelect(null); }}>Delete this action</button>
+    </section>
+  );
+}
