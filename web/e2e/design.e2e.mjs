@@ -7,8 +7,8 @@
 //   the UI alone, then run on the simulated robot;
 // - rules written by hand load into the editor and what it cannot show is kept.
 // Screenshots of each step go to web/test-output/design/. UI actions are counted.
-import { execFileSync } from 'node:child_process';
-import { readFileSync, readdirSync, rmSync, existsSync } from 'node:fs';
+import { spawnSync } from 'node:child_process';
+import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   assert, finish, launchChromium, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step, suiteOptions, tid, waitFor,
@@ -75,6 +75,109 @@ async function main() {
         await screenshot(page, `compiled-arrows-${id}`);
       });
     }
+
+    // The announcer without its rules: Figure 11 is then written with the rule editor alone.
+    const example = readFileSync(join(repo, 'examples', 'usecases', 'announcer.yaml'), 'utf8');
+    const withoutRules = example.replace(/\nrules:\n(?: {2}.*\n| *\n)*/, '\n');
+    assert(!withoutRules.includes('High:'), 'the rules were taken out');
+    writeFileSync(join(project, 'usecases', 'announcer_rules.yaml'), withoutRules.replace('name: announcer', 'name: announcer_rules'));
+    const count = { actions: 0, typed: [] };
+    const ui = {
+      click: async (id) => { count.actions += 1; await page.click(tid(id)); },
+      // A drop-down is two actions: open it, pick.
+      select: async (id, value) => { count.actions += 2; await page.selectOption(tid(id), value); },
+      type: async (id, text) => { count.actions += 1; count.typed.push(text); await page.fill(tid(id), text); await page.press(tid(id), 'Enter'); },
+    };
+    const preview = async (rule) => (await page.textContent(tid(`h2l-rule-${rule}-preview`))).trim();
+    const waitPreview = (rule, text) => waitFor(`rule ${rule} to read ${JSON.stringify(text)}`, async () => (await preview(rule)) === text);
+
+    await step('announcer: Figure 11 written with the high-to-low editor alone', async () => {
+      await openUseCase(page, base, 'announcer_rules');
+      await waitFor('arrows flagged without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 4);
+      await screenshot(page, 'rules-none-flagged');
+      // move: the plain rule, then the variant for the way back to the base.
+      await ui.click('edge-label-go_to_hall');
+      await ui.click('h2l-add-rule');
+      await page.waitForSelector(tid('h2l-rule-0'));
+      await ui.select('h2l-rule-0-add-low', 'print');
+      await waitPreview(0, 'High: move(point1, point2)\nLows: print("MOVE " + $point2)');
+      await ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
+      await ui.select('h2l-rule-0-add-low', 'move');
+      await waitPreview(0, 'High: move(point1, point2)\nLows: print("MOVE TO " + $point2)\n        move($point2)');
+      await ui.click('h2l-add-rule');
+      await page.waitForSelector(tid('h2l-rule-1'));
+      await ui.click('h2l-rule-1-add-condition');
+      await waitFor('the variant condition', async () => (await preview(1)).startsWith('High: move(point1, point2), $point2 is charging_base'));
+      await ui.select('h2l-rule-1-add-low', 'print');
+      await waitFor('print added', async () => (await page.$(tid('h2l-rule-1-low-0-arg-0'))) !== null);
+      await ui.type('h2l-rule-1-low-0-arg-0', 'MOVE TO $point2');
+      await ui.select('h2l-rule-1-add-low', 'say');
+      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-1-arg-0'))) !== null);
+      await ui.type('h2l-rule-1-low-1-arg-0', 'rest');
+      await ui.select('h2l-rule-1-add-low', 'move');
+      await waitPreview(1, 'High: move(point1, point2), $point2 is charging_base\nLows: print("MOVE TO " + $point2)\n        say("rest")\n        move($point2)');
+      // A wrong-type argument is refused with the reason.
+      await page.fill(tid('h2l-rule-1-low-2-arg-0'), 'patient');
+      await page.press(tid('h2l-rule-1-low-2-arg-0'), 'Enter');
+      await waitFor('the type check', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0-problem'))) !== null);
+      await screenshot(page, 'rules-move-type-check');
+      await page.fill(tid('h2l-rule-1-low-2-arg-0'), '$point2');
+      await page.press(tid('h2l-rule-1-low-2-arg-0'), 'Enter');
+      await waitFor('the type check cleared', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0-problem'))) === null);
+      await screenshot(page, 'rules-move');
+      // say_menu: the defaults are Figure 11's (print of the action and its point, say the menu).
+      await ui.click('edge-label-announce_menu');
+      await ui.click('h2l-add-rule');
+      await page.waitForSelector(tid('h2l-rule-0'));
+      await ui.select('h2l-rule-0-add-low', 'print');
+      await waitFor('print added', async () => (await page.$(tid('h2l-rule-0-low-0-arg-0'))) !== null);
+      await ui.select('h2l-rule-0-add-low', 'say');
+      await waitPreview(0, 'High: say_menu(point1)\nLows: print("SAY_MENU " + $point1)\n        say("menu")');
+      // play_sound.
+      await ui.click('edge-label-notify_arrival');
+      await ui.click('h2l-add-rule');
+      await page.waitForSelector(tid('h2l-rule-0'));
+      await ui.select('h2l-rule-0-add-low', 'print');
+      await waitFor('print added', async () => (await page.$(tid('h2l-rule-0-low-0-arg-0'))) !== null);
+      await ui.type('h2l-rule-0-low-0-arg-0', 'PLAY_SOUND');
+      await ui.select('h2l-rule-0-add-low', 'playSound');
+      await waitPreview(0, 'High: play_sound(point1)\nLows: print("PLAY_SOUND")\n        playSound()');
+      await waitFor('no arrow left without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);
+      await screenshot(page, 'rules-all-written');
+      count.actions += 1;  // Ctrl+S
+      await page.keyboard.press('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      console.log(`     announcer rules: ${count.actions} UI actions, typed: ${JSON.stringify(count.typed)}`);
+    });
+
+    await step('announcer: the saved rules are Figure 11\'s, and the simulated robot is sent its commands', async () => {
+      const saved = (await (await fetch(`${base}api/usecases/announcer_rules`)).json()).model.rules.high_to_low;
+      const theirs = (await (await fetch(`${base}api/usecases/announcer`)).json()).model.rules.high_to_low;
+      // Equivalent: the same rules once the head's parameters are named by their place.
+      const renamed = async (text) => {
+        const read = await post('api/rules/read', { text });
+        assert(read.ok, `rules read: ${JSON.stringify(read.diagnostics)}`);
+        return read.rules.high_to_low.map(({ start, end, text: _t, ...rule }) => {
+          const place = (name) => { const i = rule.parameters.indexOf(name); return i >= 0 ? `#${i}` : name; };
+          return JSON.stringify({
+            ...rule,
+            parameters: rule.parameters.map(place),
+            conditions: rule.conditions.map((c) => ({ ...c, parameter: { ...c.parameter, name: place(c.parameter.name) } })),
+            lows: rule.lows.map((l) => ({ ...l, args: l.args.map((a) => a.map((t) => (t.kind === 'parameter' ? { ...t, name: place(t.name) } : t))) })),
+          });
+        });
+      };
+      sameLines(await renamed(saved), await renamed(theirs), 'the saved rules, parameters by place');
+      const sent = (file) => {
+        const run = spawnSync(optio, ['run', file, '--robot', 'sim', '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
+        assert(run.status === 0, `optio run ${file} failed: ${run.stderr}`);
+        return `${run.stdout}${run.stderr}`.split('\n').filter((l) => l.includes('    -> ')).map((l) => l.replace(/^.*-> /, ''));
+      };
+      const ours = sent('usecases/announcer_rules.yaml');
+      assert(ours.length === 9, `Figure 11's nine commands sent, got ${JSON.stringify(ours)}`);
+      sameLines(ours, sent('usecases/announcer.yaml'), 'commands sent to the simulated robot');
+      assert(ours.some((c) => c.startsWith('say("I have finished')), 'the variant for the base says a rest speech');
+    });
 
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {

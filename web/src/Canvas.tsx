@@ -66,6 +66,7 @@ interface EdgeData extends Record<string, unknown> {
   numeric: string[];
   pending: boolean;
   needsRule: boolean;
+  onPick: () => void;  // a click on the label selects the arrow, as one on its line does
   colour?: string;
   error: boolean;
   steps: number[];
@@ -100,6 +101,7 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
         <div
           className={`edge-label ${planned ? 'in-plan' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
           data-testid={`edge-label-${id}`}
+          onClick={(event) => { event.stopPropagation(); data?.onPick(); }}
           style={label
             ? { width: label.width, height: label.height, transform: `translate(${box.x}px, ${box.y}px)` }
             : { transform: `translate(-50%, -50%) translate(${box.x}px, ${box.y}px)` }}
@@ -181,11 +183,11 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, plan
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
         data: { name: e.name, args: edgeArguments(e, compiled), add: changes.add, del: changes.del, numeric: changes.numeric, pending: changes.pending,
-          needsRule: edgeNeedsRule(e, compiled), colour: colours.get(e.id), error: errorElements.has(e.id),
+          needsRule: edgeNeedsRule(e, compiled), onPick: () => onSelect({ kind: 'edge', id: e.id }), colour: colours.get(e.id), error: errorElements.has(e.id),
           steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id) },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels, compiled],
+    [model, colours, errorElements, planSteps, selection, labels, compiled, onSelect],
   );
 
   // Bring the element a diagnostic points at into view.

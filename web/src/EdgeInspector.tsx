@@ -2,6 +2,7 @@
 // the action it compiles to. Everything shown comes from the server's compiled
 // answer (model.ts edgeChanges), so what is shown is what compiles.
 import { FactInput, FactList } from './FactInput';
+import { HighToLowEditor } from './HighToLowEditor';
 import { edgeChanges, hasExplicitChanges, removeEdge, slug, updateEdge, type CompiledEdges, type Edge, type UseCase } from './model';
 import type { Selection } from './Canvas';
 
@@ -35,6 +36,7 @@ export function EdgeInspector({ model, edge, compiled, onChange, onSelect }: Pro
       {info?.needs_rule && (
         <p className="hint" data-testid="edge-needs-rule">No translation rule decomposes <b>{edge.name}</b> yet: the robot would be sent nothing. Write one under <b>Translation rules</b>, or tick the box below if it has nothing to send.</p>
       )}
+      {info && !edge.bookkeeping && <HighToLowEditor model={model} action={edge.name} parameters={info.parameters} onChange={onChange} />}
       <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
         onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>
       <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={explicit} disabled={!explicit && changes.pending}

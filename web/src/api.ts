@@ -1,5 +1,6 @@
 // The only way the web app talks to Optio: the studio's HTTP API (docs/api.md).
 import type { CompiledEdge, UseCase } from './model';
+import type { ReadRules, RuleSetJson } from './rules';
 
 export interface Diagnostic {
   code: string;
@@ -74,6 +75,8 @@ export const api = {
   refresh: (id: string, model: UseCase, problem: string) => call<RefreshResult>('POST', '/api/refresh', { id, model, problem }),
   plan: (id: string, model: UseCase, problem: string) =>
     call<{ ok: boolean; diagnostics: Diagnostic[]; plan: PlanInfo }>('POST', '/api/plan', { id, model, problem }),
+  readRules: (text: string) => call<ReadRules>('POST', '/api/rules/read', { text }),
+  writeRules: (rules: Partial<RuleSetJson>) => call<{ text: string; high_to_low: string[]; low_to_high: string[] }>('POST', '/api/rules/write', rules),
   bundleUrl: (id: string) => {
     const t = token();
     return `/api/usecases/${encodeURIComponent(id)}/bundle${t ? `?token=${encodeURIComponent(t)}` : ''}`;

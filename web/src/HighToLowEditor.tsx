@@ -1,0 +1,188 @@
+// The high-to-low editor of one action: its rules (the plain one and its
+// variants, "when point2 is charging_base"), each a list of low-level commands
+// picked from the robot's LowActions catalogue, with arguments from the
+// action's parameters, constants, speech types and animations, type-checked.
+// The rules are read and written by the server's rules library; an edit
+// replaces the bytes of its own rule only, so hand-written text elsewhere in
+// the block (comments, other rules, text that does not read) is kept.
+import { useState } from 'react';
+import { api, ApiError } from './api';
+import { isSubtype, type CompiledParameter, type UseCase } from './model';
+import {
+  argumentProblem, expressionOf, move, newCall, newRule, sameAction, splice, templateOf, type Context, type HighRule,
+} from './rules';
+import { useCatalogues, useReadRules } from './useRules';
+
+interface Props {
+  model: UseCase;
+  action: string;
+  parameters: readonly CompiledParameter[];
+  onChange: (model: UseCase) => void;
+}
+
+export function HighToLowEditor({ model, action, parameters, onChange }: Props) {
+  const block = model.rules?.high_to_low ?? '';
+  const parsed = useReadRules(block);
+  const cats = useCatalogues(model.robot);
+  const [error, setError] = useState('');
+  const [asText, setAsText] = useState(false);
+  const context: Context = { catalogues: cats, parameters, objects: model.objects ?? [], isSubtype: (t, a) => isSubtype(model, t, a) };
+  const setBlock = (text: string) => onChange({ ...model, rules: { ...model.rules, high_to_low: text } });
+  const [saving, setSaving] = useState(false);
+  // Until the server has read the current text, the last reading is shown but
+  // cannot be edited: every edit starts from the rules as they now read.
+  const stale = !parsed || parsed.text !== block || saving;
+  const current = parsed && parsed.text === block ? parsed.read : null;
+  const shown = parsed?.read ?? null;
+
+  // Writes one rule through the server and puts its text where the rule was.
+  const save = async (rule: HighRule | null, at: HighRule | null) => {
+    setSaving(true);
+    try {
+      let text = '';
+      if (rule) text = (await api.writeRules({ high_to_low: [rule] })).high_to_low[0];
+      setError('');
+      setBlock(splice(block, at, text));
+    } catch (e) {
+      setError(e instanceof ApiError ? e.message : 'the rule could not be written');
+    } finally {
+      setSaving(false);
+    }
+  };
+
+  const head = `${action}(${parameters.map((p) => p.name.replace(/^\?/, '')).join(', ')})`;
+  if (asText || (current && !current.ok)) {
+    return (
+      <div className="rules-editor" data-testid="h2l-editor">
+        <h4>Translation rules (text)</h4>
+        {current && !current.ok && (
+          <p className="hint" data-testid="h2l-unreadable">The rules do not read as they are ({current.diagnostics[0]?.message}, line {current.diagnostics[0]?.line}): edit them as text; nothing is changed until they read.</p>
+        )}
+        <textarea data-testid="h2l-text" aria-label="High-to-low rules as text" rows={10} value={block} spellCheck={false} onChange={(e) => setBlock(e.target.value)} />
+        {current?.ok && <button className="link" onClick={() => setAsText(false)}>Back to the editor</button>}
+      </div>
+    );
+  }
+  if (!shown || !shown.ok) return <p className="empty">Reading the rules…</p>;
+  const rules = shown.rules.high_to_low.filter((r) => sameAction(r.action, action));
+  const fits = (r: HighRule) => r.parameters.length === parameters.length;
+  return (
+    <fieldset className="rules-editor" data-testid="h2l-editor" disabled={stale} aria-busy={stale}>
+      <h4>What the robot does for <code>{head}</code></h4>
+      {rules.length === 0 && <p className="hint" data-testid="h2l-none">No rule yet: the robot would be sent nothing for {action}.</p>}
+      {rules.map((rule, i) => (
+        <RuleCard key={`${rule.start}-${i}`} index={i} rule={rule} context={context} action={action} fits={fits(rule)}
+          onSave={(next) => void save(next, rule)} onDelete={() => void save(null, rule)} />
+      ))}
+      <div className="row">
+        <button data-testid="h2l-add-rule" onClick={() => void save(newRule(action, parameters), null)}>{rules.length === 0 ? 'Add a rule' : 'Add a variant'}</button>
+        <button className="link" data-testid="h2l-as-text" onClick={() => setAsText(true)}>Edit as text</button>
+      </div>
+      {error && <p className="hint error" data-testid="h2l-error">{error}</p>}
+    </fieldset>
+  );
+}
+
+interface CardProps {
+  index: number;
+  rule: HighRule;
+  action: string;
+  context: Context;
+  fits: boolean;
+  onSave: (rule: HighRule) => void;
+  onDelete: () => void;
+}
+
+function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: CardProps) {
+  const [dragging, setDragging] = useState<number | null>(null);
+  const { catalogues: cats } = context;
+  const id = `h2l-rule-${index}`;
+  const objects = context.objects;
+  const setLows = (lows: HighRule['lows']) => onSave({ ...rule, lows });
+  const setCondition = (i: number, change: Partial<HighRule['conditions'][number]>) =>
+    onSave({ ...rule, conditions: rule.conditions.map((c, j) => (j === i ? { ...c, ...change } : c)) });
+  return (
+    <div className="rule-card" data-testid={id}>
+      <div className="row">
+        <b>{rule.conditions.length === 0 ? 'Always' : 'When'}</b>
+        {rule.conditions.map((c, i) => (
+          <span key={i} className="condition" data-testid={`${id}-condition-${i}`}>
+            <select aria-label="parameter" value={c.parameter.name} onChange={(e) => setCondition(i, { parameter: { ...c.parameter, name: e.target.value } })}>
+              {rule.parameters.map((p) => <option key={p} value={p}>{p}</option>)}
+            </select>
+            <select aria-label="is or is not" value={c.negated ? 'not' : 'is'} onChange={(e) => setCondition(i, { negated: e.target.value === 'not' })}>
+              <option value="is">is</option><option value="not">is not</option>
+            </select>
+            <select aria-label="value" data-testid={`${id}-condition-${i}-value`} value={c.value.text} onChange={(e) => setCondition(i, { value: { text: e.target.value, quoted: false } })}>
+              {!objects.some((o) => o.name === c.value.text) && <option value={c.value.text}>{c.value.text}</option>}
+              {objects.map((o) => <option key={o.name} value={o.name}>{o.name}</option>)}
+            </select>
+            <button className="icon" title="Remove this condition" aria-label="Remove this condition" onClick={() => onSave({ ...rule, conditions: rule.conditions.filter((_, j) => j !== i) })}>×</button>
+          </span>
+        ))}
+        <button className="link" data-testid={`${id}-add-condition`} onClick={() => {
+          const last = rule.parameters[rule.parameters.length - 1];
+          if (last) onSave({ ...rule, conditions: [...rule.conditions, { parameter: { name: last, sigil: '$' }, negated: false, value: { text: objects[0]?.name ?? 'x', quoted: false } }] });
+        }}>+ condition</button>
+        <button className="icon danger" title="Delete this rule" aria-label="Delete this rule" data-testid={`${id}-delete`} onClick={onDelete}>🗑</button>
+      </div>
+      {!fits && <p className="hint">This rule names {rule.parameters.length} parameter(s); the action has {context.parameters.length}. Shown as written; the check reports it.</p>}
+      <ol className="lows" data-testid={`${id}-lows`} aria-label="Commands sent to the robot, in order">
+        {rule.lows.map((call, i) => {
+          const low = cats.lowActions.find((l) => l.name === call.name);
+          return (
+            <li key={i} draggable data-testid={`${id}-low-${i}`}
+              onDragStart={() => setDragging(i)} onDragOver={(e) => e.preventDefault()}
+              onDrop={() => { if (dragging !== null) setLows(move(rule.lows, dragging, i)); setDragging(null); }}>
+              <span className="grip" aria-hidden>⋮⋮</span>
+              <code>{call.name}</code>
+              {!low && <span className="hint error"> not a command of this robot</span>}
+              {call.args.map((arg, j) => {
+                const type = low?.parameters[j] ?? 'text';
+                const problem = argumentProblem(arg, type, context);
+                return (
+                  <ArgumentInput key={j} testId={`${id}-low-${i}-arg-${j}`} type={type} value={templateOf(arg)} problem={problem} context={context}
+                    onCommit={(text) => setLows(rule.lows.map((c, k) => (k === i ? { ...c, args: c.args.map((a, m) => (m === j ? expressionOf(text, rule.parameters) : a)) } : c)))} />
+                );
+              })}
+              <button className="icon" title="Move up" aria-label={`Move ${call.name} up`} disabled={i === 0} onClick={() => setLows(move(rule.lows, i, i - 1))}>↑</button>
+              <button className="icon" title="Move down" aria-label={`Move ${call.name} down`} disabled={i === rule.lows.length - 1} onClick={() => setLows(move(rule.lows, i, i + 1))}>↓</button>
+              <button className="icon" title="Remove" aria-label={`Remove ${call.name}`} data-testid={`${id}-low-${i}-remove`} onClick={() => setLows(rule.lows.filter((_, k) => k !== i))}>×</button>
+            </li>
+          );
+        })}
+      </ol>
+      <select data-testid={`${id}-add-low`} aria-label="Add a command" value="" onChange={(e) => { if (e.target.value) setLows([...rule.lows, newCall(e.target.value, action, context)]); }}>
+        <option value="">+ command…</option>
+        {cats.lowActions.map((l) => <option key={l.name} value={l.name}>{l.name}({l.parameters.join(', ')}) — {l.description}</option>)}
+      </select>
+      <pre className="rule-preview" data-testid={`${id}-preview`} aria-label="The rule as text">{rule.text?.trimEnd()}</pre>
+    </div>
+  );
+}
+
+// One argument: typed as text with $parameters ("MOVE TO $point2"), or picked
+// from what fits the command's parameter type. Committed on Enter, blur or pick.
+function ArgumentInput({ testId, type, value, problem, context, onCommit }: {
+  testId: string; type: string; value: string; problem: string | null; context: Context; onCommit: (text: string) => void;
+}) {
+  const [draft, setDraft] = useState<string | null>(null);
+  const params = context.parameters.map((p) => ({ name: p.name.replace(/^\?/, ''), type: p.type }));
+  const choices = [
+    ...params.filter((p) => context.isSubtype(p.type, type) || type === 'text' || type === 'speech').map((p) => `$${p.name}`),
+    ...(type === 'speech' ? context.catalogues.speechTypes : []),
+    ...(type === 'animation' ? context.catalogues.animations : []),
+    ...context.objects.filter((o) => context.isSubtype(o.type, type)).map((o) => o.name),
+  ];
+  const listId = `${testId}-choices`;
+  const commit = () => { if (draft !== null && draft !== value) onCommit(draft); setDraft(null); };
+  return (
+    <span className="argument">
+      <input data-testid={testId} aria-label={`argument: a ${type}`} list={listId} value={draft ?? value} className={problem ? 'error' : ''}
+        title={problem ?? `a ${type}`} onChange={(e) => setDraft(e.target.value)} onBlur={commit}
+        onKeyDown={(e) => { if (e.key === 'Enter') commit(); if (e.key === 'Escape') setDraft(null); }} />
+      <datalist id={listId}>{choices.map((c) => <option key={c} value={c} />)}</datalist>
+      {problem && <small className="hint error" data-testid={`${testId}-problem`}>{problem}</small>}
+    </span>
+  );
+}

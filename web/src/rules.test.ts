@@ -1,0 +1,50 @@
+import { describe, expect, it } from 'vitest';
+import { argumentProblem, catalogues, defaultArgument, expressionOf, move, newCall, newRule, splice, templateOf, type Context } from './rules';
+
+const cats = catalogues([
+  { name: 'LowActions.csv', rows: [['name', 'parameters', 'description'], ['move', 'point', ''], ['say', 'speech', ''], ['print', 'text', ''], ['playSound', '', '']] },
+  { name: 'Speech.csv', rows: [['id', 'type', 'text'], ['menu_1', 'menu', 'Lunch'], ['rest_1', 'rest', 'Bye']] },
+  { name: 'Animations.csv', rows: [['name', 'description'], ['wave', '']] },
+]);
+const context: Context = {
+  catalogues: cats,
+  parameters: [{ name: '?point1', type: 'point', object: 'charging_base' }, { name: '?point2', type: 'point', object: 'hall' }],
+  objects: [{ name: 'charging_base', type: 'point' }, { name: 'hall', type: 'point' }, { name: 'ana', type: 'patient' }],
+  isSubtype: (t, a) => t === a || a === 'object',
+};
+
+describe('rule editor logic', () => {
+  it('reads the robot catalogues', () => {
+    expect(cats.lowActions.map((l) => `${l.name}/${l.parameters.join(',')}`)).toEqual(['move/point', 'say/speech', 'print/text', 'playSound/']);
+    expect(cats.speechTypes).toEqual(['menu', 'rest']);
+  });
+  it('turns "MOVE TO $point2" into Figure 11\'s terms and back', () => {
+    const e = expressionOf('MOVE TO $point2', ['point1', 'point2']);
+    expect(e).toEqual([{ kind: 'literal', text: 'MOVE TO ', quoted: true }, { kind: 'parameter', name: 'point2', sigil: '$' }]);
+    expect(templateOf(e)).toBe('MOVE TO $point2');
+    expect(expressionOf('$point10', ['point1', 'point10'])).toEqual([{ kind: 'parameter', name: 'point10', sigil: '$' }]);
+  });
+  it('type-checks arguments against the command\'s parameter type, with the reason', () => {
+    expect(argumentProblem(expressionOf('$point2', ['point1', 'point2']), 'point', context)).toBeNull();
+    expect(argumentProblem(expressionOf('ana', []), 'point', context)).toBe('ana is a patient, and this command wants a point');
+    expect(argumentProblem(expressionOf('lunch', []), 'speech', context)).toMatch(/neither a speech type nor a speech id/);
+    expect(argumentProblem(expressionOf('rest', []), 'speech', context)).toBeNull();
+    expect(argumentProblem(expressionOf('jump', []), 'animation', context)).toMatch(/not an animation/);
+    expect(argumentProblem(expressionOf('$nobody', []), 'text', context)).toBeNull();
+  });
+  it('starts a command with arguments that fit', () => {
+    expect(newCall('move', 'move', context)).toEqual({ name: 'move', args: [[{ kind: 'parameter', name: 'point2', sigil: '$' }]] });
+    expect(templateOf(defaultArgument('text', 'say_menu', context))).toBe('SAY_MENU $point2');
+    expect(templateOf(defaultArgument('speech', 'say_menu', context))).toBe('menu');
+    expect(newRule('move', context.parameters)).toEqual({ action: 'move', parameters: ['point1', 'point2'], conditions: [], lows: [] });
+  });
+  it('replaces one rule\'s bytes and keeps the others', () => {
+    const block = '# mine\nHigh: a()\nLows: x()\nHigh: b()\nLows: y()\n';
+    expect(splice(block, { start: 7, end: 27 }, 'High: a()\nLows: z()\n')).toBe('# mine\nHigh: a()\nLows: z()\nHigh: b()\nLows: y()\n');
+    expect(splice('High: a()\nLows: x()', null, 'High: c()\n')).toBe('High: a()\nLows: x()\nHigh: c()\n');
+  });
+  it('reorders commands', () => {
+    expect(move(['a', 'b', 'c'], 2, 0)).toEqual(['c', 'a', 'b']);
+    expect(move(['a', 'b'], 0, 5)).toEqual(['a', 'b']);
+  });
+});

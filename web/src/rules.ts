@@ -1,0 +1,159 @@
+// The translation rules as the editors hold them: the JSON form the server's
+// rules library reads and writes (POST /api/rules/read and /write, docs/api.md),
+// and pure helpers over it. The rule grammar itself is never parsed here.
+import type { CompiledParameter } from './model';
+
+export interface Ref { name: string; sigil?: string }
+export interface Literal { text: string; quoted: boolean }
+export type Term = ({ kind: 'literal' } & Literal) | ({ kind: 'parameter' } & Ref);
+export type Expression = Term[];
+export interface LowCall { name: string; args: Expression[] }
+export interface ParameterCondition { parameter: Ref; negated: boolean; value: Literal }
+export interface HighRule { action: string; parameters: string[]; conditions: ParameterCondition[]; lows: LowCall[]; start?: number; end?: number; text?: string }
+export type Argument = { kind: 'constant'; text: string } | ({ kind: 'parameter' } & Ref);
+export interface VariableCondition { variable: Ref; comparison: string; value: Literal }
+export interface Effect { kind: 'add' | 'del' | 'set' | 'increase' | 'decrease'; name: string; args: Argument[]; value: Argument | null; target: string | null }
+export interface LowRule { conditions: VariableCondition[]; effects: Effect[]; start?: number; end?: number; text?: string }
+export interface RuleSetJson { high_to_low: HighRule[]; low_to_high: LowRule[] }
+export interface ReadRules { ok: boolean; rules: RuleSetJson; diagnostics: { code: string; message: string; line: number; column: number }[] }
+
+// One robot catalogue row set: LowActions.csv (name, parameters), Speech.csv, Animations.csv, Variables.csv.
+export interface Catalogues {
+  lowActions: { name: string; parameters: string[]; description: string }[];
+  speechTypes: string[];
+  speechIds: string[];
+  animations: string[];
+  variables: { name: string; type: string; values: string[]; description: string }[];
+}
+
+export function catalogues(files: { name: string; rows: string[][] }[]): Catalogues {
+  const table = (name: string) => {
+    const rows = files.find((f) => f.name === name)?.rows ?? [];
+    const head = rows[0] ?? [];
+    return rows.slice(1).map((r) => Object.fromEntries(head.map((h, i) => [h.trim(), (r[i] ?? '').trim()])));
+  };
+  const speech = table('Speech.csv');
+  return {
+    lowActions: table('LowActions.csv').map((r) => ({
+      name: r.name, parameters: (r.parameters ?? '').split(/[\s;|]+/).filter((p) => p.length > 0), description: r.description ?? '',
+    })),
+    speechTypes: [...new Set(speech.map((r) => r.type).filter(Boolean))],
+    speechIds: speech.map((r) => r.id).filter(Boolean),
+    animations: table('Animations.csv').map((r) => r.name).filter(Boolean),
+    variables: table('Variables.csv').map((r) => ({
+      name: r.name, type: r.type ?? 'string', values: (r.values ?? '').split(/[\s;|]+/).filter(Boolean), description: r.description ?? '',
+    })),
+  };
+}
+
+// "MOVE TO $point2" <-> [literal "MOVE TO ", parameter point2]: how an argument is typed in the editor.
+export function templateOf(expression: Expression): string {
+  return expression.map((t) => (t.kind === 'parameter' ? `$${t.name}` : t.text)).join('');
+}
+
+export function expressionOf(template: string, parameters: readonly string[]): Expression {
+  const out: Expression = [];
+  const names = [...parameters].sort((a, b) => b.length - a.length);
+  let literal = '';
+  for (let i = 0; i < template.length;) {
+    const name = template[i] === '$' ? names.find((n) => template.startsWith(n, i + 1)) : undefined;
+    if (name) {
+      if (literal) out.push({ kind: 'literal', text: literal, quoted: true });
+      literal = '';
+      out.push({ kind: 'parameter', name, sigil: '$' });
+      i += name.length + 1;
+    } else {
+      literal += template[i];
+      i += 1;
+    }
+  }
+  if (literal || out.length === 0) out.push({ kind: 'literal', text: literal, quoted: true });
+  return out;
+}
+
+export interface Context {
+  catalogues: Catalogues;
+  parameters: readonly CompiledParameter[];  // the compiled action's, in order
+  objects: readonly { name: string; type: string }[];
+  isSubtype: (type: string, ancestor: string) => boolean;
+}
+
+// What is wrong with an argument for a low-level parameter of type `type`, or null.
+export function argumentProblem(expression: Expression, type: string, context: Context): string | null {
+  const params = context.parameters.map((p) => ({ name: p.name.replace(/^\?/, ''), type: p.type }));
+  for (const t of expression) {
+    if (t.kind === 'parameter' && !params.some((p) => p.name === t.name)) return `$${t.name} is not a parameter of this action`;
+  }
+  if (expression.length !== 1) {
+    return type === 'text' || type === 'speech' ? null : `a ${type} is one value, not text joined with +`;
+  }
+  const only = expression[0];
+  const domainType = context.objects.some((o) => o.type === type) || params.some((p) => p.type === type);
+  if (only.kind === 'parameter') {
+    const p = params.find((x) => x.name === only.name)!;
+    if (domainType && !context.isSubtype(p.type, type)) return `$${p.name} is a ${p.type}, and this command wants a ${type}`;
+    return null;
+  }
+  if (type === 'speech' && !context.catalogues.speechTypes.includes(only.text) && !context.catalogues.speechIds.includes(only.text)) {
+    return `'${only.text}' is neither a speech type nor a speech id of Speech.csv`;
+  }
+  if (type === 'animation' && !context.catalogues.animations.includes(only.text)) return `'${only.text}' is not an animation of Animations.csv`;
+  if (domainType) {
+    const object = context.objects.find((o) => o.name === only.text);
+    if (!object) return `'${only.text}' is not an object`;
+    if (!context.isSubtype(object.type, type)) return `${object.name} is a ${object.type}, and this command wants a ${type}`;
+  }
+  return null;
+}
+
+// The argument a new command starts with for a parameter of `type`.
+export function defaultArgument(type: string, action: string, context: Context): Expression {
+  const params = context.parameters.map((p) => ({ name: p.name.replace(/^\?/, ''), type: p.type }));
+  // The last parameter of the type: a move's destination rather than its origin.
+  const fitting = [...params].reverse().find((p) => context.isSubtype(p.type, type));
+  if (fitting) return [{ kind: 'parameter', name: fitting.name, sigil: '$' }];
+  if (type === 'speech' && context.catalogues.speechTypes.length) {
+    const named = context.catalogues.speechTypes.find((s) => action.includes(s)) ?? context.catalogues.speechTypes[0];
+    return [{ kind: 'literal', text: named, quoted: true }];
+  }
+  if (type === 'animation' && context.catalogues.animations.length) return [{ kind: 'literal', text: context.catalogues.animations[0], quoted: true }];
+  if (type === 'text') {
+    // As Figure 11 prints: the action in capitals, then its last argument.
+    const last = params[params.length - 1];
+    return last ? [{ kind: 'literal', text: `${action.toUpperCase()} `, quoted: true }, { kind: 'parameter', name: last.name, sigil: '$' }]
+      : [{ kind: 'literal', text: action.toUpperCase(), quoted: true }];
+  }
+  return [{ kind: 'literal', text: '', quoted: true }];
+}
+
+export function newCall(name: string, action: string, context: Context): LowCall {
+  const low = context.catalogues.lowActions.find((l) => l.name === name);
+  return { name, args: (low?.parameters ?? []).map((type) => defaultArgument(type, action, context)) };
+}
+
+// The head of a rule for an action: its compiled parameter names, in order.
+export function newRule(action: string, parameters: readonly CompiledParameter[]): HighRule {
+  return { action, parameters: parameters.map((p) => p.name.replace(/^\?/, '')), conditions: [], lows: [] };
+}
+
+export function sameAction(a: string, b: string): boolean {
+  return a.toLowerCase() === b.toLowerCase();
+}
+
+export function move<T>(list: readonly T[], from: number, to: number): T[] {
+  if (from === to || from < 0 || to < 0 || from >= list.length || to >= list.length) return [...list];
+  const out = [...list];
+  const [item] = out.splice(from, 1);
+  out.splice(to, 0, item);
+  return out;
+}
+
+// Replaces the bytes [start, end) of a rule block with a rule's new text (or
+// appends it when the rule is new), leaving every other byte as it was.
+export function splice(block: string, range: { start?: number; end?: number } | null, text: string): string {
+  if (!range || range.start === undefined || range.end === undefined) {
+    const base = block.length === 0 || block.endsWith('\n') ? block : `${block}\n`;
+    return base + text;
+  }
+  return block.slice(0, range.start) + text + block.slice(range.end);
+}
