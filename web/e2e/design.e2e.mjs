@@ -179,6 +179,44 @@ async function main() {
       assert(ours.some((c) => c.startsWith('say("I have finished')), 'the variant for the base says a rest speech');
     });
 
+    // The videocall without its low-to-high rule: the event is linked to its variable in the sidebar.
+    const videocall = readFileSync(join(repo, 'examples', 'usecases', 'videocall.yaml'), 'utf8');
+    const unlinked = videocall.replace(/\n {2}low_to_high: \|\n(?: {4}.*\n)*/, '\n');
+    assert(!unlinked.includes('If:'), 'the low-to-high rule was taken out');
+    writeFileSync(join(project, 'usecases', 'videocall_event.yaml'), unlinked.replace('name: videocall', 'name: videocall_event'));
+
+    await step('videocall: the call-cancelled event linked to its variable from the sidebar', async () => {
+      count.actions = 0;
+      count.typed = [];
+      await openUseCase(page, base, 'videocall_event');
+      await page.waitForSelector(tid('event-link-add-call_cancelled'));
+      assert((await page.inputValue(tid('event-variable-call_cancelled'))) === 'call_cancelled', 'the variable of the same name is offered first');
+      await screenshot(page, 'event-not-linked');
+      await ui.click('event-link-add-call_cancelled');
+      await waitFor('the link shown', async () => (await page.textContent(tid('event-link-call_cancelled'))).includes('$call_cancelled is true'));
+      await waitFor('the rule in the low-to-high editor', async () => (await page.textContent(tid('l2h-rule-0'))).includes('add(call_cancelled $patient, state_pddl)'));
+      await screenshot(page, 'event-linked');
+      count.actions += 1;
+      await page.keyboard.press('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      const saved = (await (await fetch(`${base}api/usecases/videocall_event`)).json()).model.rules.low_to_high;
+      const strip = async (text) => (await post('api/rules/read', { text })).rules.low_to_high.map(({ start, end, text: _t, ...r }) => JSON.stringify(r));
+      sameLines(await strip(saved), await strip('If: $call_cancelled is true\n add(call_cancelled $patient, state_pddl)\n'), 'the saved rule is Figure 8');
+      console.log(`     videocall event link: ${count.actions} UI actions`);
+    });
+
+    await step('videocall: the simulated cancellation replans and ends at the base', async () => {
+      const run = spawnSync(optio, ['run', 'usecases/videocall_event.yaml', '--scenario', join(repo, 'examples', 'scenarios', 'videocall-call-cancelled.yaml'),
+        '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
+      const out = `${run.stdout}${run.stderr}`;
+      assert(run.status === 0, `optio run failed: ${out}`);
+      assert(out.includes('observed +(call_cancelled patient01)'), `the event is observed:\n${out}`);
+      assert(/replan for the goals/.test(out), 'it replans');
+      const actions = out.split('\n').filter((l) => / action \d+: /.test(l));
+      assert(actions[actions.length - 1].includes('(move hall_call charging_base)'), `the last action goes to the base: ${actions.slice(-2).join(' | ')}`);
+      assert(out.includes('run goals-reached'), 'the run reaches its goals');
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     await browser?.close();

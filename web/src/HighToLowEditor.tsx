@@ -6,12 +6,11 @@
 // replaces the bytes of its own rule only, so hand-written text elsewhere in
 // the block (comments, other rules, text that does not read) is kept.
 import { useState } from 'react';
-import { api, ApiError } from './api';
 import { isSubtype, type CompiledParameter, type UseCase } from './model';
 import {
-  argumentProblem, expressionOf, move, newCall, newRule, sameAction, splice, templateOf, type Context, type HighRule,
+  argumentProblem, expressionOf, move, newCall, newRule, sameAction, templateOf, type Context, type HighRule,
 } from './rules';
-import { useCatalogues, useReadRules } from './useRules';
+import { useCatalogues, useRuleBlock } from './useRules';
 
 interface Props {
   model: UseCase;
@@ -21,34 +20,10 @@ interface Props {
 }
 
 export function HighToLowEditor({ model, action, parameters, onChange }: Props) {
-  const block = model.rules?.high_to_low ?? '';
-  const parsed = useReadRules(block);
+  const { block, setBlock, stale, current, shown, error, save } = useRuleBlock(model, 'high_to_low', onChange);
   const cats = useCatalogues(model.robot);
-  const [error, setError] = useState('');
   const [asText, setAsText] = useState(false);
   const context: Context = { catalogues: cats, parameters, objects: model.objects ?? [], isSubtype: (t, a) => isSubtype(model, t, a) };
-  const setBlock = (text: string) => onChange({ ...model, rules: { ...model.rules, high_to_low: text } });
-  const [saving, setSaving] = useState(false);
-  // Until the server has read the current text, the last reading is shown but
-  // cannot be edited: every edit starts from the rules as they now read.
-  const stale = !parsed || parsed.text !== block || saving;
-  const current = parsed && parsed.text === block ? parsed.read : null;
-  const shown = parsed?.read ?? null;
-
-  // Writes one rule through the server and puts its text where the rule was.
-  const save = async (rule: HighRule | null, at: HighRule | null) => {
-    setSaving(true);
-    try {
-      let text = '';
-      if (rule) text = (await api.writeRules({ high_to_low: [rule] })).high_to_low[0];
-      setError('');
-      setBlock(splice(block, at, text));
-    } catch (e) {
-      setError(e instanceof ApiError ? e.message : 'the rule could not be written');
-    } finally {
-      setSaving(false);
-    }
-  };
 
   const head = `${action}(${parameters.map((p) => p.name.replace(/^\?/, '')).join(', ')})`;
   if (asText || (current && !current.ok)) {

@@ -2,6 +2,7 @@
 // case (types, objects, predicates, functions) and its exogenous events.
 import { useEffect, useState } from 'react';
 import { api, parseCsv, type RobotDocument, type RobotEntry } from './api';
+import { LowToHighEditor, EventLink } from './LowToHighEditor';
 import { typeTree, type UseCase } from './model';
 
 interface Props { model: UseCase; robots: RobotEntry[]; onChange: (model: UseCase) => void }
@@ -182,6 +183,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
                 <option value="checkpoint">restart from last checkpoint</option>
               </select>
               <button className="icon" title="Remove" onClick={() => onChange({ ...model, events: (model.events ?? []).filter((_, j) => j !== i) })}>×</button>
+              <EventLink model={model} predicate={ev.predicate} onChange={onChange} />
             </li>
           ))}
         </ul>
@@ -192,6 +194,10 @@ export function Sidebar({ model, robots, onChange }: Props) {
           </select>
           <button data-testid="event-add" disabled={!eventPredicate} onClick={() => { onChange({ ...model, events: [...(model.events ?? []), { predicate: eventPredicate, recovery: 'handlers' }] }); setEventPredicate(''); }}>Add</button>
         </div>
+      </Section>
+      <Section title="When the robot reports (low-to-high rules)" testId="section-low-to-high" open={!!model.rules?.low_to_high}>
+        <p className="help">What a change of one of the robot's variables does to the plan's facts and numbers.</p>
+        <LowToHighEditor model={model} onChange={onChange} />
       </Section>
     </aside>
   );

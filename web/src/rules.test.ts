@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { argumentProblem, catalogues, defaultArgument, expressionOf, move, newCall, newRule, splice, templateOf, type Context } from './rules';
+import { argumentProblem, catalogues, comparisonsFor, eventRule, rulesRaising, defaultArgument, expressionOf, move, newCall, newRule, splice, templateOf, type Context } from './rules';
 
 const cats = catalogues([
   { name: 'LowActions.csv', rows: [['name', 'parameters', 'description'], ['move', 'point', ''], ['say', 'speech', ''], ['print', 'text', ''], ['playSound', '', '']] },
@@ -46,5 +46,13 @@ describe('rule editor logic', () => {
   it('reorders commands', () => {
     expect(move(['a', 'b', 'c'], 2, 0)).toEqual(['c', 'a', 'b']);
     expect(move(['a', 'b'], 0, 5)).toEqual(['a', 'b']);
+  });
+  it('links an event to the variable that raises it (Figure 8)', () => {
+    const rule = eventRule('call_cancelled', 'true', 'call_cancelled', ['patient']);
+    expect(rule.effects[0]).toEqual({ kind: 'add', name: 'call_cancelled', args: [{ kind: 'parameter', name: 'patient', sigil: '$' }], value: null, target: 'state_pddl' });
+    expect(rulesRaising([rule], 'call_cancelled')).toEqual([rule]);
+    expect(rulesRaising([rule], 'person_left')).toEqual([]);
+    expect(comparisonsFor('bool')).toEqual(['is', 'is not']);
+    expect(comparisonsFor('int')).toContain('<=');
   });
 });

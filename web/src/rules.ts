@@ -157,3 +157,23 @@ export function splice(block: string, range: { start?: number; end?: number } | 
   }
   return block.slice(0, range.start) + text + block.slice(range.end);
 }
+
+// The low-to-high rule that raises an event from a robot variable (Figure 8):
+// If: $call_cancelled is true  add(call_cancelled $patient, state_pddl).
+// Each argument of the event's predicate is the executor's binding of its type.
+export function eventRule(variable: string, value: string, predicate: string, parameterTypes: readonly string[]): LowRule {
+  return {
+    conditions: [{ variable: { name: variable, sigil: '$' }, comparison: 'is', value: { text: value, quoted: false } }],
+    effects: [{ kind: 'add', name: predicate, args: parameterTypes.map((t) => ({ kind: 'parameter', name: t, sigil: '$' })), value: null, target: 'state_pddl' }],
+  };
+}
+
+// The rules that add an event's predicate: what links a variable to the event.
+export function rulesRaising(rules: readonly LowRule[], predicate: string): LowRule[] {
+  return rules.filter((r) => r.effects.some((e) => e.kind === 'add' && e.name === predicate));
+}
+
+// The comparisons a variable of this type allows (docs/rules.md, low to high).
+export function comparisonsFor(type: string): string[] {
+  return type === 'int' || type === 'float' ? ['is', 'is not', '<', '<=', '>', '>=', '==', '!='] : ['is', 'is not'];
+}

@@ -1,8 +1,9 @@
 // Hooks of the rule editors: the robot's catalogues, and a rule block read by
 // the server's rules library whenever its text changes.
 import { useEffect, useState } from 'react';
-import { api, parseCsv } from './api';
-import { catalogues, type Catalogues, type ReadRules } from './rules';
+import { api, ApiError, parseCsv } from './api';
+import type { UseCase } from './model';
+import { catalogues, splice, type Catalogues, type HighRule, type LowRule, type ReadRules } from './rules';
 
 const EMPTY: Catalogues = { lowActions: [], speechTypes: [], speechIds: [], animations: [], variables: [] };
 
@@ -28,4 +29,40 @@ export function useReadRules(text: string): { text: string; read: ReadRules } | 
     return () => { live = false; };
   }, [text]);
   return value;
+}
+
+// One rule block of the use case (`high_to_low` or `low_to_high`) as the
+// editors use it: the last reading, whether it is stale, and `save`, which
+// writes one rule through the server and puts its text where the rule was
+// (appended when new, removed when `rule` is null).
+export function useRuleBlock(model: UseCase, key: 'high_to_low' | 'low_to_high', onChange: (model: UseCase) => void) {
+  const block = model.rules?.[key] ?? '';
+  const parsed = useReadRules(block);
+  const [saving, setSaving] = useState(false);
+  const [error, setError] = useState('');
+  const setBlock = (text: string) => onChange({ ...model, rules: { ...model.rules, [key]: text } });
+  const save = async (rule: HighRule | LowRule | null, at: { start?: number; end?: number } | null) => {
+    setSaving(true);
+    try {
+      let text = '';
+      if (rule) text = (await api.writeRules({ [key]: [rule] }))[key][0];
+      setError('');
+      setBlock(splice(block, at, text));
+    } catch (e) {
+      setError(e instanceof ApiError ? e.message : 'the rule could not be written');
+    } finally {
+      setSaving(false);
+    }
+  };
+  return {
+    block,
+    setBlock,
+    // Until the server has read the current text, the last reading is shown but
+    // cannot be edited: every edit starts from the rules as they now read.
+    stale: !parsed || parsed.text !== block || saving,
+    current: parsed && parsed.text === block ? parsed.read : null,
+    shown: parsed?.read ?? null,
+    error,
+    save,
+  };
 }
