@@ -217,6 +217,48 @@ async function main() {
       assert(out.includes('run goals-reached'), 'the run reaches its goals');
     });
 
+    await step('numbers through forms: a condition, a change, an initial value and a metric reach the PDDL', async () => {
+      await openUseCase(page, base, 'announcer_rules');
+      await page.click(`${tid('section-functions')} summary`);
+      await page.fill(tid('function-name'), 'battery_level');
+      await page.press(tid('function-name'), 'Enter');
+      await waitFor('the function declared', async () => (await page.textContent(tid('section-functions'))).includes('battery_level()'));
+      await page.click(tid('rf__node-in_hall'));
+      await page.selectOption(tid('state-condition-op'), '>=');
+      await page.fill(tid('state-condition-value'), '20');
+      await page.click(tid('state-condition-add'));
+      await waitFor('the condition listed', async () => (await page.textContent(tid('state-conditions'))).includes('battery_level at least 20'));
+      await page.click(tid('edge-label-notify_arrival'));
+      await page.selectOption(tid('edge-numeric-form-op'), 'decrease');
+      await page.fill(tid('edge-numeric-form-value'), '5');
+      await page.click(tid('edge-numeric-form-add'));
+      await waitFor('the change on the arrow', async () => (await page.$$eval(tid('edge-change-notify_arrival'), (els) => els.map((e) => e.textContent))).includes('(decrease (battery_level) 5)'));
+      await page.fill(tid('init-value-value'), '100');
+      await page.press(tid('init-value-value'), 'Enter');
+      await page.selectOption(tid('metric-form-op'), 'maximize');
+      await page.click(tid('metric-form-add'));
+      await waitFor('the metric set', async () => (await page.textContent(tid('metric'))).includes('battery_level as large as possible'));
+      // A value that is not a number is refused with the reason.
+      await page.fill(tid('init-value-value'), '1e999');
+      await waitFor('refused', async () => (await page.textContent(tid('init-value-problem'))).includes('is not a number'));
+      await page.fill(tid('init-value-value'), '');
+      await screenshot(page, 'numbers-entered');
+      await page.keyboard.press('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      const compiled = await post('api/compile', { id: 'announcer_rules' });
+      assert(compiled.ok, `compiles: ${JSON.stringify(compiled.diagnostics.filter((d) => d.severity === 'error'))}`);
+      const domain = compiled.files.find((f) => f.kind === 'domain').text;
+      const problem = compiled.files.find((f) => f.kind === 'problem').text;
+      assert(domain.includes('(>= (battery_level) 20)'), `the condition in the domain:\n${domain}`);
+      assert(domain.includes('(decrease (battery_level) 5)'), 'the change in the domain');
+      assert(problem.includes('(= (battery_level) 100)'), `the initial value in the problem:\n${problem}`);
+      assert(problem.includes('(:metric maximize (battery_level))'), 'the metric in the problem');
+      await page.click(tid('tab-problem'));
+      await waitFor('the problem shown', async () => (await page.textContent(tid('code-problem'))).includes('battery_level'));
+      await screenshot(page, 'numbers-in-pddl');
+      await page.click(tid('tab-diagnostics'));
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     await browser?.close();

@@ -3,6 +3,7 @@
 // answer (model.ts edgeChanges), so what is shown is what compiles.
 import { FactInput, FactList } from './FactInput';
 import { HighToLowEditor } from './HighToLowEditor';
+import { NumberForm, NumberList } from './NumberForm';
 import { edgeChanges, hasExplicitChanges, removeEdge, slug, updateEdge, type CompiledEdges, type Edge, type UseCase } from './model';
 import type { Selection } from './Canvas';
 
@@ -62,6 +63,12 @@ export function EdgeInspector({ model, edge, compiled, onChange, onSelect }: Pro
           {!changes.pending && changes.add.length + changes.del.length + changes.numeric.length === 0 && <li className="empty">changes nothing</li>}
         </ul>
       )}
+      <h4>Numbers it changes</h4>
+      <NumberList items={edge.numeric ?? []} testId="edge-numeric" onRemove={(i) => onChange(updateEdge(model, edge.id, { numeric: (edge.numeric ?? []).filter((_, j) => j !== i) }))} />
+      <NumberForm model={model} kind="change" testId="edge-numeric-form" onAdd={(text) => onChange(updateEdge(model, edge.id, explicit
+        ? { numeric: [...(edge.numeric ?? []), text] }
+        // A numeric change makes the changes explicit (the file's rule): the facts shown are written down with it.
+        : { add: changes.add, delete: changes.del, numeric: [...changes.numeric, text] }))} />
       <button className="danger" data-testid="edge-delete" onClick={() => { onChange(removeEdge(model, edge.id)); onSelect(null); }}>Delete this action</button>
     </section>
   );

@@ -3,6 +3,8 @@
 import { useState } from 'react';
 import { FactInput, FactList } from './FactInput';
 import { EdgeInspector } from './EdgeInspector';
+import { NumberForm, NumberList } from './NumberForm';
+import { isNumericValue, sameTerm } from './numbers';
 import { addEdge, addState, removeState, slug, updateProblem, updateState, type CompiledEdges, type UseCase } from './model';
 import type { Selection } from './Canvas';
 
@@ -26,6 +28,8 @@ export function Inspector({ model, compiled, selection, problem, onChange, onSel
   const state = selection?.kind === 'state' ? states.find((s) => s.id === selection.id) : undefined;
   const edge = selection?.kind === 'edge' ? (model.actions ?? []).find((e) => e.id === selection.id) : undefined;
   const current = (model.problems ?? []).find((p) => p.name === problem) ?? (model.problems ?? [])[0];
+  const initialFacts = (current?.initial ?? []).filter((x) => !isNumericValue(x));
+  const initialValues = (current?.initial ?? []).filter(isNumericValue);
 
   const createState = () => {
     const label = stateLabel.trim();
@@ -90,6 +94,9 @@ export function Inspector({ model, compiled, selection, problem, onChange, onSel
             const s = (m.states ?? []).find((x) => x.id === state.id)!;
             if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
           }} />
+          <h4>Numbers that must hold here</h4>
+          <NumberList items={state.conditions ?? []} testId="state-conditions" onRemove={(i) => onChange(updateState(model, state.id, { conditions: (state.conditions ?? []).filter((_, j) => j !== i) }))} />
+          <NumberForm model={model} kind="condition" testId="state-condition" onAdd={(text) => onChange(updateState(model, state.id, { conditions: [...(state.conditions ?? []), text] }))} />
           <button className="danger" data-testid="state-delete" onClick={() => { onChange(removeState(model, state.id)); onSelect(null); }}>Delete this situation</button>
         </section>
       )}
@@ -114,11 +121,21 @@ export function Inspector({ model, compiled, selection, problem, onChange, onSel
         {!current ? <p className="empty">No problem yet: add one to tell the robot where it starts and what to achieve.</p> : (
           <>
             <h4>At the start</h4>
-            <FactList facts={current.initial ?? []} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((_, j) => j !== i) }))} />
+            <FactList facts={initialFacts} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialFacts[i]) }))} />
             <FactInput model={model} testId="init-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
+            <h4>Numbers at the start</h4>
+            <NumberList items={initialValues} testId="init-values" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialValues[i]) }))} />
+            <NumberForm model={model} kind="value" testId="init-value" onAdd={(text) => onChange(updateProblem(model, current.name, { initial: [...(current.initial ?? []).filter((x) => !sameTerm(x, text)), text] }))} />
             <h4>Goal: what must be true at the end</h4>
             <FactList facts={current.goals ?? []} testId="goal-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
             <FactInput model={model} testId="goal-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            <h4>Best plan: the one that makes</h4>
+            {current.metric ? (
+              <NumberList items={[current.metric]} testId="metric" onRemove={() => onChange(updateProblem(model, current.name, { metric: undefined }))} />
+            ) : <NumberForm model={model} kind="metric" testId="metric-form" addLabel="Set" onAdd={(text) => onChange(updateProblem(model, current.name, { metric: text }))} />}
+            <h4>If no plan reaches the goal, pursue instead (every problem)</h4>
+            <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
+            <FactInput model={model} testId="fallback-input" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
             {(model.problems ?? []).length > 1 && (
               <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
             )}

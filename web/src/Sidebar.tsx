@@ -59,6 +59,9 @@ export function Sidebar({ model, robots, onChange }: Props) {
     return true;
   };
 
+  const addPredicate = () => { if (addSignature('predicates', predicateName, predicateParams)) { setPredicateName(''); setPredicateParams(''); } };
+  const addFunction = () => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } };
+
   return (
     <aside className="sidebar" data-testid="sidebar">
       <Section title="Robot" testId="section-robot">
@@ -145,9 +148,9 @@ export function Sidebar({ model, robots, onChange }: Props) {
           ))}
         </ul>
         <div className="row">
-          <input data-testid="predicate-name" placeholder="name" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} />
-          <input data-testid="predicate-params" placeholder="argument types" value={predicateParams} onChange={(e) => setPredicateParams(e.target.value)} />
-          <button data-testid="predicate-add" onClick={() => { if (addSignature('predicates', predicateName, predicateParams)) { setPredicateName(''); setPredicateParams(''); } }}>Add</button>
+          <input data-testid="predicate-name" aria-label="New predicate name" placeholder="name" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
+          <input data-testid="predicate-params" aria-label="Its argument types" placeholder="argument types" value={predicateParams} onChange={(e) => setPredicateParams(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
+          <button data-testid="predicate-add" onClick={addPredicate}>Add</button>
         </div>
       </Section>
 
@@ -162,9 +165,9 @@ export function Sidebar({ model, robots, onChange }: Props) {
           ))}
         </ul>
         <div className="row">
-          <input data-testid="function-name" placeholder="name" value={functionName} onChange={(e) => setFunctionName(e.target.value)} />
-          <input data-testid="function-params" placeholder="argument types" value={functionParams} onChange={(e) => setFunctionParams(e.target.value)} />
-          <button data-testid="function-add" onClick={() => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } }}>Add</button>
+          <input data-testid="function-name" aria-label="New function name" placeholder="name" value={functionName} onChange={(e) => setFunctionName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addFunction()} />
+          <input data-testid="function-params" aria-label="Its argument types" placeholder="argument types" value={functionParams} onChange={(e) => setFunctionParams(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addFunction()} />
+          <button data-testid="function-add" onClick={addFunction}>Add</button>
         </div>
       </Section>
 
