@@ -259,6 +259,32 @@ async function main() {
       await page.click(tid('tab-diagnostics'));
     });
 
+    await step('a shared action name explained in words and fixed with the offered button', async () => {
+      await openUseCase(page, base, 'announcer_rules');
+      await page.click(tid('edge-label-go_to_hall'));
+      await page.selectOption(tid('edge-numeric-form-op'), 'decrease');
+      await page.fill(tid('edge-numeric-form-value'), '5');
+      await page.click(tid('edge-numeric-form-add'));
+      const conflict = '[data-code="compiler.conflicting-schema"]';
+      await page.waitForSelector(conflict);
+      const said = await page.textContent(conflict);
+      assert(said.includes('“move (Menu announced, ready to leave → At the charging base)”'), `the diagnostic names the arrows by their boxes: ${said}`);
+      assert(!said.includes("'go_back'"), `no internal id in: ${said}`);
+      await page.click(conflict);
+      await page.waitForSelector(tid('shared-name-conflict'));
+      await screenshot(page, 'shared-name-conflict');
+      await page.click(tid('conflict-match'));
+      await waitFor('the conflict gone', async () => (await page.$(conflict)) === null && (await page.$(tid('shared-name-conflict'))) === null);
+      await waitFor('the way back changes the battery too', async () => (await page.$$eval(tid('edge-change-go_back'), (els) => els.map((e) => e.textContent))).includes('(decrease (battery_level) 5)'));
+      await screenshot(page, 'shared-name-fixed');
+      await page.keyboard.press('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      const compiled = await post('api/compile', { id: 'announcer_rules' });
+      assert(compiled.ok, 'compiles after the fix');
+      const domain = compiled.files.find((f) => f.kind === 'domain').text;
+      assert((domain.match(/\(:action move\b/g) ?? []).length === 1, 'one move action');
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     await browser?.close();

@@ -4,6 +4,7 @@ import { lazy, Suspense, useCallback, useEffect, useMemo, useRef, useState } fro
 import { api, ApiError, CLIENT_ID, type Diagnostic, type PlanInfo, type RefreshResult, type RobotEntry, type UseCaseEntry } from './api';
 import { BottomPanel, type Tab } from './BottomPanel';
 import type { Selection } from './Canvas';
+import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
 import { compiledEdges, elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
@@ -282,10 +283,10 @@ export function App() {
               <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} compiled={compiled} plannedStates={plannedStates}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
-            <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
+            <BottomPanel words={(text) => inWords(model, text)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />
           </div>
-          <Inspector model={model} compiled={compiled} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />
+          <Inspector model={model} compiled={compiled} diagnostics={result?.diagnostics ?? []} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />
         </div>
       )}
     </div>

@@ -18,6 +18,8 @@ interface Props {
   onDiagnostic: (d: Diagnostic) => void;
   onStep: (edge: string | null) => void;
   refreshes: number;
+  // Element ids in messages become labels (conflicts.ts inWords).
+  words?: (text: string) => string;
 }
 
 const STATUS_TEXT: Record<string, string> = {
@@ -29,7 +31,7 @@ const STATUS_TEXT: Record<string, string> = {
   'no-problem': 'Add a start and a goal first.',
 };
 
-export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep, refreshes }: Props) {
+export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep, refreshes, words = (t) => t }: Props) {
   const [showNotes, setShowNotes] = useState(false);
   const rank = { error: 0, warning: 1, info: 2 } as const;
   const all = [...(result?.diagnostics ?? [])].sort((a, b) => rank[a.severity] - rank[b.severity]);
@@ -71,9 +73,9 @@ export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnos
             <ul className="diagnostics" data-testid="diagnostics">
               {diagnostics.map((d, i) => (
                 <li key={i} className={d.severity} data-testid={`diagnostic-${i}`} data-element={d.element} data-code={d.code} onClick={() => onDiagnostic(d)}>
-                  <span className="sev">{d.severity}</span> {d.message}
-                  {d.element && <small> — {d.element}</small>}
-                  {d.notes.map((n, j) => <div key={j} className="note">{n}</div>)}
+                  <span className="sev">{d.severity}</span> {words(d.message)}
+                  {d.element && <small> — {words(`'${d.element}'`).replace(/^'(.*)'$/, '$1')}</small>}
+                  {d.notes.map((n, j) => <div key={j} className="note">{words(n)}</div>)}
                 </li>
               ))}
             </ul>

@@ -1,6 +1,8 @@
 // The selected arrow: its action name, what it changes and the parameters of
 // the action it compiles to. Everything shown comes from the server's compiled
 // answer (model.ts edgeChanges), so what is shown is what compiles.
+import type { Diagnostic } from './api';
+import { differenceWords, elementWords, matchChanges, renameApart, sharedNameConflicts } from './conflicts';
 import { FactInput, FactList } from './FactInput';
 import { HighToLowEditor } from './HighToLowEditor';
 import { NumberForm, NumberList } from './NumberForm';
@@ -11,11 +13,12 @@ interface Props {
   model: UseCase;
   edge: Edge;
   compiled: CompiledEdges;
+  diagnostics: readonly Diagnostic[];
   onChange: (model: UseCase) => void;
   onSelect: (selection: Selection | null) => void;
 }
 
-export function EdgeInspector({ model, edge, compiled, onChange, onSelect }: Props) {
+export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, onSelect }: Props) {
   const states = model.states ?? [];
   const explicit = hasExplicitChanges(edge);
   const changes = edgeChanges(edge, compiled);
@@ -37,6 +40,20 @@ export function EdgeInspector({ model, edge, compiled, onChange, onSelect }: Pro
       {info?.needs_rule && (
         <p className="hint" data-testid="edge-needs-rule">No translation rule decomposes <b>{edge.name}</b> yet: the robot would be sent nothing. Write one under <b>Translation rules</b>, or tick the box below if it has nothing to send.</p>
       )}
+      {sharedNameConflicts(diagnostics).filter((c) => c.first === edge.id || c.second === edge.id).map((c) => {
+        const other = c.first === edge.id ? c.second : c.first;
+        const renamed = renameApart(model, edge.id);
+        return (
+          <div className="conflict-card" key={`${c.first}-${c.second}`} data-testid="shared-name-conflict" role="alert">
+            <p>This arrow and <b>{elementWords(model, other)}</b> are both called <b>{c.name}</b>, so they must be the same action, but they do different things:</p>
+            <ul>{c.differences.map((d, i) => <li key={i}>{differenceWords(model, d)}</li>)}</ul>
+            <div className="row">
+              <button data-testid="conflict-match" onClick={() => onChange(matchChanges(model, other, edge.id, compiled))}>Make this arrow’s changes match</button>
+              <button data-testid="conflict-rename" onClick={() => onChange(renamed.model)}>Rename this arrow to {renamed.name}</button>
+            </div>
+          </div>
+        );
+      })}
       {info && !edge.bookkeeping && <HighToLowEditor model={model} action={edge.name} parameters={info.parameters} onChange={onChange} />}
       <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
         onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>

@@ -2,6 +2,7 @@
 // and the problems (where the robot starts and what it must achieve).
 import { useState } from 'react';
 import { FactInput, FactList } from './FactInput';
+import type { Diagnostic } from './api';
 import { EdgeInspector } from './EdgeInspector';
 import { NumberForm, NumberList } from './NumberForm';
 import { isNumericValue, sameTerm } from './numbers';
@@ -11,6 +12,7 @@ import type { Selection } from './Canvas';
 interface Props {
   model: UseCase;
   compiled: CompiledEdges;
+  diagnostics: readonly Diagnostic[];
   selection: Selection | null;
   problem: string;
   onChange: (model: UseCase) => void;
@@ -18,7 +20,7 @@ interface Props {
   onProblem: (name: string) => void;
 }
 
-export function Inspector({ model, compiled, selection, problem, onChange, onSelect, onProblem }: Props) {
+export function Inspector({ model, compiled, diagnostics, selection, problem, onChange, onSelect, onProblem }: Props) {
   const [stateLabel, setStateLabel] = useState('');
   const [edgeSource, setEdgeSource] = useState('');
   const [edgeTarget, setEdgeTarget] = useState('');
@@ -101,7 +103,7 @@ export function Inspector({ model, compiled, selection, problem, onChange, onSel
         </section>
       )}
 
-      {edge && <EdgeInspector model={model} edge={edge} compiled={compiled} onChange={onChange} onSelect={onSelect} />}
+      {edge && <EdgeInspector model={model} edge={edge} compiled={compiled} diagnostics={diagnostics} onChange={onChange} onSelect={onSelect} />}
 
       <section data-testid="problem-editor">
         <h3>Start and goal</h3>
