@@ -7,8 +7,9 @@
 //  - an edge's preconditions are the facts (and numeric conditions) of the
 //    state it leaves; its effects are the changes set on the edge (or the
 //    difference between its states, usecase::effective_changes);
-//  - its parameters are the non-fixed objects involved, in order of first
-//    appearance (source facts, conditions, added, deleted, numeric changes),
+//  - its parameters are the non-fixed objects involved, those the edge's
+//    `parameters` list first, then in order of first appearance (source
+//    facts, conditions, added, deleted, numeric changes),
 //    named after their types (?point1, ?point2, ?patient1); fixed objects
 //    stay constants;
 //  - edges sharing an action name compile to one PDDL action when they derive

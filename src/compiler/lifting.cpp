@@ -99,9 +99,35 @@ std::vector<std::string> Schema::canonical_lines() const {
     return lines;
 }
 
+namespace {
+// Every object an edge involves: its source state's facts and conditions and its changes.
+std::vector<std::string> involved_objects(const usecase::UseCase& u, const usecase::Edge& edge,
+                                          const usecase::Changes& changes) {
+    std::vector<std::string> out;
+    auto add = [&](const std::vector<std::string>& args) { out.insert(out.end(), args.begin(), args.end()); };
+    if (const usecase::PartialState* source = u.find_state(edge.source)) {
+        for (const auto& f : source->facts) add(f.args);
+        for (const auto& c : source->conditions) add(c.lhs.args), add(c.rhs.args);
+    }
+    for (const auto& f : changes.add) add(f.args);
+    for (const auto& f : changes.del) add(f.args);
+    for (const auto& n : changes.numeric) add(n.target.args), add(n.value.args);
+    return out;
+}
+}  // namespace
+
 Schema lift_edge(const usecase::UseCase& u, const usecase::Edge& edge, bool keep_fixed) {
     Schema schema;
     Lifter lifter(u, keep_fixed);
+    const usecase::Changes changes = usecase::effective_changes(u, edge);
+    // The order the edge asks for comes first (usecase::Edge::parameters).
+    if (!edge.parameters.empty()) {
+        const auto involved = involved_objects(u, edge, changes);
+        for (const auto& object : edge.parameters) {
+            if (std::find(involved.begin(), involved.end(), object) != involved.end())
+                (void)lifter.arg(object);
+        }
+    }
     const usecase::PartialState* source = u.find_state(edge.source);
     const std::string from_state = "state:" + edge.source.str();
     const std::string from_edge = "edge:" + edge.id.str();
@@ -116,7 +142,6 @@ Schema lift_edge(const usecase::UseCase& u, const usecase::Edge& edge, bool keep
         }
         if (source->checkpoint) schema.checkpoint = source->id;
     }
-    const usecase::Changes changes = usecase::effective_changes(u, edge);
     for (const auto& f : changes.add) schema.add.push_back(lifter.atom(f, from_edge));
     for (const auto& f : changes.del) schema.del.push_back(lifter.atom(f, from_edge));
     for (const auto& n : changes.numeric) {

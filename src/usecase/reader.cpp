@@ -581,8 +581,9 @@ private:
         edge.span = span(node);
         edge.id = EdgeId(required_name(node, "id", "an action", "", false));
         const std::string element = edge.id.str();
-        check_keys(node, {"id", "name", "source", "target", "add", "delete", "numeric", "bookkeeping"},
-                   element);
+        check_keys(
+            node, {"id", "name", "source", "target", "parameters", "add", "delete", "numeric", "bookkeeping"},
+            element);
         edge.action = required_name(node, "name", "action '" + element + "'", element);
         if (auto n = get(node, "name")) edge.action_span = content_span(*n);
         edge.source = StateId(required_name(node, "source", "action '" + element + "'", element, false));
@@ -590,6 +591,12 @@ private:
         edge.target = StateId(required_name(node, "target", "action '" + element + "'", element, false));
         if (auto n = get(node, "target")) edge.target_span = content_span(*n);
         edge.bookkeeping = optional_bool(node, "bookkeeping", element);
+        for_each_scalar(node, "parameters", element, [&](const YAML::Node& item) {
+            const std::string object = name_value(item, "parameters", element);
+            if (object.empty()) return;
+            edge.parameters.push_back(object);
+            edge.parameter_spans.push_back(content_span(item));
+        });
         edge.changes_given = get(node, "add") || get(node, "delete") || get(node, "numeric");
         read_facts(node, "add", element, edge.add, false);
         read_facts(node, "delete", element, edge.del, false);

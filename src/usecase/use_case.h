@@ -162,6 +162,11 @@ struct Edge {
     // believed (`bookkeeping: true`). Any other action needs a high-to-low
     // rule before a run may start.
     bool bookkeeping = false;
+    // `parameters:` the objects in the order the action's parameters take
+    // them (the studio's reorder); objects not listed follow in order of first
+    // appearance, and a listed object the edge does not involve is ignored.
+    std::vector<std::string> parameters;
+    std::vector<SourceSpan> parameter_spans;
     SourceSpan span;
     SourceSpan action_span;
     SourceSpan source_span;

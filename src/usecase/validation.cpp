@@ -251,6 +251,18 @@ private:
         const PartialState* target = u_.find_state(e.target);
         if (!e.source.empty() && !source) unknown_state(e.source.str(), e.source_span, element);
         if (!e.target.empty() && !target) unknown_state(e.target.str(), e.target_span, element);
+        for (std::size_t i = 0; i < e.parameters.size(); ++i) {
+            const SourceSpan at = i < e.parameter_spans.size() ? e.parameter_spans[i] : e.span;
+            check_object(e.parameters[i], "", at, "the parameters of action '" + element + "'", element);
+            for (std::size_t j = 0; j < i; ++j) {
+                if (e.parameters[j] == e.parameters[i]) {
+                    d_.error("usecase.duplicate-id", at,
+                             "object '" + e.parameters[i] +
+                                 "' is listed twice in the parameters of action '" + element + "'")
+                        .element = element;
+                }
+            }
+        }
         for (const auto& f : e.add) check_fact(f, element);
         for (const auto& f : e.del) check_fact(f, element);
         for (const auto& n : e.numeric) {

@@ -110,6 +110,11 @@ public:
                 line(2, "name", e.action);
                 line(2, "source", e.source.str());
                 line(2, "target", e.target.str());
+                if (!e.parameters.empty()) {
+                    std::string list;
+                    for (const auto& o : e.parameters) list += (list.empty() ? "" : ", ") + o;
+                    raw(2, "parameters: [" + list + "]");
+                }
                 if (e.bookkeeping) raw(2, "bookkeeping: true");
                 if (e.changes_given) {
                     // Keep explicit changes explicit even when empty ("this action changes nothing").

@@ -285,6 +285,30 @@ async function main() {
       assert((domain.match(/\(:action move\b/g) ?? []).length === 1, 'one move action');
     });
 
+    await step('reorder an action\'s parameters: the PDDL, the plan and the rules follow', async () => {
+      const before = spawnSync(optio, ['run', 'usecases/announcer.yaml', '--robot', 'sim', '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
+      const commands = (run) => `${run.stdout}${run.stderr}`.split('\n').filter((l) => l.includes('    -> ')).map((l) => l.replace(/^.*-> /, ''));
+      await openUseCase(page, base, 'announcer');
+      await page.click(tid('edge-label-go_to_hall'));
+      await waitFor('the parameters listed', async () => (await page.textContent(tid('edge-parameter-0'))).includes('here charging_base'));
+      await page.click(tid('edge-parameter-1-up'));
+      await waitFor('the destination first', async () => (await page.textContent(tid('edge-parameter-0'))).includes('here hall_announce'));
+      await waitFor('the arrow shows the new order', async () => (await page.textContent(tid('edge-args-go_to_hall'))) === '(hall_announce, charging_base)');
+      await waitFor('the other move follows', async () => (await page.textContent(tid('edge-args-go_back'))) === '(charging_base, hall_announce)');
+      await screenshot(page, 'parameters-reordered');
+      await page.keyboard.press('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      const compiled = await post('api/plan', { id: 'announcer' });
+      assert(compiled.plan.status === 'solved', 'still plans');
+      sameLines(compiled.plan.steps.map((x) => x.text), ['(MOVE HALL_ANNOUNCE CHARGING_BASE)', '(PLAY_SOUND HALL_ANNOUNCE)', '(SAY_MENU HALL_ANNOUNCE)', '(MOVE CHARGING_BASE HALL_ANNOUNCE)'], 'the plan follows the order');
+      const rules = (await (await fetch(`${base}api/usecases/announcer`)).json()).model.rules.high_to_low;
+      assert(rules.includes('$point1 is charging_base') && rules.includes('move($point1)'), `the rules follow:\n${rules}`);
+      // Same meaning: the robot is sent the same commands as before the reorder.
+      const after = spawnSync(optio, ['run', 'usecases/announcer.yaml', '--robot', 'sim', '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
+      assert(after.status === 0, `optio run after the reorder: ${after.stderr}`);
+      sameLines(commands(after), commands(before), 'commands before and after the reorder');
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     await browser?.close();

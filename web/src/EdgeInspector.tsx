@@ -1,7 +1,9 @@
 // The selected arrow: its action name, what it changes and the parameters of
 // the action it compiles to. Everything shown comes from the server's compiled
 // answer (model.ts edgeChanges), so what is shown is what compiles.
-import type { Diagnostic } from './api';
+import { api, type Diagnostic } from './api';
+import { renameRule, reorderParameters } from './paramOrder';
+import { sameAction, splice } from './rules';
 import { differenceWords, elementWords, matchChanges, renameApart, sharedNameConflicts } from './conflicts';
 import { FactInput, FactList } from './FactInput';
 import { HighToLowEditor } from './HighToLowEditor';
@@ -23,6 +25,24 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
   const explicit = hasExplicitChanges(edge);
   const changes = edgeChanges(edge, compiled);
   const info = compiled.get(edge.id);
+  // Reorders the action's parameters on all its arrows and renames its rules to match.
+  const reorder = async (from: number, to: number) => {
+    const plan = reorderParameters(model, edge, compiled, from, to);
+    if (!plan) return;
+    const block = model.rules?.high_to_low ?? '';
+    let text = block;
+    try {
+      const read = block ? await api.readRules(block) : null;
+      const rules = (read?.ok ? read.rules.high_to_low : []).filter((r) => sameAction(r.action, edge.name) && r.parameters.length === plan.names.length);
+      if (rules.length) {
+        const written = await api.writeRules({ high_to_low: rules.map((r) => renameRule(r, plan)) });
+        // From the last rule to the first, so the earlier ranges stay valid.
+        rules.map((r, i) => ({ r, t: written.high_to_low[i] })).sort((a, b) => (b.r.start ?? 0) - (a.r.start ?? 0))
+          .forEach(({ r, t }) => { text = splice(text, r, t); });
+      }
+    } catch { /* the rules stay as they were; the check reports a head that no longer fits */ }
+    onChange(block === text ? plan.model : { ...plan.model, rules: { ...plan.model.rules, high_to_low: text } });
+  };
   const labelOf = (id: string) => states.find((s) => s.id === id)?.label || id;
   return (
     <section className="selected" data-testid="edge-inspector">
@@ -32,8 +52,14 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
       {info && info.parameters.length > 0 && (
         <div data-testid="edge-parameters">
           <h4>Parameters of {edge.name}</h4>
-          <ol className="parameters">
-            {info.parameters.map((p) => <li key={p.name}><code>{p.name.replace(/^\?/, '')}</code> <small>a {p.type}, here {p.object}</small></li>)}
+          <ol className="parameters" aria-label={`Parameters of ${edge.name}, in order`}>
+            {info.parameters.map((p, i) => (
+              <li key={p.name} data-testid={`edge-parameter-${i}`}>
+                <code>{p.name.replace(/^\?/, '')}</code> <small>a {p.type}, here {p.object}</small>
+                <button className="icon" aria-label={`Move ${p.name} earlier`} title="Earlier" data-testid={`edge-parameter-${i}-up`} disabled={i === 0} onClick={() => void reorder(i, i - 1)}>↑</button>
+                <button className="icon" aria-label={`Move ${p.name} later`} title="Later" data-testid={`edge-parameter-${i}-down`} disabled={i === info.parameters.length - 1} onClick={() => void reorder(i, i + 1)}>↓</button>
+              </li>
+            ))}
           </ol>
         </div>
       )}

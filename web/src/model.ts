@@ -25,6 +25,7 @@ export interface Edge {
   delete?: string[];
   numeric?: string[];
   bookkeeping?: boolean;
+  parameters?: string[];  // objects in the order of the action's parameters (the reorder)
 }
 export interface OptionGroup { name: string; colour?: string; description?: string; states?: string[]; actions?: string[] }
 export interface ExogenousEvent { predicate: string; recovery?: 'handlers' | 'checkpoint'; description?: string }
