@@ -309,6 +309,30 @@ async function main() {
       sameLines(commands(after), commands(before), 'commands before and after the reorder');
     });
 
+    await step('facts picked from lists, a wrong type refused with the reason, plain words on the canvas', async () => {
+      await openUseCase(page, base, 'videocall');
+      await page.click(tid('rf__node-at_base'));
+      // Typed: a patient where robot_at wants a point is refused, with why.
+      await page.fill(tid('fact-input'), '(robot_at patient01)');
+      await waitFor('the reason', async () => (await page.textContent(tid('fact-input-wrong-type'))).includes('patient01 is a patient, and robot_at takes a point there'));
+      assert(await page.isDisabled(tid('fact-input-add')), 'the wrong fact cannot be added');
+      await page.fill(tid('fact-input'), '');
+      // Picked: the object list holds only points.
+      await page.selectOption(tid('fact-input-pick-predicate'), 'robot_at');
+      const offered = await page.$$eval(`${tid('fact-input-pick-arg-0')} option`, (os) => os.map((o) => o.value));
+      assert(!offered.includes('patient01') && offered.includes('hall_tv'), `only points offered: ${offered}`);
+      await page.selectOption(tid('fact-input-pick-arg-0'), 'hall_tv');
+      assert((await page.textContent(tid('fact-input-pick-reading'))).includes('hall tv'), 'the fact reads in words before it is added');
+      await page.click(tid('fact-input-pick-add'));
+      await waitFor('the fact added', async () => (await page.textContent(tid('state-facts'))).includes('(robot_at hall_tv)'));
+      await page.click(tid('words-toggle'));
+      await waitFor('boxes in words', async () => (await page.textContent(tid('rf__node-at_base'))).includes('robot at charging base'));
+      await screenshot(page, 'plain-words');
+      await page.click(tid('words-toggle'));
+      await waitFor('boxes in PDDL', async () => (await page.textContent(tid('rf__node-at_base'))).includes('(robot_at charging_base)'));
+      await page.click(tid('undo'));
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     await browser?.close();

@@ -7,7 +7,7 @@ import type { Selection } from './Canvas';
 import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
-import { compiledEdges, elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
 
 // The heavy parts load on demand, so the first screen needs only React and the
 // studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
@@ -47,6 +47,7 @@ export function App() {
   const [newName, setNewName] = useState('');
   const [newRobot, setNewRobot] = useState('');
   const [hashId, setHashId] = useState(currentHashId());
+  const [plainWords, setPlainWords] = useState(false);
   const model = history?.present ?? null;
   const dirty = !!open && !!model && JSON.stringify(model) !== open.saved;
   const refreshSeq = useRef(0);
@@ -164,6 +165,7 @@ export function App() {
 
   // What the server compiled each arrow to: the arrows show this, never a guess.
   const compiled = useMemo(() => compiledEdges(result?.edges), [result]);
+  const factText = useMemo(() => (plainWords && model ? (f: string) => factWords(model, f) : undefined), [plainWords, model]);
   const errorElements = useMemo(() => new Set((result?.diagnostics ?? []).filter((d) => d.severity === 'error' && d.element).map((d) => d.element)), [result]);
   const planSteps = useMemo(() => {
     const map = new Map<string, number[]>();
@@ -239,6 +241,7 @@ export function App() {
             <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
+            <button data-testid="words-toggle" aria-pressed={plainWords} title="Show facts in plain words or as PDDL" onClick={() => setPlainWords((w) => !w)}>{plainWords ? 'PDDL' : 'Plain words'}</button>
             <span className="status" data-testid="save-status">{dirty ? 'unsaved changes' : 'all changes saved'}</span>
           </>
         )}
@@ -280,7 +283,7 @@ export function App() {
           <Sidebar model={model} robots={robots} onChange={change} />
           <div className="center">
             <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
-              <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} compiled={compiled} plannedStates={plannedStates}
+              <Canvas model={model} selection={selection} errorElements={errorElements} planSteps={planSteps} compiled={compiled} factText={factText} plannedStates={plannedStates}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
             <BottomPanel words={(text) => inWords(model, text)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}

@@ -122,6 +122,7 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
   );
 }
 
+const same = (fact: string) => fact;
 const nodeTypes = { state: StateBox };
 const edgeTypes = { action: ActionEdge };
 
@@ -132,6 +133,8 @@ interface Props {
   planSteps: Map<string, number[]>;
   // The server's compiled arrows (check/refresh answer): what each label shows.
   compiled: CompiledEdges;
+  // How a fact is shown: PDDL as it is, or in plain words (model.ts factWords).
+  factText?: (fact: string) => string;
   plannedStates: Set<string>;
   onSelect: (selection: Selection | null) => void;
   onMove: (moves: { id: string; x: number; y: number }[]) => void;
@@ -147,7 +150,7 @@ export default function Canvas(props: Props) {
   return <ReactFlowProvider><FlowCanvas {...props} /></ReactFlowProvider>;
 }
 
-function FlowCanvas({ model, selection, errorElements, planSteps, compiled, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+function FlowCanvas({ model, selection, errorElements, planSteps, compiled, factText = same, plannedStates, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -157,13 +160,13 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, plan
       position: s.position ?? { x: (i % 4) * 260, y: Math.floor(i / 4) * 200 },
       selected: selection?.kind === 'state' && selection.id === s.id,
       data: {
-        label: s.label || s.id, facts: s.facts ?? [], checkpoint: !!s.checkpoint, colour: colours.get(s.id),
+        label: s.label || s.id, facts: (s.facts ?? []).map(factText), checkpoint: !!s.checkpoint, colour: colours.get(s.id),
         error: errorElements.has(s.id), planned: plannedStates.has(s.id),
         focused: selection?.kind === 'state' && selection.id === s.id,
         onRename: (label: string) => onRenameState(s.id, label),
       },
     })),
-    [model, colours, errorElements, plannedStates, selection, onRenameState],
+    [model, colours, errorElements, plannedStates, selection, onRenameState, factText],
   );
   const [nodes, setNodes] = useState(derivedNodes);
   useEffect(() => setNodes(derivedNodes), [derivedNodes]);
@@ -182,12 +185,12 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, plan
         id: e.id, source: e.source, target: e.target, type: 'action',
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
-        data: { name: e.name, args: edgeArguments(e, compiled), add: changes.add, del: changes.del, numeric: changes.numeric, pending: changes.pending,
+        data: { name: e.name, args: edgeArguments(e, compiled), add: changes.add.map(factText), del: changes.del.map(factText), numeric: changes.numeric, pending: changes.pending,
           needsRule: edgeNeedsRule(e, compiled), onPick: () => onSelect({ kind: 'edge', id: e.id }), colour: colours.get(e.id), error: errorElements.has(e.id),
           steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id) },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels, compiled, onSelect],
+    [model, colours, errorElements, planSteps, selection, labels, compiled, onSelect, factText],
   );
 
   // Bring the element a diagnostic points at into view.

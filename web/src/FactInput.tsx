@@ -1,7 +1,7 @@
 // A box to type a fact: autocompletes predicates and objects, and offers to
 // declare an unknown predicate on the spot with argument types inferred.
 import { useState } from 'react';
-import { declarePredicate, factProblem, factSuggestions, normaliseFact, type UseCase } from './model';
+import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, type UseCase } from './model';
 
 interface Props {
   model: UseCase;
@@ -39,6 +39,7 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
   let hint: React.ReactNode = null;
   if (problem?.kind === 'syntax') hint = <span>Write a fact as <code>(predicate object …)</code>, e.g. <code>(robot_at charging_base)</code>.</span>;
   else if (problem?.kind === 'unknown-object') hint = <span>There is no object called <b>{problem.object}</b> yet: add it under Objects first.</span>;
+  else if (problem?.kind === 'wrong-type') hint = <span data-testid={`${testId}-wrong-type`}><b>{problem.object}</b> is a {problem.type}, and <b>{problem.predicate}</b> takes a {problem.expected} there.</span>;
   else if (problem?.kind === 'arity') hint = <span><b>{problem.predicate}</b> takes {problem.expected} argument(s), not {problem.got}.</span>;
   else if (problem?.kind === 'unknown-predicate') {
     const inferred = problem.inferred;
@@ -87,6 +88,39 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
         </ul>
       )}
       {hint && <div className="hint" data-testid={`${testId}-hint`}>{hint}</div>}
+      <FactPicker model={model} testId={`${testId}-pick`} onAdd={(fact) => onAdd(fact, model)} />
+    </div>
+  );
+}
+
+// A fact without typing: a predicate, then for each of its arguments an
+// object of the right type, from lists; the fact reads in words before it is added.
+export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: string; onAdd: (fact: string) => void }) {
+  const [predicate, setPredicate] = useState('');
+  const [args, setArgs] = useState<string[]>([]);
+  const [negated, setNegated] = useState(false);
+  const predicates = model.predicates ?? [];
+  const chosen = predicates.find((p) => p.name === predicate);
+  if (predicates.length === 0) return null;
+  const fitting = (type: string) => (model.objects ?? []).filter((o) => isSubtype(model, o.type, type));
+  const values = chosen ? chosen.parameters.map((t, i) => args[i] || fitting(t)[0]?.name || '') : [];
+  const fact = chosen && values.every((v) => v) ? formatFact({ predicate: chosen.name, args: values, negated }) : null;
+  return (
+    <div className="row fact-picker" role="group" aria-label="Pick a fact">
+      <small>or pick:</small>
+      <select data-testid={`${testId}-predicate`} aria-label="predicate" value={predicate} onChange={(e) => { setPredicate(e.target.value); setArgs([]); }}>
+        <option value="">fact…</option>
+        {predicates.map((p) => <option key={p.name} value={p.name}>{p.name}({p.parameters.join(', ')})</option>)}
+      </select>
+      {chosen?.parameters.map((t, i) => (
+        <select key={i} data-testid={`${testId}-arg-${i}`} aria-label={`the ${t}`} value={values[i]} onChange={(e) => setArgs(values.map((v, j) => (j === i ? e.target.value : v)))}>
+          {fitting(t).length === 0 && <option value="">no {t} yet</option>}
+          {fitting(t).map((o) => <option key={o.name} value={o.name}>{o.name}</option>)}
+        </select>
+      ))}
+      {chosen && <label className="check"><input type="checkbox" checked={negated} onChange={(e) => setNegated(e.target.checked)} /> not</label>}
+      {fact && <small className="reading" data-testid={`${testId}-reading`}>{factWords(model, fact)}</small>}
+      <button data-testid={`${testId}-add`} disabled={!fact} onClick={() => { if (fact) { onAdd(fact); setArgs([]); setNegated(false); } }}>Add</button>
     </div>
   );
 }

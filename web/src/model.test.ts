@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import {
-  addEdge, addState, compiledEdges, declarePredicate, edgeArguments, edgeChanges, edgeNeedsRule, emptyUseCase, factProblem, factSuggestions,
+  addEdge, addState, compiledEdges, declarePredicate, edgeArguments, edgeChanges, edgeNeedsRule, factWords, readingTemplate, emptyUseCase, factProblem, factSuggestions,
   formatFact, historyOf, isSubtype, normaliseFact, parseFact, push, redo, removeState, typeTree, undo, UseCase,
   uniqueId, elementKind, optionColours,
 } from './model';
@@ -148,5 +148,16 @@ describe('undo and redo', () => {
     h = push(h, 5);
     expect(h.future).toEqual([]);
     expect(redo(h)).toBe(h);
+  });
+  it('reads facts in plain words, from a reading template when the predicate has one', () => {
+    const m: UseCase = { ...announcer(), predicates: [{ name: 'robot_at', parameters: ['point'], description: 'the robot is at {point}' }, { name: 'sound_played', parameters: ['point'] }] };
+    expect(factWords(m, '(robot_at hall_announce)')).toBe('the robot is at hall announce');
+    expect(factWords(m, '(not (sound_played hall_announce))')).toBe('not: sound played hall announce');
+    expect(readingTemplate(m.predicates![1])).toBeNull();
+  });
+  it('refuses an object of the wrong type, with the reason', () => {
+    const m: UseCase = { ...announcer(), types: [...(announcer().types ?? []), { name: 'patient' }], objects: [...(announcer().objects ?? []), { name: 'ana', type: 'patient' }] };
+    expect(factProblem(m, '(robot_at ana)')).toEqual({ kind: 'wrong-type', predicate: 'robot_at', object: 'ana', type: 'patient', expected: 'point' });
+    expect(factProblem(m, '(robot_at hall_announce)')).toBeNull();
   });
 });

@@ -87,7 +87,8 @@ export type FactProblem =
   | { kind: 'syntax' }
   | { kind: 'unknown-object'; object: string }
   | { kind: 'unknown-predicate'; predicate: string; inferred: Signature | null }
-  | { kind: 'arity'; predicate: string; expected: number; got: number };
+  | { kind: 'arity'; predicate: string; expected: number; got: number }
+  | { kind: 'wrong-type'; predicate: string; object: string; type: string; expected: string };
 
 // What is wrong with a fact in this use case, or null if it is fine.
 export function factProblem(model: UseCase, text: string): FactProblem | null {
@@ -100,6 +101,11 @@ export function factProblem(model: UseCase, text: string): FactProblem | null {
   if (!predicate) return { kind: 'unknown-predicate', predicate: fact.predicate, inferred: inferSignature(model, fact) };
   if (predicate.parameters.length !== fact.args.length) {
     return { kind: 'arity', predicate: fact.predicate, expected: predicate.parameters.length, got: fact.args.length };
+  }
+  for (let i = 0; i < fact.args.length; i++) {
+    const object = (model.objects ?? []).find((o) => o.name === fact.args[i])!;
+    const expected = predicate.parameters[i];
+    if (!isSubtype(model, object.type, expected)) return { kind: 'wrong-type', predicate: fact.predicate, object: object.name, type: object.type, expected };
   }
   return null;
 }
@@ -369,4 +375,37 @@ export function optionColours(model: UseCase): Map<string, string> {
     for (const a of o.actions ?? []) if (!colours.has(a)) colours.set(a, colour);
   });
   return colours;
+}
+
+// --- plain words ---
+
+// A predicate's reading: its description when that holds placeholders such as
+// "the robot is at {point}" ({1}, {2} by place work too), else its name in words.
+export function readingTemplate(signature: Signature): string | null {
+  return signature.description && /\{[a-z0-9_-]+\}/i.test(signature.description) ? signature.description : null;
+}
+
+// "(robot_at hall_announce)" -> "the robot is at hall announce"; the PDDL text when it does not read.
+export function factWords(model: UseCase, text: string): string {
+  const fact = parseFact(text);
+  if (!fact) return text;
+  const signature = (model.predicates ?? []).find((p) => p.name === fact.predicate);
+  const words = (w: string) => w.replace(/_/g, ' ');
+  let out: string;
+  const template = signature ? readingTemplate(signature) : null;
+  if (template && signature) {
+    const used = new Map<string, number>();
+    out = template.replace(/\{([a-z0-9_-]+)\}/gi, (whole, key: string) => {
+      if (/^\d+$/.test(key)) return fact.args[Number(key) - 1] !== undefined ? words(fact.args[Number(key) - 1]) : whole;
+      // The n-th {type} takes the n-th argument of that type.
+      const n = used.get(key) ?? 0;
+      used.set(key, n + 1);
+      const positions = signature.parameters.map((p, i) => (p === key ? i : -1)).filter((i) => i >= 0);
+      const at = positions[n];
+      return at !== undefined && fact.args[at] !== undefined ? words(fact.args[at]) : whole;
+    });
+  } else {
+    out = [words(fact.predicate), ...fact.args.map(words)].join(' ');
+  }
+  return fact.negated ? `not: ${out}` : out;
 }
