@@ -157,7 +157,7 @@ async function main() {
       const renamed = async (text) => {
         const read = await post('api/rules/read', { text });
         assert(read.ok, `rules read: ${JSON.stringify(read.diagnostics)}`);
-        return read.rules.high_to_low.map(({ start, end, text: _t, ...rule }) => {
+        return read.rules.high_to_low.map(({ start: _s, end: _e, text: _t, ...rule }) => {
           const place = (name) => { const i = rule.parameters.indexOf(name); return i >= 0 ? `#${i}` : name; };
           return JSON.stringify({
             ...rule,
@@ -200,7 +200,7 @@ async function main() {
       await page.keyboard.press('Control+s');
       await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
       const saved = (await (await fetch(`${base}api/usecases/videocall_event`)).json()).model.rules.low_to_high;
-      const strip = async (text) => (await post('api/rules/read', { text })).rules.low_to_high.map(({ start, end, text: _t, ...r }) => JSON.stringify(r));
+      const strip = async (text) => (await post('api/rules/read', { text })).rules.low_to_high.map(({ start: _s, end: _e, text: _t, ...r }) => JSON.stringify(r));
       sameLines(await strip(saved), await strip('If: $call_cancelled is true\n add(call_cancelled $patient, state_pddl)\n'), 'the saved rule is Figure 8');
       console.log(`     videocall event link: ${count.actions} UI actions`);
     });
