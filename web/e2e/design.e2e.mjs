@@ -333,6 +333,43 @@ async function main() {
       await page.click(tid('undo'));
     });
 
+    await step('use cases: unsaved edits guarded on navigation, then duplicate, rename and delete', async () => {
+      await openUseCase(page, base, 'search');
+      await page.fill(tid('state-label'), 'A box not saved yet');
+      await page.press(tid('state-label'), 'Enter');
+      await waitFor('unsaved', async () => (await page.textContent(tid('save-status'))) === 'unsaved changes');
+      let asked = 0;
+      const stay = (dialog) => { asked += 1; void dialog.dismiss(); };
+      page.on('dialog', stay);
+      await page.evaluate(() => { window.location.hash = '#/usecase/announcer'; });
+      await waitFor('asked', async () => asked === 1);
+      assert((await page.textContent(tid('save-status'))) === 'unsaved changes', 'the edits are still there');
+      assert((await page.evaluate(() => window.location.hash)) === '#/usecase/search', 'still on the use case');
+      page.off('dialog', stay);
+      await page.click(tid('usecase-actions'));
+      await page.fill(tid('usecase-new-name'), 'search_copy');
+      await page.click(tid('usecase-duplicate'));
+      await waitFor('the copy open', async () => (await page.evaluate(() => window.location.hash)) === '#/usecase/search_copy');
+      await page.waitForSelector(tid('canvas'));
+      assert((await page.textContent(tid('canvas'))).includes('A box not saved yet'), 'the copy has the edits');
+      await page.click(tid('usecase-actions'));
+      await page.fill(tid('usecase-new-name'), 'search_two');
+      await page.click(tid('usecase-rename'));
+      await waitFor('renamed', async () => (await page.evaluate(() => window.location.hash)) === '#/usecase/search_two');
+      await page.waitForSelector(tid('canvas'));
+      const list = async () => (await (await fetch(`${base}api/usecases`)).json()).usecases.map((u) => u.id);
+      assert((await list()).includes('search_two') && !(await list()).includes('search_copy'), 'the file renamed');
+      await screenshot(page, 'usecase-renamed');
+      const accept = (dialog) => void dialog.accept();
+      page.on('dialog', accept);
+      await page.click(tid('usecase-actions'));
+      await page.click(tid('usecase-delete'));
+      await waitFor('back home', async () => (await page.$(tid('home'))) !== null);
+      page.off('dialog', accept);
+      assert(!(await list()).includes('search_two'), 'the file deleted');
+      assert((await list()).includes('search'), 'the original kept');
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     await browser?.close();

@@ -57,6 +57,9 @@ async function main() {
     const page = context.pages()[0] ?? (await context.newPage());
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
+    // Steps open another use case with edits unsaved: the studio asks first
+    // (design.e2e.mjs tests that guard); here the answer is always "leave".
+    page.on('dialog', (dialog) => void dialog.accept());
 
     await step('an empty project explains what to do', async () => {
       await page.goto(base);

@@ -7,6 +7,7 @@ import type { Selection } from './Canvas';
 import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
+import { UseCaseActions } from './UseCaseActions';
 import { compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
 
 // The heavy parts load on demand, so the first screen needs only React and the
@@ -63,8 +64,20 @@ export function App() {
   }, []);
   useEffect(loadList, [loadList]);
 
+  // Back, Forward or a link to another use case with unsaved edits: ask first, and stay if told to.
+  const dirtyRef = useRef(false);
+  const hashRef = useRef(window.location.hash);
+  useEffect(() => { dirtyRef.current = dirty; }, [dirty]);
   useEffect(() => {
-    const onHash = () => setHashId(currentHashId());
+    const onHash = () => {
+      if (dirtyRef.current && currentHashId() !== hashRef.current.replace(/^#\/usecase\//, '') &&
+          !window.confirm('Leave without saving your changes?')) {
+        window.history.pushState(null, '', hashRef.current || '#/');
+        return;
+      }
+      hashRef.current = window.location.hash;
+      setHashId(currentHashId());
+    };
     window.addEventListener('hashchange', onHash);
     return () => window.removeEventListener('hashchange', onHash);
   }, []);
@@ -97,7 +110,11 @@ export function App() {
     if (type === 'saved' && data.client !== CLIENT_ID && open && data.id === open.id && data.revision !== open.revision) setStaleNotice(true);
   }), [open, loadList]);
 
-  const change = useCallback((next: UseCase) => setHistory((h) => (h ? push(h, next) : h)), []);
+  const change = useCallback((next: UseCase) => {
+    setHistory((h) => (h ? push(h, next) : h));
+    // "Saved." goes once there are changes again, so it never stands beside "unsaved changes".
+    setMessage((m) => (m?.kind === 'info' ? null : m));
+  }, []);
 
   // Diagnostics, generated files and plan, refreshed shortly after each edit.
   useEffect(() => {
@@ -229,7 +246,7 @@ export function App() {
     <div className="app">
       <header>
         <a className="brand" href="#/">Optio Studio</a>
-        <select data-testid="usecase-select" value={open?.id ?? ''} onChange={(e) => { if (!dirty || window.confirm('Leave without saving your changes?')) window.location.hash = e.target.value ? `#/usecase/${e.target.value}` : '#/'; }}>
+        <select data-testid="usecase-select" value={open?.id ?? ''} onChange={(e) => { window.location.hash = e.target.value ? `#/usecase/${e.target.value}` : '#/'; }}>
           <option value="">Use cases…</option>
           {(entries ?? []).map((u) => <option key={u.id} value={u.id}>{u.id}</option>)}
         </select>
@@ -242,6 +259,9 @@ export function App() {
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
             <button data-testid="words-toggle" aria-pressed={plainWords} title="Show facts in plain words or as PDDL" onClick={() => setPlainWords((w) => !w)}>{plainWords ? 'PDDL' : 'Plain words'}</button>
+            <UseCaseActions id={open.id} revision={open.revision} model={model} dirty={dirty}
+              onOpen={(next) => { dirtyRef.current = false; setOpen(null); loadList(); window.location.hash = next ? `#/usecase/${next}` : '#/'; }}
+              onError={(text) => setMessage({ kind: 'error', text })} />
             <span className="status" data-testid="save-status">{dirty ? 'unsaved changes' : 'all changes saved'}</span>
           </>
         )}
@@ -271,8 +291,8 @@ export function App() {
           )}
           <div className="row new-usecase">
             <input data-testid="new-usecase-name" placeholder="Name of a new use case, e.g. announcer" value={newName} onChange={(e) => setNewName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && void createUseCase()} />
-            <select data-testid="new-usecase-robot" value={newRobot} onChange={(e) => setNewRobot(e.target.value)}>
-              <option value="">{robots.length ? `robot: ${robots[0].name}` : 'no robot'}</option>
+            <select data-testid="new-usecase-robot" value={newRobot || robots[0]?.name || ""} onChange={(e) => setNewRobot(e.target.value)}>
+              {robots.length === 0 && <option value="">no robot</option>}
               {robots.map((r) => <option key={r.name} value={r.name}>robot: {r.name}</option>)}
             </select>
             <button data-testid="new-usecase-create" onClick={() => void createUseCase()}>Create</button>

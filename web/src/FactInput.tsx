@@ -10,6 +10,13 @@ interface Props {
   onAdd: (fact: string, model: UseCase) => void;
 }
 
+// The first word is still being typed as a known predicate ("(ro" for robot_at):
+// not yet the moment to offer declaring "ro()".
+function stillTyping(model: UseCase, text: string): boolean {
+  const words = text.replace(/^\s*\(?\s*(not\s+\(\s*)?/i, '').split(/\s+/).filter((w) => w.length > 0);
+  return words.length === 1 && !text.endsWith(' ') && (model.predicates ?? []).some((p) => p.name.startsWith(words[0].toLowerCase()));
+}
+
 export function FactInput({ model, testId, placeholder, onAdd }: Props) {
   const [text, setText] = useState('');
   const [active, setActive] = useState(0);
@@ -41,6 +48,7 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
   else if (problem?.kind === 'unknown-object') hint = <span>There is no object called <b>{problem.object}</b> yet: add it under Objects first.</span>;
   else if (problem?.kind === 'wrong-type') hint = <span data-testid={`${testId}-wrong-type`}><b>{problem.object}</b> is a {problem.type}, and <b>{problem.predicate}</b> takes a {problem.expected} there.</span>;
   else if (problem?.kind === 'arity') hint = <span><b>{problem.predicate}</b> takes {problem.expected} argument(s), not {problem.got}.</span>;
+  else if (problem?.kind === 'unknown-predicate' && stillTyping(model, text)) hint = null;
   else if (problem?.kind === 'unknown-predicate') {
     const inferred = problem.inferred;
     hint = inferred ? (

@@ -33,6 +33,13 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
   const initialFacts = (current?.initial ?? []).filter((x) => !isNumericValue(x));
   const initialValues = (current?.initial ?? []).filter(isNumericValue);
 
+  const addProblem = () => {
+    const name = slug(problemName);
+    if (!problemName.trim() || (model.problems ?? []).some((p) => p.name === name)) return;
+    onChange({ ...model, problems: [...(model.problems ?? []), { name, initial: [...(current?.initial ?? [])], goals: [] }] });
+    onProblem(name);
+    setProblemName('');
+  };
   const createState = () => {
     const label = stateLabel.trim();
     if (!label) return;
@@ -111,14 +118,8 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
           <select data-testid="problem-select" value={current?.name ?? ''} onChange={(e) => onProblem(e.target.value)}>
             {(model.problems ?? []).map((p) => <option key={p.name} value={p.name}>{p.name}</option>)}
           </select>
-          <input data-testid="problem-name" placeholder="new problem" value={problemName} onChange={(e) => setProblemName(e.target.value)} />
-          <button data-testid="problem-add" onClick={() => {
-            const name = slug(problemName);
-            if (!problemName.trim() || (model.problems ?? []).some((p) => p.name === name)) return;
-            onChange({ ...model, problems: [...(model.problems ?? []), { name, initial: [...(current?.initial ?? [])], goals: [] }] });
-            onProblem(name);
-            setProblemName('');
-          }}>New</button>
+          <input data-testid="problem-name" aria-label="Name of a new problem" placeholder="new problem" value={problemName} onChange={(e) => setProblemName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addProblem()} />
+          <button data-testid="problem-add" onClick={addProblem}>New</button>
         </div>
         {!current ? <p className="empty">No problem yet: add one to tell the robot where it starts and what to achieve.</p> : (
           <>
