@@ -95,26 +95,20 @@ async function main() {
       await openUseCase(page, base, 'announcer_rules');
       await waitFor('arrows flagged without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 4);
       await screenshot(page, 'rules-none-flagged');
-      // move: the plain rule, then the variant for the way back to the base.
+      // move: the plain rule starts as Figure 11's (print, then the robot's own move); only the text is retyped.
       await ui.click('edge-label-go_to_hall');
       await ui.click('h2l-add-rule');
-      await page.waitForSelector(tid('h2l-rule-0'));
-      await ui.select('h2l-rule-0-add-low', 'print');
-      await waitPreview(0, 'High: move(point1, point2)\nLows: print("MOVE " + $point2)');
+      await waitPreview(0, 'High: move(point1, point2)\nLows: print("MOVE " + $point2)\n        move($point2)');
       await ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
-      await ui.select('h2l-rule-0-add-low', 'move');
       await waitPreview(0, 'High: move(point1, point2)\nLows: print("MOVE TO " + $point2)\n        move($point2)');
+      // The variant for the way back to the base starts as a copy, for the first point (the base).
       await ui.click('h2l-add-rule');
-      await page.waitForSelector(tid('h2l-rule-1'));
-      await ui.click('h2l-rule-1-add-condition');
-      await waitFor('the variant condition', async () => (await preview(1)).startsWith('High: move(point1, point2), $point2 is charging_base'));
-      await ui.select('h2l-rule-1-add-low', 'print');
-      await waitFor('print added', async () => (await page.$(tid('h2l-rule-1-low-0-arg-0'))) !== null);
-      await ui.type('h2l-rule-1-low-0-arg-0', 'MOVE TO $point2');
+      await waitPreview(1, 'High: move(point1, point2), $point2 is charging_base\nLows: print("MOVE TO " + $point2)\n        move($point2)');
       await ui.select('h2l-rule-1-add-low', 'say');
-      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-1-arg-0'))) !== null);
-      await ui.type('h2l-rule-1-low-1-arg-0', 'rest');
-      await ui.select('h2l-rule-1-add-low', 'move');
+      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
+      await ui.type('h2l-rule-1-low-2-arg-0', 'rest');
+      await waitFor('rest said', async () => (await preview(1)).includes('say("rest")'));
+      await ui.click('h2l-rule-1-low-2-up');
       await waitPreview(1, 'High: move(point1, point2), $point2 is charging_base\nLows: print("MOVE TO " + $point2)\n        say("rest")\n        move($point2)');
       // A wrong-type argument is refused with the reason.
       await page.fill(tid('h2l-rule-1-low-2-arg-0'), 'patient');
@@ -125,21 +119,20 @@ async function main() {
       await page.press(tid('h2l-rule-1-low-2-arg-0'), 'Enter');
       await waitFor('the type check cleared', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0-problem'))) === null);
       await screenshot(page, 'rules-move');
-      // say_menu: the defaults are Figure 11's (print of the action and its point, say the menu).
+      // say_menu: the print is Figure 11's; the menu speech is picked from Speech.csv's types.
       await ui.click('edge-label-announce_menu');
       await ui.click('h2l-add-rule');
-      await page.waitForSelector(tid('h2l-rule-0'));
-      await ui.select('h2l-rule-0-add-low', 'print');
-      await waitFor('print added', async () => (await page.$(tid('h2l-rule-0-low-0-arg-0'))) !== null);
+      await waitPreview(0, 'High: say_menu(point1)\nLows: print("SAY_MENU " + $point1)');
       await ui.select('h2l-rule-0-add-low', 'say');
       await waitPreview(0, 'High: say_menu(point1)\nLows: print("SAY_MENU " + $point1)\n        say("menu")');
-      // play_sound.
+      // play_sound: Figure 11 sends playSound(), not the catalogue's play_sound().
       await ui.click('edge-label-notify_arrival');
       await ui.click('h2l-add-rule');
-      await page.waitForSelector(tid('h2l-rule-0'));
-      await ui.select('h2l-rule-0-add-low', 'print');
-      await waitFor('print added', async () => (await page.$(tid('h2l-rule-0-low-0-arg-0'))) !== null);
+      await waitPreview(0, 'High: play_sound(point1)\nLows: print("PLAY_SOUND " + $point1)\n        play_sound()');
       await ui.type('h2l-rule-0-low-0-arg-0', 'PLAY_SOUND');
+      await waitFor('the print', async () => (await preview(0)).includes('print("PLAY_SOUND")'));
+      await ui.click('h2l-rule-0-low-1-remove');
+      await waitFor('play_sound removed', async () => !(await preview(0)).includes('play_sound()'));
       await ui.select('h2l-rule-0-add-low', 'playSound');
       await waitPreview(0, 'High: play_sound(point1)\nLows: print("PLAY_SOUND")\n        playSound()');
       await waitFor('no arrow left without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);

@@ -8,7 +8,7 @@
 import { useState } from 'react';
 import { isSubtype, type CompiledParameter, type UseCase } from './model';
 import {
-  argumentProblem, expressionOf, move, newCall, newRule, sameAction, templateOf, type Context, type HighRule,
+  argumentProblem, expressionOf, move, newCall, newRule, newVariant, sameAction, suggestedLows, templateOf, type Context, type HighRule,
 } from './rules';
 import { useCatalogues, useRuleBlock } from './useRules';
 
@@ -50,7 +50,9 @@ export function HighToLowEditor({ model, action, parameters, onChange }: Props) 
           onSave={(next) => void save(next, rule)} onDelete={() => void save(null, rule)} />
       ))}
       <div className="row">
-        <button data-testid="h2l-add-rule" onClick={() => void save(newRule(action, parameters), null)}>{rules.length === 0 ? 'Add a rule' : 'Add a variant'}</button>
+        <button data-testid="h2l-add-rule" onClick={() => void save(rules.length === 0 ? newRule(action, parameters, suggestedLows(action, context)) : newVariant(rules[0], context), null)}>
+          {rules.length === 0 ? 'Add a rule' : 'Add a variant'}
+        </button>
         <button className="link" data-testid="h2l-as-text" onClick={() => setAsText(true)}>Edit as text</button>
       </div>
       {error && <p className="hint error" data-testid="h2l-error">{error}</p>}
@@ -120,8 +122,8 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
                     onCommit={(text) => setLows(rule.lows.map((c, k) => (k === i ? { ...c, args: c.args.map((a, m) => (m === j ? expressionOf(text, rule.parameters) : a)) } : c)))} />
                 );
               })}
-              <button className="icon" title="Move up" aria-label={`Move ${call.name} up`} disabled={i === 0} onClick={() => setLows(move(rule.lows, i, i - 1))}>↑</button>
-              <button className="icon" title="Move down" aria-label={`Move ${call.name} down`} disabled={i === rule.lows.length - 1} onClick={() => setLows(move(rule.lows, i, i + 1))}>↓</button>
+              <button className="icon" title="Move up" data-testid={`${id}-low-${i}-up`} aria-label={`Move ${call.name} up`} disabled={i === 0} onClick={() => setLows(move(rule.lows, i, i - 1))}>↑</button>
+              <button className="icon" title="Move down" data-testid={`${id}-low-${i}-down`} aria-label={`Move ${call.name} down`} disabled={i === rule.lows.length - 1} onClick={() => setLows(move(rule.lows, i, i + 1))}>↓</button>
               <button className="icon" title="Remove" aria-label={`Remove ${call.name}`} data-testid={`${id}-low-${i}-remove`} onClick={() => setLows(rule.lows.filter((_, k) => k !== i))}>×</button>
             </li>
           );

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { argumentProblem, catalogues, comparisonsFor, eventRule, rulesRaising, defaultArgument, expressionOf, move, newCall, newRule, splice, templateOf, type Context } from './rules';
+import { argumentProblem, catalogues, comparisonsFor, eventRule, newVariant, rulesRaising, suggestedLows, defaultArgument, expressionOf, move, newCall, newRule, splice, templateOf, type Context } from './rules';
 
 const cats = catalogues([
   { name: 'LowActions.csv', rows: [['name', 'parameters', 'description'], ['move', 'point', ''], ['say', 'speech', ''], ['print', 'text', ''], ['playSound', '', '']] },
@@ -54,5 +54,12 @@ describe('rule editor logic', () => {
     expect(rulesRaising([rule], 'person_left')).toEqual([]);
     expect(comparisonsFor('bool')).toEqual(['is', 'is not']);
     expect(comparisonsFor('int')).toContain('<=');
+  });
+  it('starts a rule with Figure 11\'s commands and a variant as a copy for the first object', () => {
+    expect(suggestedLows('move', context).map((l) => l.name)).toEqual(['print', 'move']);
+    expect(suggestedLows('say_menu', context).map((l) => l.name)).toEqual(['print']);
+    const variant = newVariant({ ...newRule('move', context.parameters), lows: suggestedLows('move', context) }, context);
+    expect(variant.conditions).toEqual([{ parameter: { name: 'point2', sigil: '$' }, negated: false, value: { text: 'charging_base', quoted: false } }]);
+    expect(variant.lows.map((l) => l.name)).toEqual(['print', 'move']);
   });
 });

@@ -132,8 +132,27 @@ export function newCall(name: string, action: string, context: Context): LowCall
 }
 
 // The head of a rule for an action: its compiled parameter names, in order.
-export function newRule(action: string, parameters: readonly CompiledParameter[]): HighRule {
-  return { action, parameters: parameters.map((p) => p.name.replace(/^\?/, '')), conditions: [], lows: [] };
+export function newRule(action: string, parameters: readonly CompiledParameter[], lows: LowCall[] = []): HighRule {
+  return { action, parameters: parameters.map((p) => p.name.replace(/^\?/, '')), conditions: [], lows };
+}
+
+// The commands a new rule starts with, as in Figure 11: a console line when the
+// robot has `print`, then the robot's command of the same name when it has one.
+export function suggestedLows(action: string, context: Context): LowCall[] {
+  const lows: LowCall[] = [];
+  const has = (name: string) => context.catalogues.lowActions.some((l) => l.name === name);
+  if (has('print')) lows.push(newCall('print', action, context));
+  if (has(action) && action !== 'print') lows.push(newCall(action, action, context));
+  return lows;
+}
+
+// A variant of `rule`: its commands, when the last parameter is the first object of its type.
+export function newVariant(rule: HighRule, context: Context): HighRule {
+  const last = rule.parameters[rule.parameters.length - 1];
+  const type = context.parameters[rule.parameters.length - 1]?.type ?? '';
+  const object = context.objects.find((o) => context.isSubtype(o.type, type)) ?? context.objects[0];
+  const conditions = last && object ? [{ parameter: { name: last, sigil: '$' }, negated: false, value: { text: object.name, quoted: false } }] : [];
+  return { action: rule.action, parameters: rule.parameters, conditions, lows: rule.lows };
 }
 
 export function sameAction(a: string, b: string): boolean {
