@@ -4,14 +4,16 @@ import { lazy, memo, Suspense, useCallback, useEffect, useMemo, useRef, useState
 import { api, ApiError, CLIENT_ID, type Diagnostic, type PlanInfo, type RefreshResult, type RobotEntry, type UseCaseEntry } from './api';
 import { BottomPanel, type Tab } from './BottomPanel';
 import type { Selection } from './Canvas';
+import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
-import { elementKind, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
 import { RunHistory } from './RunHistory';
 import { RunPanel } from './RunPanel';
 import { edgeIndex, runRoute } from './runs';
 import { useRunSession } from './runSession';
 import { Timeline } from './Timeline';
+import { UseCaseActions } from './UseCaseActions';
 
 // The heavy parts load on demand, so the first screen needs only React and the
 // studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
@@ -27,9 +29,14 @@ interface Conflict { yours: string; current: string }
 // long enough to coalesce a burst of keystrokes into one request.
 const REFRESH_DELAY_MS = 50;
 
-function currentHashId(): string {
-  const m = /^#\/usecase\/([A-Za-z0-9_-]+)/.exec(window.location.hash);
+// The use case a page address opens ('' for none): #/usecase/ID, also its run view #/usecase/ID/run/...
+function hashIdOf(hash: string): string {
+  const m = /^#\/usecase\/([A-Za-z0-9_-]+)/.exec(hash);
   return m ? m[1] : '';
+}
+
+function currentHashId(): string {
+  return hashIdOf(window.location.hash);
 }
 
 export function App() {
@@ -54,6 +61,7 @@ export function App() {
   const [newRobot, setNewRobot] = useState('');
   const [hashId, setHashId] = useState(currentHashId());
   const [hash, setHash] = useState(window.location.hash);
+  const [plainWords, setPlainWords] = useState(false);
   const model = history?.present ?? null;
   const dirty = !!open && !!model && JSON.stringify(model) !== open.saved;
   const refreshSeq = useRef(0);
@@ -69,8 +77,22 @@ export function App() {
   }, []);
   useEffect(loadList, [loadList]);
 
+  // Back, Forward or a link to another use case with unsaved edits: ask first, and stay if told to.
+  const dirtyRef = useRef(false);
+  const hashRef = useRef(window.location.hash);
+  useEffect(() => { dirtyRef.current = dirty; }, [dirty]);
   useEffect(() => {
-    const onHash = () => { setHashId(currentHashId()); setHash(window.location.hash); };
+    const onHash = () => {
+      // Unsaved edits: leaving the use case (not its run view) asks first.
+      if (dirtyRef.current && currentHashId() !== hashIdOf(hashRef.current) &&
+          !window.confirm('Leave without saving your changes?')) {
+        window.history.pushState(null, '', hashRef.current || '#/');
+        return;
+      }
+      hashRef.current = window.location.hash;
+      setHashId(currentHashId());
+      setHash(window.location.hash);
+    };
     window.addEventListener('hashchange', onHash);
     return () => window.removeEventListener('hashchange', onHash);
   }, []);
@@ -103,7 +125,11 @@ export function App() {
     if (type === 'saved' && data.client !== CLIENT_ID && open && data.id === open.id && data.revision !== open.revision) setStaleNotice(true);
   }), [open, loadList]);
 
-  const change = useCallback((next: UseCase) => setHistory((h) => (h ? push(h, next) : h)), []);
+  const change = useCallback((next: UseCase) => {
+    setHistory((h) => (h ? push(h, next) : h));
+    // "Saved." goes once there are changes again, so it never stands beside "unsaved changes".
+    setMessage((m) => (m?.kind === 'info' ? null : m));
+  }, []);
 
   // Diagnostics, generated files and plan, refreshed shortly after each edit.
   useEffect(() => {
@@ -169,6 +195,9 @@ export function App() {
     return () => window.removeEventListener('beforeunload', onLeave);
   }, [dirty]);
 
+  // What the server compiled each arrow to: the arrows show this, never a guess.
+  const compiled = useMemo(() => compiledEdges(result?.edges), [result]);
+  const factText = useMemo(() => (plainWords && model ? (f: string) => factWords(model, f) : undefined), [plainWords, model]);
   const errorElements = useMemo(() => new Set((result?.diagnostics ?? []).filter((d) => d.severity === 'error' && d.element).map((d) => d.element)), [result]);
   const planSteps = useMemo(() => {
     const map = new Map<string, number[]>();
@@ -245,7 +274,7 @@ export function App() {
     <div className="app">
       <header>
         <a className="brand" href="#/">Optio Studio</a>
-        <select data-testid="usecase-select" value={open?.id ?? ''} onChange={(e) => { if (!dirty || window.confirm('Leave without saving your changes?')) window.location.hash = e.target.value ? `#/usecase/${e.target.value}` : '#/'; }}>
+        <select data-testid="usecase-select" value={open?.id ?? ''} onChange={(e) => { window.location.hash = e.target.value ? `#/usecase/${e.target.value}` : '#/'; }}>
           <option value="">Use cases…</option>
           {(entries ?? []).map((u) => <option key={u.id} value={u.id}>{u.id}</option>)}
         </select>
@@ -253,12 +282,16 @@ export function App() {
           <>
             <button data-testid="undo" title="Undo (Ctrl+Z)" disabled={!history?.past.length} onClick={() => setHistory((h) => (h ? undo(h) : h))}>↶ Undo</button>
             <button data-testid="redo" title="Redo (Ctrl+Shift+Z)" disabled={!history?.future.length} onClick={() => setHistory((h) => (h ? redo(h) : h))}>↷ Redo</button>
-            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { void loadLayout().then(({ autoLayout }) => { change(autoLayout(model)); setLayoutSerial((n) => n + 1); }); }}>Arrange</button>
+            <button data-testid="layout" title="Arrange the boxes automatically" onClick={() => { void loadLayout().then(({ autoLayout }) => { change(autoLayout(model, compiled)); setLayoutSerial((n) => n + 1); }); }}>Arrange</button>
             <button data-testid="save" title="Save (Ctrl+S)" className={dirty ? 'primary' : ''} onClick={() => void save()}>{dirty ? 'Save' : 'Saved'}</button>
             <button data-testid="plan-button" className="plan-button" title="Plan (Ctrl+Enter)" onClick={() => void runPlan()}>▶ Plan</button>
             <a className={`simulate ${running ? 'active' : ''}`} data-testid="simulate" href={running ? `#/usecase/${open.id}` : runHashOf(null)}
               title="Run the saved use case on the simulated robot">{running ? '✎ Edit' : '▷ Simulate'}</a>
             <a className="download" data-testid="download-bundle" href={api.bundleUrl(open.id)} title="Download the compiled files (saved version)">Download bundle</a>
+            <button data-testid="words-toggle" aria-pressed={plainWords} title="Show facts in plain words or as PDDL" onClick={() => setPlainWords((w) => !w)}>{plainWords ? 'PDDL' : 'Plain words'}</button>
+            <UseCaseActions id={open.id} revision={open.revision} model={model} dirty={dirty}
+              onOpen={(next) => { dirtyRef.current = false; setOpen(null); loadList(); window.location.hash = next ? `#/usecase/${next}` : '#/'; }}
+              onError={(text) => setMessage({ kind: 'error', text })} />
             <span className="status" data-testid="save-status">{dirty ? 'unsaved changes' : 'all changes saved'}</span>
           </>
         )}
@@ -290,8 +323,8 @@ export function App() {
           <p><a href="#/runs" data-testid="home-runs">Runs: what the robots do now, and the history</a></p>
           <div className="row new-usecase">
             <input data-testid="new-usecase-name" placeholder="Name of a new use case, e.g. announcer" value={newName} onChange={(e) => setNewName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && void createUseCase()} />
-            <select data-testid="new-usecase-robot" value={newRobot} onChange={(e) => setNewRobot(e.target.value)}>
-              <option value="">{robots.length ? `robot: ${robots[0].name}` : 'no robot'}</option>
+            <select data-testid="new-usecase-robot" value={newRobot || robots[0]?.name || ""} onChange={(e) => setNewRobot(e.target.value)}>
+              {robots.length === 0 && <option value="">no robot</option>}
               {robots.map((r) => <option key={r.name} value={r.name}>robot: {r.name}</option>)}
             </select>
             <button data-testid="new-usecase-create" onClick={() => void createUseCase()}>Create</button>
@@ -302,18 +335,18 @@ export function App() {
           <SidebarPanel model={model} robots={robots} onChange={change} />
           <div className="center">
             <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
-              <Canvas model={model} selection={selection} errorElements={errorElements}
+              <Canvas model={model} selection={selection} errorElements={errorElements} compiled={compiled} factText={factText}
                 planSteps={showRun ? session.view.planSteps : planSteps} plannedStates={showRun ? session.view.plannedStates : plannedStates}
                 currentEdge={showRun ? session.view.currentEdge : null} currentState={showRun ? session.view.currentState : null}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
-            {showRun ? <Timeline session={session} /> : <BottomPanel refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
+            {showRun ? <Timeline session={session} /> : <BottomPanel words={(text) => inWords(model, text)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />}
           </div>
           {running ? (
             <RunPanel usecase={open.id} problem={problem} robot={model.robot ?? ''} dirty={dirty} session={session}
               onOpenRun={(id) => { window.location.hash = runHashOf(id); }} onClose={() => { window.location.hash = `#/usecase/${open.id}`; }} />
-          ) : <Inspector model={model} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />}
+          ) : <Inspector model={model} compiled={compiled} diagnostics={result?.diagnostics ?? []} selection={selection} problem={problem} onChange={change} onSelect={setSelection} onProblem={setProblem} />}
         </div>
       )}
     </div>

@@ -9,7 +9,7 @@ import {
 } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { stateBoxSize, placeLabels, type Rect } from './geometry';
-import { edgeChanges, labelRequests, optionColours, type UseCase } from './model';
+import { edgeArguments, edgeChanges, edgeNeedsRule, labelRequests, optionColours, type CompiledEdges, type UseCase } from './model';
 
 export interface Selection { kind: 'state' | 'edge'; id: string }
 
@@ -60,8 +60,14 @@ function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
 
 interface EdgeData extends Record<string, unknown> {
   name: string;
+  args: string;  // the compiled parameters' objects, "(charging_base, hall_announce)"
+  // The compiled changes (model.ts edgeChanges): what the server says this arrow does.
   add: string[];
   del: string[];
+  numeric: string[];
+  pending: boolean;
+  needsRule: boolean;
+  onPick: () => void;  // a click on the label selects the arrow, as one on its line does
   colour?: string;
   error: boolean;
   steps: number[];
@@ -98,16 +104,21 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
         <div
           className={`edge-label ${planned ? 'in-plan' : ''} ${current ? 'run-current' : ''} ${data?.error ? 'has-error' : ''} ${selected || data?.focused ? 'selected' : ''}`}
           data-testid={`edge-label-${id}`} data-current={current ? 'true' : undefined}
+          onClick={(event) => { event.stopPropagation(); data?.onPick(); }}
           style={label
             ? { width: label.width, height: label.height, transform: `translate(${box.x}px, ${box.y}px)` }
             : { transform: `translate(-50%, -50%) translate(${box.x}px, ${box.y}px)` }}
         >
           <div className="edge-name">
             {planned && <span className="step-numbers" data-testid={`edge-steps-${id}`}>{data!.steps.join(', ')}</span>}
-            <b>{data?.name}</b>
+            <b data-testid={`edge-heading-${id}`}>{data?.name}</b>
+            {data?.needsRule && <span className="no-rule" data-testid={`edge-no-rule-${id}`} title="No translation rule decomposes this action: the robot would be sent nothing. Write its rule under Translation rules."> ⚠</span>}
           </div>
-          {data?.add.map((f) => <div key={`a${f}`} className="add" title={f}>+ {f}</div>)}
-          {data?.del.map((f) => <div key={`d${f}`} className="del" title={f}>− {f}</div>)}
+          {data?.args && <div className="args" title={data.args} data-testid={`edge-args-${id}`}>{data.args}</div>}
+          {data?.add.map((f) => <div key={`a${f}`} className="add" title={f} data-testid={`edge-change-${id}`}>+ {f}</div>)}
+          {data?.del.map((f) => <div key={`d${f}`} className="del" title={f} data-testid={`edge-change-${id}`}>− {f}</div>)}
+          {data?.numeric.map((f) => <div key={`n${f}`} className="num" title={f} data-testid={`edge-change-${id}`}>{f}</div>)}
+          {data?.pending && <div className="pending" title="being checked">…</div>}
         </div>
       </EdgeLabelRenderer>
     </>
@@ -120,6 +131,7 @@ function sameBox(a: StateData, b: StateData): boolean {
     && a.focused === b.focused && a.current === b.current && a.facts.length === b.facts.length && a.facts.every((f, i) => f === b.facts[i]);
 }
 
+const same = (fact: string) => fact;
 const nodeTypes = { state: StateBox };
 const edgeTypes = { action: ActionEdge };
 
@@ -128,6 +140,10 @@ interface Props {
   selection: Selection | null;
   errorElements: Set<string>;
   planSteps: Map<string, number[]>;
+  // The server's compiled arrows (check/refresh answer): what each label shows.
+  compiled: CompiledEdges;
+  // How a fact is shown: PDDL as it is, or in plain words (model.ts factWords).
+  factText?: (fact: string) => string;
   plannedStates: Set<string>;
   // While a run is shown: its running action's arrow and the box its belief matches.
   currentEdge?: string | null;
@@ -148,7 +164,7 @@ function Canvas(props: Props) {
 }
 export default memo(Canvas);
 
-function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+function FlowCanvas({ model, selection, errorElements, planSteps, compiled, factText = same, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
   const derivedNodes = useMemo<Node<StateData>[]>(
@@ -158,13 +174,13 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
       position: s.position ?? { x: (i % 4) * 260, y: Math.floor(i / 4) * 200 },
       selected: selection?.kind === 'state' && selection.id === s.id,
       data: {
-        label: s.label || s.id, facts: s.facts ?? [], checkpoint: !!s.checkpoint, colour: colours.get(s.id),
+        label: s.label || s.id, facts: (s.facts ?? []).map(factText), checkpoint: !!s.checkpoint, colour: colours.get(s.id),
         error: errorElements.has(s.id), planned: plannedStates.has(s.id),
         focused: selection?.kind === 'state' && selection.id === s.id, current: currentState === s.id,
         onRename: (label: string) => onRenameState(s.id, label),
       },
     })),
-    [model, colours, errorElements, plannedStates, selection, onRenameState, currentState],
+    [model, colours, errorElements, plannedStates, selection, onRenameState, currentState, factText],
   );
   const [nodes, setNodes] = useState(derivedNodes);
   // A box whose content did not change keeps its node object (and React Flow its
@@ -184,24 +200,25 @@ function FlowCanvas({ model, selection, errorElements, planSteps, plannedStates,
   const labels = useMemo(() => {
     const facts = new Map((model.states ?? []).map((s) => [s.id, s.facts ?? []]));
     const boxes = new Map<string, Rect>(nodes.map((n) => [n.id, { ...n.position, ...stateBoxSize(facts.get(n.id) ?? []) }]));
-    return placeLabels(boxes, labelRequests(model, planSteps));
+    return placeLabels(boxes, labelRequests(model, planSteps, compiled));
     // Positions, not the node objects: a highlight changes no label's place.
     // eslint-disable-next-line react-hooks/exhaustive-deps
-  }, [model, positions, planSteps]);
+  }, [model, positions, planSteps, compiled]);
 
   const edges = useMemo<FlowEdge<EdgeData>[]>(
     () => (model.actions ?? []).map((e) => {
-      const changes = edgeChanges(model, e);
+      const changes = edgeChanges(e, compiled);
       return {
         id: e.id, source: e.source, target: e.target, type: 'action',
         selected: selection?.kind === 'edge' && selection.id === e.id,
         markerEnd: { type: 'arrowclosed' as never },
-        data: { name: e.name, add: changes.add, del: changes.del, colour: colours.get(e.id), error: errorElements.has(e.id),
+        data: { name: e.name, args: edgeArguments(e, compiled), add: changes.add.map(factText), del: changes.del.map(factText), numeric: changes.numeric, pending: changes.pending,
+          needsRule: edgeNeedsRule(e, compiled), onPick: () => onSelect({ kind: 'edge', id: e.id }), colour: colours.get(e.id), error: errorElements.has(e.id),
           steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id),
           current: currentEdge === e.id },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels, currentEdge],
+    [model, colours, errorElements, planSteps, selection, labels, compiled, onSelect, factText, currentEdge],
   );
 
   // Bring the element a diagnostic points at into view.

@@ -2,11 +2,17 @@
 // and the problems (where the robot starts and what it must achieve).
 import { useState } from 'react';
 import { FactInput, FactList } from './FactInput';
-import { addEdge, addState, edgeChanges, removeEdge, removeState, slug, updateEdge, updateProblem, updateState, type UseCase } from './model';
+import type { Diagnostic } from './api';
+import { EdgeInspector } from './EdgeInspector';
+import { NumberForm, NumberList } from './NumberForm';
+import { isNumericValue, sameTerm } from './numbers';
+import { addEdge, addState, removeState, slug, updateProblem, updateState, type CompiledEdges, type UseCase } from './model';
 import type { Selection } from './Canvas';
 
 interface Props {
   model: UseCase;
+  compiled: CompiledEdges;
+  diagnostics: readonly Diagnostic[];
   selection: Selection | null;
   problem: string;
   onChange: (model: UseCase) => void;
@@ -14,7 +20,7 @@ interface Props {
   onProblem: (name: string) => void;
 }
 
-export function Inspector({ model, selection, problem, onChange, onSelect, onProblem }: Props) {
+export function Inspector({ model, compiled, diagnostics, selection, problem, onChange, onSelect, onProblem }: Props) {
   const [stateLabel, setStateLabel] = useState('');
   const [edgeSource, setEdgeSource] = useState('');
   const [edgeTarget, setEdgeTarget] = useState('');
@@ -24,7 +30,16 @@ export function Inspector({ model, selection, problem, onChange, onSelect, onPro
   const state = selection?.kind === 'state' ? states.find((s) => s.id === selection.id) : undefined;
   const edge = selection?.kind === 'edge' ? (model.actions ?? []).find((e) => e.id === selection.id) : undefined;
   const current = (model.problems ?? []).find((p) => p.name === problem) ?? (model.problems ?? [])[0];
+  const initialFacts = (current?.initial ?? []).filter((x) => !isNumericValue(x));
+  const initialValues = (current?.initial ?? []).filter(isNumericValue);
 
+  const addProblem = () => {
+    const name = slug(problemName);
+    if (!problemName.trim() || (model.problems ?? []).some((p) => p.name === name)) return;
+    onChange({ ...model, problems: [...(model.problems ?? []), { name, initial: [...(current?.initial ?? [])], goals: [] }] });
+    onProblem(name);
+    setProblemName('');
+  };
   const createState = () => {
     const label = stateLabel.trim();
     if (!label) return;
@@ -88,40 +103,14 @@ export function Inspector({ model, selection, problem, onChange, onSelect, onPro
             const s = (m.states ?? []).find((x) => x.id === state.id)!;
             if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
           }} />
+          <h4>Numbers that must hold here</h4>
+          <NumberList items={state.conditions ?? []} testId="state-conditions" onRemove={(i) => onChange(updateState(model, state.id, { conditions: (state.conditions ?? []).filter((_, j) => j !== i) }))} />
+          <NumberForm model={model} kind="condition" testId="state-condition" onAdd={(text) => onChange(updateState(model, state.id, { conditions: [...(state.conditions ?? []), text] }))} />
           <button className="danger" data-testid="state-delete" onClick={() => { onChange(removeState(model, state.id)); onSelect(null); }}>Delete this situation</button>
         </section>
       )}
 
-      {edge && (
-        <section className="selected" data-testid="edge-inspector">
-          <h3>Action <code>{edge.id}</code></h3>
-          <label>Action name <input data-testid="edge-edit-name" value={edge.name} onChange={(e) => onChange(updateEdge(model, edge.id, { name: slug(e.target.value) }))} /></label>
-          <p className="help">From <b>{states.find((s) => s.id === edge.source)?.label ?? edge.source}</b> to <b>{states.find((s) => s.id === edge.target)?.label ?? edge.target}</b>.</p>
-          <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
-            onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>
-          <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={edge.add !== undefined || edge.delete !== undefined}
-            onChange={(e) => {
-              const derived = edgeChanges(model, { ...edge, add: undefined, delete: undefined });
-              onChange(updateEdge(model, edge.id, e.target.checked ? { add: derived.add, delete: derived.del } : { add: undefined, delete: undefined }));
-            }} /> Set the changes myself (otherwise: what differs between the two situations)</label>
-          {(edge.add !== undefined || edge.delete !== undefined) ? (
-            <>
-              <h4>Becomes true</h4>
-              <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
-              <FactInput model={model} testId="edge-add-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
-              <h4>Stops being true</h4>
-              <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
-              <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
-            </>
-          ) : (
-            <ul className="changes">
-              {edgeChanges(model, edge).add.map((f) => <li key={`a${f}`} className="add">+ {f}</li>)}
-              {edgeChanges(model, edge).del.map((f) => <li key={`d${f}`} className="del">− {f}</li>)}
-            </ul>
-          )}
-          <button className="danger" data-testid="edge-delete" onClick={() => { onChange(removeEdge(model, edge.id)); onSelect(null); }}>Delete this action</button>
-        </section>
-      )}
+      {edge && <EdgeInspector model={model} edge={edge} compiled={compiled} diagnostics={diagnostics} onChange={onChange} onSelect={onSelect} />}
 
       <section data-testid="problem-editor">
         <h3>Start and goal</h3>
@@ -129,23 +118,27 @@ export function Inspector({ model, selection, problem, onChange, onSelect, onPro
           <select data-testid="problem-select" value={current?.name ?? ''} onChange={(e) => onProblem(e.target.value)}>
             {(model.problems ?? []).map((p) => <option key={p.name} value={p.name}>{p.name}</option>)}
           </select>
-          <input data-testid="problem-name" placeholder="new problem" value={problemName} onChange={(e) => setProblemName(e.target.value)} />
-          <button data-testid="problem-add" onClick={() => {
-            const name = slug(problemName);
-            if (!problemName.trim() || (model.problems ?? []).some((p) => p.name === name)) return;
-            onChange({ ...model, problems: [...(model.problems ?? []), { name, initial: [...(current?.initial ?? [])], goals: [] }] });
-            onProblem(name);
-            setProblemName('');
-          }}>New</button>
+          <input data-testid="problem-name" aria-label="Name of a new problem" placeholder="new problem" value={problemName} onChange={(e) => setProblemName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addProblem()} />
+          <button data-testid="problem-add" onClick={addProblem}>New</button>
         </div>
         {!current ? <p className="empty">No problem yet: add one to tell the robot where it starts and what to achieve.</p> : (
           <>
             <h4>At the start</h4>
-            <FactList facts={current.initial ?? []} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((_, j) => j !== i) }))} />
+            <FactList facts={initialFacts} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialFacts[i]) }))} />
             <FactInput model={model} testId="init-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
+            <h4>Numbers at the start</h4>
+            <NumberList items={initialValues} testId="init-values" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialValues[i]) }))} />
+            <NumberForm model={model} kind="value" testId="init-value" onAdd={(text) => onChange(updateProblem(model, current.name, { initial: [...(current.initial ?? []).filter((x) => !sameTerm(x, text)), text] }))} />
             <h4>Goal: what must be true at the end</h4>
             <FactList facts={current.goals ?? []} testId="goal-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
             <FactInput model={model} testId="goal-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            <h4>Best plan: the one that makes</h4>
+            {current.metric ? (
+              <NumberList items={[current.metric]} testId="metric" onRemove={() => onChange(updateProblem(model, current.name, { metric: undefined }))} />
+            ) : <NumberForm model={model} kind="metric" testId="metric-form" addLabel="Set" onAdd={(text) => onChange(updateProblem(model, current.name, { metric: text }))} />}
+            <h4>If no plan reaches the goal, pursue instead (every problem)</h4>
+            <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
+            <FactInput model={model} testId="fallback-input" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
             {(model.problems ?? []).length > 1 && (
               <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
             )}

@@ -2,6 +2,7 @@
 // case (types, objects, predicates, functions) and its exogenous events.
 import { useEffect, useState } from 'react';
 import { api, parseCsv, type RobotDocument, type RobotEntry } from './api';
+import { LowToHighEditor, EventLink } from './LowToHighEditor';
 import { typeTree, type UseCase } from './model';
 
 interface Props { model: UseCase; robots: RobotEntry[]; onChange: (model: UseCase) => void }
@@ -57,6 +58,9 @@ export function Sidebar({ model, robots, onChange }: Props) {
     onChange({ ...model, [kind]: [...(model[kind] ?? []), { name: n, parameters: parseParams(params) }] });
     return true;
   };
+
+  const addPredicate = () => { if (addSignature('predicates', predicateName, predicateParams)) { setPredicateName(''); setPredicateParams(''); } };
+  const addFunction = () => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } };
 
   return (
     <aside className="sidebar" data-testid="sidebar">
@@ -144,9 +148,9 @@ export function Sidebar({ model, robots, onChange }: Props) {
           ))}
         </ul>
         <div className="row">
-          <input data-testid="predicate-name" placeholder="name" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} />
-          <input data-testid="predicate-params" placeholder="argument types" value={predicateParams} onChange={(e) => setPredicateParams(e.target.value)} />
-          <button data-testid="predicate-add" onClick={() => { if (addSignature('predicates', predicateName, predicateParams)) { setPredicateName(''); setPredicateParams(''); } }}>Add</button>
+          <input data-testid="predicate-name" aria-label="New predicate name" placeholder="name" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
+          <input data-testid="predicate-params" aria-label="Its argument types" placeholder="argument types" value={predicateParams} onChange={(e) => setPredicateParams(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
+          <button data-testid="predicate-add" onClick={addPredicate}>Add</button>
         </div>
       </Section>
 
@@ -161,9 +165,9 @@ export function Sidebar({ model, robots, onChange }: Props) {
           ))}
         </ul>
         <div className="row">
-          <input data-testid="function-name" placeholder="name" value={functionName} onChange={(e) => setFunctionName(e.target.value)} />
-          <input data-testid="function-params" placeholder="argument types" value={functionParams} onChange={(e) => setFunctionParams(e.target.value)} />
-          <button data-testid="function-add" onClick={() => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } }}>Add</button>
+          <input data-testid="function-name" aria-label="New function name" placeholder="name" value={functionName} onChange={(e) => setFunctionName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addFunction()} />
+          <input data-testid="function-params" aria-label="Its argument types" placeholder="argument types" value={functionParams} onChange={(e) => setFunctionParams(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addFunction()} />
+          <button data-testid="function-add" onClick={addFunction}>Add</button>
         </div>
       </Section>
 
@@ -182,6 +186,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
                 <option value="checkpoint">restart from last checkpoint</option>
               </select>
               <button className="icon" title="Remove" onClick={() => onChange({ ...model, events: (model.events ?? []).filter((_, j) => j !== i) })}>×</button>
+              <EventLink model={model} predicate={ev.predicate} onChange={onChange} />
             </li>
           ))}
         </ul>
@@ -192,6 +197,10 @@ export function Sidebar({ model, robots, onChange }: Props) {
           </select>
           <button data-testid="event-add" disabled={!eventPredicate} onClick={() => { onChange({ ...model, events: [...(model.events ?? []), { predicate: eventPredicate, recovery: 'handlers' }] }); setEventPredicate(''); }}>Add</button>
         </div>
+      </Section>
+      <Section title="When the robot reports (low-to-high rules)" testId="section-low-to-high" open={!!model.rules?.low_to_high}>
+        <p className="help">What a change of one of the robot's variables does to the plan's facts and numbers.</p>
+        <LowToHighEditor model={model} onChange={onChange} />
       </Section>
     </aside>
   );

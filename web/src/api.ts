@@ -1,5 +1,6 @@
 // The only way the web app talks to Optio: the studio's HTTP API (docs/api.md).
-import type { UseCase } from './model';
+import type { CompiledEdge, UseCase } from './model';
+import type { ReadRules, RuleSetJson } from './rules';
 
 export interface Diagnostic {
   code: string;
@@ -14,7 +15,7 @@ export interface Diagnostic {
 export interface PlanStep { index: number; text: string; action: string; args: string[]; edge: string | null; source?: string; target?: string }
 export interface PlanInfo { status: string; message?: string; problem?: string; steps: PlanStep[]; numbered?: string; time_ms?: number }
 export interface BundleFile { name: string; kind: 'domain' | 'problem' | 'rules' | 'manifest'; problem?: string; text: string }
-export interface RefreshResult { ok: boolean; diagnostics: Diagnostic[]; files: BundleFile[]; plan: PlanInfo; time_ms: number }
+export interface RefreshResult { ok: boolean; diagnostics: Diagnostic[]; files: BundleFile[]; plan: PlanInfo; edges?: CompiledEdge[]; time_ms: number }
 export interface UseCaseEntry { id: string; revision: string; file: string }
 export interface UseCaseDocument { id: string; revision: string; text: string; model: UseCase | null; parse_error?: { message: string; line: number; column: number } }
 export interface RobotEntry { name: string; files: { name: string; revision: string }[] }
@@ -47,7 +48,7 @@ export async function call<T>(method: string, path: string, body?: unknown): Pro
     throw new ApiError(0, 'studio.offline', 'The studio server does not answer. Is `optio studio` still running?', {});
   }
   const text = await response.text();
-  let data: unknown = null;
+  let data: unknown;
   try {
     data = text ? JSON.parse(text) : null;
   } catch {
@@ -80,6 +81,8 @@ export const api = {
   refresh: (id: string, model: UseCase, problem: string) => call<RefreshResult>('POST', '/api/refresh', { id, model, problem }),
   plan: (id: string, model: UseCase, problem: string) =>
     call<{ ok: boolean; diagnostics: Diagnostic[]; plan: PlanInfo }>('POST', '/api/plan', { id, model, problem }),
+  readRules: (text: string) => call<ReadRules>('POST', '/api/rules/read', { text }),
+  writeRules: (rules: Partial<RuleSetJson>) => call<{ text: string; high_to_low: string[]; low_to_high: string[] }>('POST', '/api/rules/write', rules),
   bundleUrl: (id: string) => {
     const t = token();
     return `/api/usecases/${encodeURIComponent(id)}/bundle${t ? `?token=${encodeURIComponent(t)}` : ''}`;
