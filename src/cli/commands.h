@@ -33,5 +33,6 @@ void register_usecase_commands(CLI::App& app, Context& context);
 void register_executor_commands(CLI::App& app, Context& context);
 void register_robot_commands(CLI::App& app, Context& context);
 void register_studio_commands(CLI::App& app, Context& context);
+void register_serve_commands(CLI::App& app, Context& context);
 
 }  // namespace optio::cli

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
     optio::cli::register_executor_commands(app, context);
     optio::cli::register_robot_commands(app, context);
     optio::cli::register_studio_commands(app, context);
+    optio::cli::register_serve_commands(app, context);
 
     try {
         app.parse(argc, argv);

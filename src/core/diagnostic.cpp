@@ -110,4 +110,14 @@ std::string line_of(std::string_view text, std::uint32_t line) {
     return std::string(result);
 }
 
+SourceSpan span_at(std::string file, int line, int column) {
+    SourceSpan span;
+    span.file = std::move(file);
+    if (line >= 0) {
+        span.line = static_cast<std::uint32_t>(line + 1);
+        span.column = static_cast<std::uint32_t>(column < 0 ? 1 : column + 1);
+    }
+    return span;
+}
+
 }  // namespace optio

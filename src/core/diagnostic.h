@@ -79,6 +79,9 @@ private:
 [[nodiscard]] std::string format_diagnostic(const Diagnostic& diagnostic);
 [[nodiscard]] std::string format_diagnostics(const DiagnosticList& diagnostics);
 
+// A span from a parser's 0-based position (yaml-cpp's Mark); only the file when `line` < 0.
+[[nodiscard]] SourceSpan span_at(std::string file, int line, int column);
+
 // Returns the 1-based line `line` of `text` (without newline), or "" if out of range.
 [[nodiscard]] std::string line_of(std::string_view text, std::uint32_t line);
 

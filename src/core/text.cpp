@@ -51,4 +51,14 @@ std::string closest_match(std::string_view name, const std::vector<std::string>&
     return best;
 }
 
+bool is_project_name(std::string_view name) {
+    if (name.empty() || name.size() > MAX_PROJECT_NAME_LENGTH) return false;
+    for (const char c : name) {
+        const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+                        c == '_' || c == '-';
+        if (!ok) return false;
+    }
+    return true;
+}
+
 }  // namespace optio

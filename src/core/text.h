@@ -17,4 +17,9 @@ namespace optio {
 // or "" if none is close enough. Used for "did you mean ...?" notes.
 [[nodiscard]] std::string closest_match(std::string_view name, const std::vector<std::string>& candidates);
 
+// A name usable as a use case id, robot name or file stem in a project:
+// 1 to 64 letters, digits, '_' or '-' (so it never reaches outside a folder).
+inline constexpr std::size_t MAX_PROJECT_NAME_LENGTH = 64;
+[[nodiscard]] bool is_project_name(std::string_view name);
+
 }  // namespace optio

@@ -104,6 +104,10 @@ Execution::Execution(const Mission& mission, PlanSource& planner, robot::RobotLi
       options_(std::move(options)),
       belief_(*mission.domain, *mission.problem),
       goals_(problem_goals(*mission.problem)) {
+    if (options_.start_on_fallback && mission_.fallback) {
+        goals_ = *mission_.fallback;
+        on_fallback_ = true;
+    }
     // `$patient` in a low-to-high rule: a type with a single object names it.
     const auto& problem = *mission_.problem;
     const auto& domain = *mission_.domain;
@@ -788,6 +792,9 @@ RunResult Execution::run_loop() {
     // A run whose actions would silently send the robot nothing never starts.
     if (const auto refused = check_mission(mission_); refused.has_errors()) {
         return finish(RunStatus::failed, refused.items().front().message);
+    }
+    if (options_.start_on_fallback && !mission_.fallback) {
+        return finish(RunStatus::failed, "asked to pursue the fallback, but the use case has none");
     }
     try {
         link_.connect();

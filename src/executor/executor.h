@@ -56,6 +56,9 @@ struct RunOptions {
     std::string run_id = "run";           // prefix of command ids: "run-1", "run-2", ...
     int max_replans = 25;                 // per goal set: then the fallback (25 more), then failure
     robot::Millis stuck_timeout{60'000};  // how long to wait for a stuck robot
+    // Pursue the use case's fallback from the start (the service abandons a
+    // mission through its fallback). Without a fallback the run fails at once.
+    bool start_on_fallback = false;
 };
 
 struct RunResult {

@@ -9,6 +9,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include "executor/sqlite_statement.h"
 #include "executor/trace_jsonl.h"
 
 namespace optio::executor {
@@ -24,41 +25,7 @@ std::string now_iso() {
     return buffer;
 }
 
-// A prepared statement that finalizes itself.
-class Statement {
-public:
-    Statement(sqlite3* db, const char* sql) : db_(db) {
-        if (sqlite3_prepare_v2(db, sql, -1, &statement_, nullptr) != SQLITE_OK) {
-            throw std::runtime_error(std::string("run history: ") + sqlite3_errmsg(db));
-        }
-    }
-    ~Statement() { sqlite3_finalize(statement_); }
-    Statement(const Statement&) = delete;
-    Statement& operator=(const Statement&) = delete;
-    Statement& bind(int index, const std::string& text) {
-        sqlite3_bind_text(statement_, index, text.c_str(), static_cast<int>(text.size()), SQLITE_TRANSIENT);
-        return *this;
-    }
-    Statement& bind(int index, std::int64_t value) {
-        sqlite3_bind_int64(statement_, index, value);
-        return *this;
-    }
-    bool step() {
-        const int rc = sqlite3_step(statement_);
-        if (rc == SQLITE_ROW) return true;
-        if (rc == SQLITE_DONE) return false;
-        throw std::runtime_error(std::string("run history: ") + sqlite3_errmsg(db_));
-    }
-    [[nodiscard]] std::string text(int column) const {
-        const auto* value = sqlite3_column_text(statement_, column);
-        return value == nullptr ? std::string() : reinterpret_cast<const char*>(value);
-    }
-    [[nodiscard]] std::int64_t integer(int column) const { return sqlite3_column_int64(statement_, column); }
-
-private:
-    sqlite3* db_;
-    sqlite3_stmt* statement_ = nullptr;
-};
+using Statement = SqliteStatement;
 
 constexpr const char* RUN_COLUMNS =
     "id, use_case, problem, robot, planner, started_at, finished_at, status, reason, actions, commands, "

@@ -4,11 +4,15 @@
 // copies these values to and from the wire.
 #pragma once
 
+#include <cstddef>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include <nlohmann/json_fwd.hpp>
 
 namespace optio::server {
 
@@ -42,6 +46,20 @@ struct HttpResponse {
     // and holds `stream_slot` (the client's share of the stream limits) while it does.
     bool event_stream = false;
     std::shared_ptr<void> stream_slot;
+};
+
+// A route a program mounts beside the studio's own (`optio serve` mounts the
+// robot service's API): it goes through the same route table and the same
+// checks (host, token, origin, length, media type) before its handler runs.
+// A route with a body gets it parsed as the studio parses its own (a JSON
+// object, bad JSON answered 400 with its line and column); others get null.
+struct MountedRoute {
+    std::string method;
+    std::vector<std::string> pattern;  // path segments; "{}" matches any one segment
+    std::size_t body_limit = 0;        // 0: the route takes no body
+    std::function<HttpResponse(const HttpRequest& request, const std::vector<std::string>& params,
+                               const nlohmann::json& body)>
+        handler;
 };
 
 }  // namespace optio::server

@@ -12,20 +12,18 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include "core/text.h"
+
 namespace optio::server {
 
 namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::size_t MAX_NAME_LENGTH = 64;
+constexpr std::size_t MAX_NAME_LENGTH = MAX_PROJECT_NAME_LENGTH;
 const char* USE_CASE_DIR = "usecases";
 const char* ROBOT_DIR = "robots";
 const char* USE_CASE_EXTENSION = ".yaml";
-
-bool is_name_char(char c) {
-    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
-}
 
 [[noreturn]] void bad_name(const std::string& what, const std::string& name) {
     throw ProjectError(400, "studio.bad-name",
@@ -118,8 +116,7 @@ std::string revision_of(const std::string& content) {
 }
 
 bool is_valid_name(const std::string& name) {
-    return !name.empty() && name.size() <= MAX_NAME_LENGTH &&
-           std::all_of(name.begin(), name.end(), is_name_char);
+    return is_project_name(name);
 }
 
 bool is_valid_file_name(const std::string& name) {

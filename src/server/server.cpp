@@ -215,6 +215,7 @@ Result<int> StudioServer::bind() {
     }
     api_options.max_streams_per_client = static_cast<std::size_t>(std::max(1, o.max_streams_per_client));
     api_options.max_streams = static_cast<std::size_t>(std::max(1, o.max_streams));
+    api_options.mounted = o.mounted;
     try {
         impl_->api = std::make_unique<StudioApi>(api_options);
     } catch (const std::exception& error) {
@@ -318,6 +319,10 @@ void StudioServer::stop() {
     if (impl_->api) impl_->api->events().close();
     if (impl_->http && impl_->http->is_running()) impl_->http->stop();
     if (impl_->thread.joinable()) impl_->thread.join();
+}
+
+void StudioServer::publish(const std::string& type, const std::string& data) {
+    if (impl_->api) impl_->api->events().publish(type, data);
 }
 
 std::size_t StudioServer::open_streams() const {

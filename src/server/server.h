@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "server/http.h"
 
 namespace optio::server {
 
@@ -38,6 +39,7 @@ struct ServerOptions {
     int header_timeout_seconds = 10;
     int body_timeout_seconds = 30;
     int keep_alive_timeout_seconds = 5;
+    std::vector<MountedRoute> mounted;  // routes beside the studio's (`optio serve`: the robot service)
 };
 
 [[nodiscard]] bool is_loopback_host(const std::string& host);
@@ -62,6 +64,8 @@ public:
     [[nodiscard]] int port() const;
     [[nodiscard]] const std::string& token() const;
     [[nodiscard]] std::string url() const;
+    // After bind(): an event on /api/events, to every open stream (`event: <type>`, `data: <data>`).
+    void publish(const std::string& type, const std::string& data);
     [[nodiscard]] std::size_t open_streams()
         const;  // /api/events streams open now  // http://host:port/ (with ?token= when needed)
 

@@ -357,6 +357,7 @@ struct StudioApi::Route {
     std::vector<std::string> pattern;  // path segments; "{}" matches any one segment
     std::size_t body_limit;            // 0: the route takes no body (one sent is ignored)
     HttpResponse (StudioApi::*handler)(const Call&);
+    const MountedRoute* mounted = nullptr;  // set instead of handler for a mounted route
 
     [[nodiscard]] bool matches(const std::vector<std::string>& segments,
                                std::vector<std::string>& params) const {
@@ -439,6 +440,9 @@ StudioApi::StudioApi(ApiOptions options)
       project_(options_.project_dir),
       service_(project_),
       streams_(options_.max_streams_per_client, options_.max_streams) {
+    table_ = routes();
+    for (const auto& route : options_.mounted)
+        table_.push_back(Route{route.method, route.pattern, route.body_limit, nullptr, &route});
     std::error_code error;
     if (!options_.web_dir.empty() && fs::is_directory(options_.web_dir, error)) {
         web_root_ = fs::canonical(options_.web_dir, error);
@@ -514,7 +518,7 @@ std::optional<HttpResponse> StudioApi::screen(const HttpRequest& head) const {
     std::vector<const Route*> matching;
     const Route* route = nullptr;
     std::vector<std::string> params;
-    for (const Route& candidate : routes()) {
+    for (const Route& candidate : table_) {
         if (!candidate.matches(segments, params)) continue;
         matching.push_back(&candidate);
         if (candidate.method == head.method || (head.method == "HEAD" && candidate.method == "GET")) {
@@ -621,8 +625,12 @@ HttpResponse StudioApi::dispatch(const HttpRequest& request) {
     if (segments.empty() || segments[0] != "api") return serve_static(request);
     const std::string method = request.method == "HEAD" ? "GET" : request.method;
     std::vector<std::string> params;
-    for (const Route& route : routes()) {
+    for (const Route& route : table_) {
         if (route.method == method && route.matches(segments, params)) {
+            if (route.mounted) {
+                const json body = route.body_limit > 0 ? parse_body(request) : json();
+                return route.mounted->handler(request, params, body);
+            }
             return (this->*route.handler)(Call{request, route, params, request.header("x-optio-client")});
         }
     }

@@ -51,6 +51,7 @@ struct ApiOptions {
     std::vector<std::string> allowed_origins;
     std::size_t max_streams_per_client = 16;  // open /api/events per remote address (429 beyond)
     std::size_t max_streams = 64;             // open /api/events in all (503 beyond)
+    std::vector<MountedRoute> mounted;        // routes of the program that embeds the studio (http.h)
 };
 
 // "HTTP://LocalHost:5173/" -> "http://localhost:5173"; nullopt unless the
@@ -78,6 +79,7 @@ public:
 
 private:
     static const std::vector<Route>& routes();
+    std::vector<Route> table_;  // routes() then the mounted routes
     HttpResponse dispatch(const HttpRequest& request);
     HttpResponse serve_static(const HttpRequest& request) const;
     [[nodiscard]] bool origin_allowed(const std::string& origin) const;

@@ -27,11 +27,7 @@ Diagnostic yaml_error(const std::string& file, const YAML::Mark& mark, std::stri
                       std::string message) {
     Diagnostic diagnostic;
     diagnostic.code = std::move(code);
-    diagnostic.span.file = file;
-    if (mark.line >= 0) {
-        diagnostic.span.line = static_cast<std::uint32_t>(mark.line + 1);
-        diagnostic.span.column = static_cast<std::uint32_t>(mark.column + 1);
-    }
+    diagnostic.span = span_at(file, mark.line, mark.column);
     diagnostic.message = std::move(message);
     return diagnostic;
 }

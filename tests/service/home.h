@@ -1,0 +1,47 @@
+// Test support for the service: a project folder made of the examples' use
+// cases and the CLARC profile (copied, real files), a service.yaml, and the
+// simulated robot in virtual time.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "robot/clock.h"
+#include "robot/sim/simulated_robot.h"
+#include "robot/sim_link.h"
+#include "service/mission.h"
+#include "service/service.h"
+
+namespace optio::service::testing {
+
+// 2026-12-17T00:00:00Z: the compressed days start at midnight.
+inline constexpr Time DAY = 1'797'465'600'000;
+[[nodiscard]] constexpr Time at(int hour, int minute) {
+    return DAY + (hour * 60LL + minute) * 60'000;
+}
+
+// A fresh folder with usecases/{announcer,videocall,reminder,charge}.yaml,
+// robots/clarc and the given service.yaml text.
+[[nodiscard]] std::filesystem::path make_home(const std::string& name, const std::string& service_yaml);
+[[nodiscard]] std::string source_dir();
+
+// A simulated robot on the virtual clock, with a scenario text.
+struct SimRobot {
+    SimRobot(robot::Clock& clock, const std::string& scenario_yaml);
+    std::unique_ptr<robot::sim::SimulatedRobot> sim;
+    std::unique_ptr<robot::SimLink> link;
+};
+
+// The events of `service`, collected by a subscriber.
+struct EventLog {
+    std::vector<ServiceEvent> events;
+    void attach(Service& service);
+    [[nodiscard]] std::vector<std::string> of(const std::string& kind) const;  // messages
+    [[nodiscard]] std::string text() const;                                    // every line, for failures
+    // Index of the first event of `kind` whose message contains `part`, or -1.
+    [[nodiscard]] int find(const std::string& kind, const std::string& part) const;
+};
+
+}  // namespace optio::service::testing
