@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
 #include "robot/mqtt/mqtt_client.h"
 #include "service/http_routes.h"
 #include "service/mission_json.h"
@@ -18,7 +19,6 @@ constexpr const char* ANSWER_TOPIC = "optio/service/answer";
 constexpr const char* EVENTS_TOPIC = "optio/service/events";
 constexpr const char* STATUS_TOPIC = "optio/service/status";
 constexpr std::size_t MAX_PAYLOAD = 64 * 1024;
-constexpr int MAX_DEPTH = 32;
 
 json error_json(const DiagnosticList& diagnostics) {
     const auto& first = first_error(diagnostics);
@@ -30,29 +30,6 @@ json error_json(const DiagnosticList& diagnostics) {
 
 json error_json(const std::string& code, const std::string& message) {
     return {{"code", code}, {"message", message}, {"where", ""}, {"notes", json::array()}};
-}
-
-// Nesting deeper than MAX_DEPTH, outside strings (one pass; the parser then never recurses deeper).
-bool too_deep(std::string_view text) {
-    int depth = 0;
-    bool in_string = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (c == '\\') {
-                ++i;
-            } else if (c == '"') {
-                in_string = false;
-            }
-        } else if (c == '"') {
-            in_string = true;
-        } else if ((c == '[' || c == '{') && ++depth > MAX_DEPTH) {
-            return true;
-        } else if (c == ']' || c == '}') {
-            --depth;
-        }
-    }
-    return false;
 }
 
 json mission_answer(const Result<MissionRecord>& result) {
@@ -97,13 +74,11 @@ std::string MqttRequests::answer(Service& service, const std::string& topic, std
     json request_id = nullptr;
     if (payload.size() > MAX_PAYLOAD) {
         out = {{"ok", false}, {"error", error_json("service.too-large", "payload larger than 64 KiB")}};
-    } else if (too_deep(payload)) {
-        out = {{"ok", false},
-               {"error", error_json("service.bad-json", "payload nested deeper than 32 levels")}};
     } else {
-        json body = json::parse(payload, nullptr, false);
-        if (body.is_discarded()) {
-            out = {{"ok", false}, {"error", error_json("service.bad-json", "payload is not JSON")}};
+        auto parsed = parse_json_text(payload, "payload", "service.bad-json");
+        json body = parsed.ok() ? std::move(parsed).value() : json();
+        if (!parsed.ok()) {
+            out = {{"ok", false}, {"error", error_json(parsed.diagnostics())}};
         } else if (!body.is_object()) {
             out = {{"ok", false},
                    {"error", error_json("service.bad-request", "payload must be a JSON object")}};

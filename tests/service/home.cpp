@@ -1,6 +1,7 @@
 #include "home.h"
 
 #include <fstream>
+#include <iostream>
 #include <stdexcept>
 
 #include <unistd.h>
@@ -59,6 +60,27 @@ int EventLog::find(const std::string& kind, const std::string& part) const {
         if (events[i].kind == kind && events[i].message.find(part) != std::string::npos)
             return static_cast<int>(i);
     return -1;
+}
+
+std::unique_ptr<Service> open_service(const fs::path& home, robot::Clock& clock, EventLog* log) {
+    ServiceOptions options;
+    options.project = home;
+    options.epoch = DAY;
+    auto opened = Service::open(options, clock);
+    if (!opened.ok()) {
+        std::cerr << format_diagnostics(opened.diagnostics());
+        return nullptr;
+    }
+    auto service = std::move(opened).value();
+    if (log) log->attach(*service);
+    return service;
+}
+
+bool add_robot(Service& service, const std::string& name, robot::RobotLink& link, const fs::path& home,
+               const std::string& profile) {
+    const auto added = service.add_robot({name, &link, (home / "robots" / profile).string()});
+    if (!added.ok()) std::cerr << format_diagnostics(added.diagnostics());
+    return added.ok();
 }
 
 }  // namespace optio::service::testing

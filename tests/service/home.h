@@ -44,4 +44,12 @@ struct EventLog {
     [[nodiscard]] int find(const std::string& kind, const std::string& part) const;
 };
 
+// A service for the project at `home` on `clock` (its epoch DAY), its events
+// collected in `log` when given; null (and the reason on stderr) if it cannot open.
+[[nodiscard]] std::unique_ptr<Service> open_service(const std::filesystem::path& home, robot::Clock& clock,
+                                                    EventLog* log = nullptr);
+// The home's robot profile `profile` for a robot: true when the service takes it.
+[[nodiscard]] bool add_robot(Service& service, const std::string& name, robot::RobotLink& link,
+                             const std::filesystem::path& home, const std::string& profile = "clarc");
+
 }  // namespace optio::service::testing

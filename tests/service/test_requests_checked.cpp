@@ -14,14 +14,9 @@ protected:
     void SetUp() override {
         home_ = make_home("requests", "usecases:\n  announcer: {estimate: 10m}\n");
         robot_ = std::make_unique<SimRobot>(clock_, "durations: {default: 1s}\n");
-        ServiceOptions options;
-        options.project = home_;
-        options.epoch = DAY;
-        auto opened = Service::open(options, clock_);
-        ASSERT_TRUE(opened.ok()) << opened.diagnostics().items().front().message;
-        service_ = std::move(opened).value();
-        ASSERT_TRUE(
-            service_->add_robot({"clarc1", robot_->link.get(), (home_ / "robots" / "clarc").string()}).ok());
+        service_ = open_service(home_, clock_, nullptr);
+        ASSERT_TRUE(service_);
+        ASSERT_TRUE(add_robot(*service_, "clarc1", *robot_->link, home_));
     }
     void TearDown() override {
         service_.reset();

@@ -21,16 +21,9 @@ protected:
     }
     void TearDown() override { std::filesystem::remove_all(home_); }
 
-    std::unique_ptr<Service> open_service(robot::Clock& clock, SimRobot& robot, EventLog& log) {
-        ServiceOptions options;
-        options.project = home_;
-        options.epoch = DAY;
-        auto opened = Service::open(options, clock);
-        EXPECT_TRUE(opened.ok()) << opened.diagnostics().items().front().message;
-        auto service = std::move(opened).value();
-        log.attach(*service);
-        EXPECT_TRUE(
-            service->add_robot({"clarc1", robot.link.get(), (home_ / "robots" / "clarc").string()}).ok());
+    std::unique_ptr<Service> start(robot::Clock& clock, SimRobot& robot, EventLog& log) {
+        auto service = open_service(home_, clock, &log);
+        EXPECT_TRUE(service && add_robot(*service, "clarc1", *robot.link, home_));
         return service;
     }
 
@@ -72,7 +65,7 @@ TEST_F(Restart, RunningMissionIsResumedFromItsLastSafePoint) {
     robot::VirtualClock clock;
     SimRobot robot(clock, SCENARIO);
     EventLog log;
-    auto service = open_service(clock, robot, log);
+    auto service = start(clock, robot, log);
     service->run_until(at(14, 0));
     ASSERT_GE(log.find("interrupted", "announcer was running when the service stopped"), 0) << log.text();
     const auto resumed = service->mission(1);
@@ -96,7 +89,7 @@ TEST_F(Restart, RunningMissionWithPolicyAbandonPursuesItsFallback) {
     robot::VirtualClock clock;
     SimRobot robot(clock, SCENARIO);
     EventLog log;
-    auto service = open_service(clock, robot, log);
+    auto service = start(clock, robot, log);
     service->run_until(at(14, 0));
     const auto mission = service->mission(1);
     EXPECT_EQ(mission->state, MissionState::abandoned) << log.text();
@@ -110,7 +103,7 @@ TEST_F(Restart, EventsAndIdsGoOnAfterARestart) {
     {
         SimRobot robot(clock, SCENARIO);
         EventLog log;
-        auto service = open_service(clock, robot, log);
+        auto service = start(clock, robot, log);
         MissionRequest request;
         request.use_case = "announcer";
         ASSERT_TRUE(service->request(request).ok());
@@ -119,7 +112,7 @@ TEST_F(Restart, EventsAndIdsGoOnAfterARestart) {
     }
     SimRobot robot(clock, SCENARIO);
     EventLog log;
-    auto service = open_service(clock, robot, log);
+    auto service = start(clock, robot, log);
     MissionRequest request;
     request.use_case = "announcer";
     const auto second = service->request(request);

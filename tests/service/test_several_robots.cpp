@@ -44,20 +44,13 @@ protected:
             << "name,parameters,description\nsay,speech,Say a text\nprint,text,Console\nplaySound,,Sound\n";
         std::ofstream(home_ / "robots" / "talker" / "robot.yaml")
             << "name: talker\nlink:\n  default_timeout: 30s\n";
-        ServiceOptions options;
-        options.project = home_;
-        options.epoch = DAY;
-        auto opened = Service::open(options, clock_);
-        ASSERT_TRUE(opened.ok()) << opened.diagnostics().items().front().message;
-        service_ = std::move(opened).value();
-        log_.attach(*service_);
+        service_ = open_service(home_, clock_, &log_);
+        ASSERT_TRUE(service_);
         for (const auto* name : {"clarc1", "talker1", "clarc2"}) {
             robots_.push_back(std::make_unique<SimRobot>(clock_, "durations: {default: 1s, move: 1m}\n"));
             links_.push_back(std::make_unique<SwitchableLink>(*robots_.back()->link));
             const std::string profile = std::string(name).rfind("talker", 0) == 0 ? "talker" : "clarc";
-            const auto added =
-                service_->add_robot({name, links_.back().get(), (home_ / "robots" / profile).string()});
-            ASSERT_TRUE(added.ok()) << format_diagnostics(added.diagnostics());
+            ASSERT_TRUE(add_robot(*service_, name, *links_.back(), home_, profile));
         }
     }
     void TearDown() override {
