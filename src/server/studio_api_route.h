@@ -34,6 +34,7 @@ struct StudioApi::Route {
     std::vector<std::string> pattern;  // path segments; "{}" matches any one segment
     std::size_t body_limit;            // 0: the route takes no body (one sent is ignored)
     HttpResponse (StudioApi::*handler)(const Call&);
+    const MountedRoute* mounted = nullptr;  // set instead of handler for a mounted route
 
     [[nodiscard]] bool matches(const std::vector<std::string>& segments,
                                std::vector<std::string>& params) const {
