@@ -20,7 +20,7 @@ const centre = (r: Rect) => ({ x: r.x + r.width / 2, y: r.y + r.height / 2 });
 
 describe('automatic layout', () => {
   it('lays out the shipped examples', () => {
-    expect(examples).toEqual(['announcer.yaml', 'reminder.yaml', 'search.yaml', 'videocall-checkpoint-reachieve.yaml',
+    expect(examples).toEqual(['announcer.yaml', 'charge.yaml', 'reminder.yaml', 'search.yaml', 'videocall-checkpoint-reachieve.yaml',
       'videocall-checkpoint.yaml', 'videocall-hospital.yaml', 'videocall.yaml']);
   });
 

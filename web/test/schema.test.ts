@@ -52,7 +52,7 @@ const corpus = [...yamlFiles('tests/usecase/usecases/'), ...yamlFiles('tests/com
 describe('use case JSON Schema', () => {
   it('finds the shipped examples and the corpus', () => {
     expect(examples.map((e) => e.name)).toEqual(
-      ['announcer.yaml', 'reminder.yaml', 'search.yaml', 'videocall-checkpoint-reachieve.yaml',
+      ['announcer.yaml', 'charge.yaml', 'reminder.yaml', 'search.yaml', 'videocall-checkpoint-reachieve.yaml',
         'videocall-checkpoint.yaml', 'videocall-hospital.yaml', 'videocall.yaml']);
     expect(corpus.length).toBeGreaterThan(40);
   });
