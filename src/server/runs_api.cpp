@@ -661,8 +661,9 @@ HttpResponse StudioApi::robots_status(const Call&) {
     }
     // The robots of live runs (simulations, other links), one entry per robot.
     for (const auto& [robot_name, ids] : live_runs) {
+        const json ids_json = ids;  // clang 14 (the fuzz build) cannot capture a structured binding
         const bool listed =
-            std::any_of(robots.begin(), robots.end(), [&](const json& r) { return r["runs"] == json(ids); });
+            std::any_of(robots.begin(), robots.end(), [&](const json& r) { return r["runs"] == ids_json; });
         if (listed) continue;
         robots.push_back({{"robot", robot_name},
                           {"profile", nullptr},
