@@ -24,5 +24,8 @@ export default defineConfig({
     },
   },
   server: { proxy: { '/api': 'http://127.0.0.1:8080' } },
-  test: { environment: 'node', include: ['src/**/*.test.ts', 'test/**/*.test.ts'] },
+  // Node by default; the component tests (test/components/*.test.tsx) say
+  // `// @vitest-environment jsdom` at their top and render against a real
+  // optio studio (test/components/studio.ts).
+  test: { environment: 'node', include: ['src/**/*.test.ts', 'test/**/*.test.{ts,tsx}'] },
 });

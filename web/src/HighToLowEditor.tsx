@@ -55,7 +55,7 @@ export function HighToLowEditor({ model, action, parameters, onChange }: Props) 
         </button>
         <button className="link" data-testid="h2l-as-text" onClick={() => setAsText(true)}>Edit as text</button>
       </div>
-      {error && <p className="hint error" data-testid="h2l-error">{error}</p>}
+      {error && <p className="hint error" data-testid="h2l-error" role="alert">{error}</p>}
     </fieldset>
   );
 }
@@ -79,7 +79,8 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
   const setCondition = (i: number, change: Partial<HighRule['conditions'][number]>) =>
     onSave({ ...rule, conditions: rule.conditions.map((c, j) => (j === i ? { ...c, ...change } : c)) });
   return (
-    <div className="rule-card" data-testid={id}>
+    <div className="rule-card" data-testid={id} role="group"
+      aria-label={`Rule ${index + 1}: ${rule.conditions.length === 0 ? 'always' : `when ${rule.conditions.map((c) => `${c.parameter.name} ${c.negated ? 'is not' : 'is'} ${c.value.text}`).join(' and ')}`}`}>
       <div className="row">
         <b>{rule.conditions.length === 0 ? 'Always' : 'When'}</b>
         {rule.conditions.map((c, i) => (
@@ -97,7 +98,7 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
             <button className="icon" title="Remove this condition" aria-label="Remove this condition" onClick={() => onSave({ ...rule, conditions: rule.conditions.filter((_, j) => j !== i) })}>×</button>
           </span>
         ))}
-        <button className="link" data-testid={`${id}-add-condition`} onClick={() => {
+        <button className="link" data-testid={`${id}-add-condition`} aria-label="Add a condition" onClick={() => {
           const last = rule.parameters[rule.parameters.length - 1];
           if (last) onSave({ ...rule, conditions: [...rule.conditions, { parameter: { name: last, sigil: '$' }, negated: false, value: { text: objects[0]?.name ?? 'x', quoted: false } }] });
         }}>+ condition</button>
@@ -118,7 +119,7 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
                 const type = low?.parameters[j] ?? 'text';
                 const problem = argumentProblem(arg, type, context);
                 return (
-                  <ArgumentInput key={j} testId={`${id}-low-${i}-arg-${j}`} type={type} value={templateOf(arg)} problem={problem} context={context}
+                  <ArgumentInput key={j} testId={`${id}-low-${i}-arg-${j}`} label={`argument ${j + 1} of ${call.name}: a ${type}`} type={type} value={templateOf(arg)} problem={problem} context={context}
                     onCommit={(text) => setLows(rule.lows.map((c, k) => (k === i ? { ...c, args: c.args.map((a, m) => (m === j ? expressionOf(text, rule.parameters) : a)) } : c)))} />
                 );
               })}
@@ -133,15 +134,15 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
         <option value="">+ command…</option>
         {cats.lowActions.map((l) => <option key={l.name} value={l.name}>{l.name}({l.parameters.join(', ')}) — {l.description}</option>)}
       </select>
-      <pre className="rule-preview" data-testid={`${id}-preview`} aria-label="The rule as text">{rule.text?.trimEnd()}</pre>
+      <pre className="rule-preview" data-testid={`${id}-preview`} role="figure" aria-label="The rule as text">{rule.text?.trimEnd()}</pre>
     </div>
   );
 }
 
 // One argument: typed as text with $parameters ("MOVE TO $point2"), or picked
 // from what fits the command's parameter type. Committed on Enter, blur or pick.
-function ArgumentInput({ testId, type, value, problem, context, onCommit }: {
-  testId: string; type: string; value: string; problem: string | null; context: Context; onCommit: (text: string) => void;
+function ArgumentInput({ testId, label, type, value, problem, context, onCommit }: {
+  testId: string; label: string; type: string; value: string; problem: string | null; context: Context; onCommit: (text: string) => void;
 }) {
   const [draft, setDraft] = useState<string | null>(null);
   const params = context.parameters.map((p) => ({ name: p.name.replace(/^\?/, ''), type: p.type }));
@@ -155,11 +156,12 @@ function ArgumentInput({ testId, type, value, problem, context, onCommit }: {
   const commit = () => { if (draft !== null && draft !== value) onCommit(draft); setDraft(null); };
   return (
     <span className="argument">
-      <input data-testid={testId} aria-label={`argument: a ${type}`} list={listId} value={draft ?? value} className={problem ? 'error' : ''}
+      <input data-testid={testId} aria-label={label} list={listId} value={draft ?? value} className={problem ? 'error' : ''}
+        aria-invalid={!!problem} aria-describedby={problem ? `${testId}-problem` : undefined}
         title={problem ?? `a ${type}`} onChange={(e) => setDraft(e.target.value)} onBlur={commit}
         onKeyDown={(e) => { if (e.key === 'Enter') commit(); if (e.key === 'Escape') setDraft(null); }} />
       <datalist id={listId}>{choices.map((c) => <option key={c} value={c} />)}</datalist>
-      {problem && <small className="hint error" data-testid={`${testId}-problem`}>{problem}</small>}
+      {problem && <small className="hint error" id={`${testId}-problem`} data-testid={`${testId}-problem`}>{problem}</small>}
     </span>
   );
 }
