@@ -7,6 +7,7 @@ interface Props {
   model: UseCase;
   testId: string;
   placeholder?: string;
+  label?: string;  // the input's accessible name
   onAdd: (fact: string, model: UseCase) => void;
 }
 
@@ -17,7 +18,7 @@ function stillTyping(model: UseCase, text: string): boolean {
   return words.length === 1 && !text.endsWith(' ') && (model.predicates ?? []).some((p) => p.name.startsWith(words[0].toLowerCase()));
 }
 
-export function FactInput({ model, testId, placeholder, onAdd }: Props) {
+export function FactInput({ model, testId, placeholder, label = 'A fact', onAdd }: Props) {
   const [text, setText] = useState('');
   const [active, setActive] = useState(0);
   const [focused, setFocused] = useState(false);
@@ -35,7 +36,8 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
   const onKeyDown = (event: React.KeyboardEvent<HTMLInputElement>) => {
     if (event.key === 'ArrowDown') { setActive((a) => Math.min(a + 1, suggestions.length - 1)); event.preventDefault(); }
     else if (event.key === 'ArrowUp') { setActive((a) => Math.max(a - 1, 0)); event.preventDefault(); }
-    else if (event.key === 'Tab' && suggestions.length > 0) { setText(suggestions[active].insert); setActive(0); event.preventDefault(); }
+    // Tab completes; once the text is the completion, Tab leaves the field as usual (no keyboard trap).
+    else if (event.key === 'Tab' && !event.shiftKey && suggestions.length > 0 && suggestions[active].insert !== text) { setText(suggestions[active].insert); setActive(0); event.preventDefault(); }
     else if (event.key === 'Enter') {
       event.preventDefault();
       if (!problem) add(model);
@@ -65,11 +67,21 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
     ) : <span><b>{problem.predicate}</b> is not a known predicate.</span>;
   }
 
+  const listId = `${testId}-suggestions`;
+  const open = focused && suggestions.length > 0;
   return (
     <div className="fact-input">
       <div className="row">
         <input
           data-testid={testId}
+          role="combobox"
+          aria-label={label}
+          aria-autocomplete="list"
+          aria-expanded={open}
+          aria-controls={listId}
+          aria-activedescendant={open ? `${listId}-${active}` : undefined}
+          aria-invalid={hint !== null && problem !== null}
+          aria-describedby={hint ? `${testId}-hint` : undefined}
           value={text}
           placeholder={placeholder ?? '(predicate object …)'}
           onChange={(e) => { setText(e.target.value); setActive(0); }}
@@ -81,11 +93,14 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
         />
         <button data-testid={`${testId}-add`} disabled={!complete || problem !== null} onClick={() => add(model)}>Add</button>
       </div>
-      {focused && suggestions.length > 0 && (
-        <ul className="suggestions" data-testid={`${testId}-suggestions`}>
+      {open && (
+        <ul className="suggestions" data-testid={listId} id={listId} role="listbox" aria-label="Suggestions">
           {suggestions.map((s, i) => (
             <li
               key={s.label}
+              id={`${listId}-${i}`}
+              role="option"
+              aria-selected={i === active}
               className={i === active ? 'active' : ''}
               data-testid={`${testId}-suggestion-${s.label}`}
               onMouseDown={(e) => { e.preventDefault(); setText(s.insert); setActive(0); }}
@@ -95,7 +110,7 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
           ))}
         </ul>
       )}
-      {hint && <div className="hint" data-testid={`${testId}-hint`}>{hint}</div>}
+      {hint && <div className="hint" id={`${testId}-hint`} data-testid={`${testId}-hint`}>{hint}</div>}
       <FactPicker model={model} testId={`${testId}-pick`} onAdd={(fact) => onAdd(fact, model)} />
     </div>
   );
@@ -113,8 +128,11 @@ export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: s
   const fitting = (type: string) => (model.objects ?? []).filter((o) => isSubtype(model, o.type, type));
   const values = chosen ? chosen.parameters.map((t, i) => args[i] || fitting(t)[0]?.name || '') : [];
   const fact = chosen && values.every((v) => v) ? formatFact({ predicate: chosen.name, args: values, negated }) : null;
+  const pick = () => { if (fact) { onAdd(fact); setArgs([]); setNegated(false); } };
   return (
-    <div className="row fact-picker" role="group" aria-label="Pick a fact">
+    // Enter on a list of the picker adds the fact, as the Add button does.
+    <div className="row fact-picker" role="group" aria-label="Pick a fact"
+      onKeyDown={(e) => { if (e.key === 'Enter' && e.target instanceof HTMLSelectElement) { e.preventDefault(); pick(); } }}>
       <small>or pick:</small>
       <select data-testid={`${testId}-predicate`} aria-label="predicate" value={predicate} onChange={(e) => { setPredicate(e.target.value); setArgs([]); }}>
         <option value="">fact…</option>
@@ -128,7 +146,7 @@ export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: s
       ))}
       {chosen && <label className="check"><input type="checkbox" checked={negated} onChange={(e) => setNegated(e.target.checked)} /> not</label>}
       {fact && <small className="reading" data-testid={`${testId}-reading`}>{factWords(model, fact)}</small>}
-      <button data-testid={`${testId}-add`} disabled={!fact} onClick={() => { if (fact) { onAdd(fact); setArgs([]); setNegated(false); } }}>Add</button>
+      <button data-testid={`${testId}-add`} disabled={!fact} onClick={pick}>Add</button>
     </div>
   );
 }
@@ -136,11 +154,11 @@ export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: s
 export function FactList({ facts, testId, onRemove, errorFacts }: { facts: string[]; testId: string; onRemove: (i: number) => void; errorFacts?: Set<string> }) {
   if (facts.length === 0) return <p className="empty">No facts yet.</p>;
   return (
-    <ul className="fact-list" data-testid={testId}>
+    <ul className="fact-list" data-testid={testId} aria-label="Facts">
       {facts.map((f, i) => (
         <li key={`${f}-${i}`} className={errorFacts?.has(f) ? 'error' : ''} data-testid={`${testId}-item-${i}`}>
           <code>{f}</code>
-          <button className="icon" title="Remove this fact" data-testid={`${testId}-remove-${i}`} onClick={() => onRemove(i)}>×</button>
+          <button className="icon" title="Remove this fact" aria-label={`Remove ${f}`} data-testid={`${testId}-remove-${i}`} onClick={() => onRemove(i)}>×</button>
         </li>
       ))}
     </ul>
