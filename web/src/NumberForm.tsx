@@ -5,6 +5,8 @@ import { useState } from 'react';
 import { numericProblem, numericText, numericWords, operatorWords, OPERATORS, type NumericKind } from './numbers';
 import { isSubtype, type UseCase } from './model';
 
+const GROUP_NAMES: Record<NumericKind, string> = { condition: 'A numeric condition', change: 'A numeric change', value: 'An initial value', metric: 'The metric' };
+
 interface Props { model: UseCase; kind: NumericKind; testId: string; onAdd: (text: string) => void; addLabel?: string }
 
 export function NumberForm({ model, kind, testId, onAdd, addLabel = 'Add' }: Props) {
@@ -21,7 +23,7 @@ export function NumberForm({ model, kind, testId, onAdd, addLabel = 'Add' }: Pro
   const problem = numericProblem(model, kind, entry);
   const add = () => { if (!problem) { onAdd(numericText(kind, entry)); setValue(''); } };
   return (
-    <div className="number-form row" data-testid={testId} role="group" aria-label="A number">
+    <div className="number-form row" data-testid={testId} role="group" aria-label={GROUP_NAMES[kind]}>
       <select aria-label="number" data-testid={`${testId}-function`} value={chosen.name} onChange={(e) => { setFn(e.target.value); setArgs([]); }}>
         {functions.map((f) => <option key={f.name} value={f.name}>{f.name}</option>)}
       </select>
@@ -37,10 +39,11 @@ export function NumberForm({ model, kind, testId, onAdd, addLabel = 'Add' }: Pro
       )}
       {kind !== 'metric' && (
         <input aria-label="value" data-testid={`${testId}-value`} inputMode="decimal" placeholder="number" value={value} size={6}
+          aria-invalid={!!problem && value !== ''} aria-describedby={problem && value !== '' ? `${testId}-problem` : undefined}
           onChange={(e) => setValue(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && add()} />
       )}
       <button data-testid={`${testId}-add`} disabled={!!problem} title={problem ?? ''} onClick={add}>{addLabel}</button>
-      {problem && value !== '' && <small className="hint error" data-testid={`${testId}-problem`}>{problem}</small>}
+      {problem && value !== '' && <small className="hint error" id={`${testId}-problem`} data-testid={`${testId}-problem`}>{problem}</small>}
     </div>
   );
 }
@@ -48,7 +51,7 @@ export function NumberForm({ model, kind, testId, onAdd, addLabel = 'Add' }: Pro
 export function NumberList({ items, testId, onRemove }: { items: string[]; testId: string; onRemove: (i: number) => void }) {
   if (items.length === 0) return null;
   return (
-    <ul className="fact-list" data-testid={testId}>
+    <ul className="fact-list" data-testid={testId} aria-label="Numbers">
       {items.map((t, i) => (
         <li key={`${t}-${i}`} data-testid={`${testId}-item-${i}`}>
           <span title={t}>{numericWords(t)}</span> <code className="pddl">{t}</code>
