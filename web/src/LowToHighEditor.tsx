@@ -27,17 +27,20 @@ export function EventLink({ model, predicate, onChange }: Props & { predicate: s
     );
   }
   return (
-    <fieldset className="event-link" disabled={stale} data-testid={`event-link-${predicate}`}>
+    <fieldset className="event-link" disabled={stale} data-testid={`event-link-${predicate}`} aria-label={`What raises ${predicate}`}>
       <span className="hint">Not raised by the robot yet.</span>
       <select aria-label="The variable that raises it" data-testid={`event-variable-${predicate}`} value={chosen} onChange={(e) => setVariable(e.target.value)}>
         {cats.variables.map((v) => <option key={v.name} value={v.name}>${v.name} ({v.type})</option>)}
       </select>
       <button data-testid={`event-link-add-${predicate}`} disabled={!chosen || !signature}
         onClick={() => void save(eventRule(chosen, 'true', predicate, signature?.parameters ?? []), null)}>Raise it when this is true</button>
-      {error && <p className="hint error">{error}</p>}
+      {error && <p className="hint error" role="alert">{error}</p>}
     </fieldset>
   );
 }
+
+// Enter in a field committed on blur commits it too.
+const enterCommits = (e: React.KeyboardEvent<HTMLInputElement>) => { if (e.key === 'Enter') e.currentTarget.blur(); };
 
 // Every low-to-high rule, editable: conditions on variables and their effects.
 export function LowToHighEditor({ model, onChange }: Props) {
@@ -63,7 +66,7 @@ export function LowToHighEditor({ model, onChange }: Props) {
         const put = (next: LowRule) => void save(next, rule);
         const setEffect = (j: number, change: Partial<Effect>) => put({ ...rule, effects: rule.effects.map((e, k) => (k === j ? { ...e, ...change } : e)) });
         return (
-          <div className="rule-card" key={`${rule.start}-${i}`} data-testid={`l2h-rule-${i}`}>
+          <div className="rule-card" key={`${rule.start}-${i}`} data-testid={`l2h-rule-${i}`} role="group" aria-label={`Rule ${i + 1}`}>
             <div className="row"><b>If</b>
               {rule.conditions.map((c, j) => (
                 <span className="condition" key={j}>
@@ -74,12 +77,12 @@ export function LowToHighEditor({ model, onChange }: Props) {
                   <select aria-label="comparison" value={c.comparison} onChange={(e) => put({ ...rule, conditions: rule.conditions.map((x, k) => (k === j ? { ...x, comparison: e.target.value } : x)) })}>
                     {comparisonsFor(variableType(c.variable.name)).map((o) => <option key={o} value={o}>{o}</option>)}
                   </select>
-                  <input aria-label="value" defaultValue={c.value.text} onBlur={(e) => { if (e.target.value !== c.value.text) put({ ...rule, conditions: rule.conditions.map((x, k) => (k === j ? { ...x, value: { text: e.target.value, quoted: false } } : x)) }); }} />
+                  <input aria-label="value" defaultValue={c.value.text} onKeyDown={enterCommits} onBlur={(e) => { if (e.target.value !== c.value.text) put({ ...rule, conditions: rule.conditions.map((x, k) => (k === j ? { ...x, value: { text: e.target.value, quoted: false } } : x)) }); }} />
                 </span>
               ))}
               <button className="icon danger" aria-label="Delete this rule" title="Delete this rule" onClick={() => void save(null, rule)}>🗑</button>
             </div>
-            <ul>
+            <ul aria-label="What it does">
               {rule.effects.map((e, j) => (
                 <li key={j} className="row">
                   <select aria-label="what it does" value={e.kind} onChange={(ev) => setEffect(j, { kind: ev.target.value as Effect['kind'], value: ev.target.value === 'add' || ev.target.value === 'del' ? null : e.value ?? { kind: 'constant', text: '1' } })}>
@@ -91,18 +94,18 @@ export function LowToHighEditor({ model, onChange }: Props) {
                     {names.map((n) => <option key={n} value={n}>{n}</option>)}
                   </select>
                   <code>{e.args.map((a) => (a.kind === 'parameter' ? `$${a.name}` : a.text)).join(' ')}</code>
-                  {e.value && <input aria-label="by or to" defaultValue={e.value.kind === 'parameter' ? `$${e.value.name}` : e.value.text}
+                  {e.value && <input aria-label="by or to" onKeyDown={enterCommits} defaultValue={e.value.kind === 'parameter' ? `$${e.value.name}` : e.value.text}
                     onBlur={(ev) => { const t = ev.target.value.trim(); setEffect(j, { value: t.startsWith('$') ? { kind: 'parameter', name: t.slice(1), sigil: '$' } : { kind: 'constant', text: t } }); }} />}
                 </li>
               ))}
             </ul>
-            <pre className="rule-preview">{rule.text?.trimEnd()}</pre>
+            <pre className="rule-preview" role="figure" aria-label="The rule as text">{rule.text?.trimEnd()}</pre>
           </div>
         );
       })}
       {rules.length === 0 && <p className="empty">No rule yet: the robot's variables change nothing in the plan. Link an interruption to a variable above, or write rules as text.</p>}
       <button className="link" data-testid="l2h-as-text" onClick={() => setAsText(true)}>Edit as text</button>
-      {error && <p className="hint error">{error}</p>}
+      {error && <p className="hint error" role="alert">{error}</p>}
     </fieldset>
   );
 }
