@@ -1,6 +1,7 @@
 // The selected arrow: its action name, what it changes and the parameters of
 // the action it compiles to. Everything shown comes from the server's compiled
 // answer (model.ts edgeChanges), so what is shown is what compiles.
+import { useState } from 'react';
 import { api, type Diagnostic } from './api';
 import { renameRule, reorderParameters } from './paramOrder';
 import { sameAction, splice } from './rules';
@@ -43,11 +44,21 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
     } catch { /* the rules stay as they were; the check reports a head that no longer fits */ }
     onChange(block === text ? plan.model : { ...plan.model, rules: { ...plan.model.rules, high_to_low: text } });
   };
+  // What is typed in the name field, shown as typed ("Ring b") while the action is already named by it (ring_b).
+  const [nameDraft, setNameDraft] = useState<{ id: string; text: string } | null>(null);
+  const shownName = nameDraft?.id === edge.id ? nameDraft.text : edge.name;
   const labelOf = (id: string) => states.find((s) => s.id === id)?.label || id;
   return (
-    <section className="selected" data-testid="edge-inspector">
+    <section className="selected" data-testid="edge-inspector" aria-label={`Action ${edge.name}`}>
       <h3>Action <code>{edge.name}</code></h3>
-      <label>Action name <input data-testid="edge-edit-name" value={edge.name} onChange={(e) => onChange(updateEdge(model, edge.id, { name: slug(e.target.value) }))} /></label>
+      <label>Action name <input data-testid="edge-edit-name" value={shownName}
+        onChange={(e) => {
+          const text = e.target.value;
+          setNameDraft({ id: edge.id, text });
+          // The action takes the name as the compiler does (a slug) on each key; nothing while there is no letter or digit to name it by.
+          if (/[a-z0-9]/i.test(text)) onChange(updateEdge(model, edge.id, { name: slug(text) }));
+        }}
+        onBlur={() => setNameDraft(null)} onKeyDown={(e) => { if (e.key === 'Enter') setNameDraft(null); }} /></label>
       <p className="help">From <b>{labelOf(edge.source)}</b> to <b>{labelOf(edge.target)}</b>.</p>
       {info && info.parameters.length > 0 && (
         <div data-testid="edge-parameters">
@@ -56,8 +67,8 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
             {info.parameters.map((p, i) => (
               <li key={p.name} data-testid={`edge-parameter-${i}`}>
                 <code>{p.name.replace(/^\?/, '')}</code> <small>a {p.type}, here {p.object}</small>
-                <button className="icon" aria-label={`Move ${p.name} earlier`} title="Earlier" data-testid={`edge-parameter-${i}-up`} disabled={i === 0} onClick={() => void reorder(i, i - 1)}>↑</button>
-                <button className="icon" aria-label={`Move ${p.name} later`} title="Later" data-testid={`edge-parameter-${i}-down`} disabled={i === info.parameters.length - 1} onClick={() => void reorder(i, i + 1)}>↓</button>
+                <button className="icon" aria-label={`Move ${p.name.replace(/^\?/, '')} earlier`} title="Earlier" data-testid={`edge-parameter-${i}-up`} disabled={i === 0} onClick={() => void reorder(i, i - 1)}>↑</button>
+                <button className="icon" aria-label={`Move ${p.name.replace(/^\?/, '')} later`} title="Later" data-testid={`edge-parameter-${i}-down`} disabled={i === info.parameters.length - 1} onClick={() => void reorder(i, i + 1)}>↓</button>
               </li>
             ))}
           </ol>
@@ -98,7 +109,7 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
           <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
         </>
       ) : (
-        <ul className="changes" data-testid="edge-derived-changes">
+        <ul className="changes" data-testid="edge-derived-changes" aria-label={`What ${edge.name} changes`}>
           {changes.add.map((f) => <li key={`a${f}`} className="add">+ {f}</li>)}
           {changes.del.map((f) => <li key={`d${f}`} className="del">− {f}</li>)}
           {changes.numeric.map((f) => <li key={`n${f}`} className="num">{f}</li>)}
