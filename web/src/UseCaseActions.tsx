@@ -1,7 +1,7 @@
 // Rename, duplicate or delete the open use case (the API's rename, create and
 // delete routes). Unsaved edits are never dropped silently: renaming and
 // duplicating take the edited model along, deleting asks first.
-import { useState } from 'react';
+import { useRef, useState } from 'react';
 import { api, ApiError } from './api';
 import { slug, type UseCase } from './model';
 
@@ -17,6 +17,7 @@ interface Props {
 export function UseCaseActions({ id, revision, model, dirty, onOpen, onError }: Props) {
   const [open, setOpen] = useState(false);
   const [name, setName] = useState('');
+  const toggle = useRef<HTMLButtonElement>(null);
   const target = slug(name);
   const run = async (what: () => Promise<unknown>, then: string) => {
     try {
@@ -42,9 +43,12 @@ export function UseCaseActions({ id, revision, model, dirty, onOpen, onError }: 
   };
   return (
     <span className="usecase-actions">
-      <button data-testid="usecase-actions" aria-expanded={open} title="Rename, duplicate or delete this use case" onClick={() => setOpen(!open)}>⋯</button>
+      <button ref={toggle} data-testid="usecase-actions" aria-expanded={open} aria-controls="usecase-actions-panel" aria-label="Rename, duplicate or delete this use case"
+        title="Rename, duplicate or delete this use case" onClick={() => setOpen(!open)}>⋯</button>
       {open && (
-        <span className="usecase-actions-panel" role="group" aria-label="This use case">
+        // Escape closes the panel and gives the focus back to its button.
+        <span className="usecase-actions-panel" id="usecase-actions-panel" role="group" aria-label="This use case"
+          onKeyDown={(e) => { if (e.key === 'Escape') { setOpen(false); toggle.current?.focus(); } }}>
           <input data-testid="usecase-new-name" aria-label="New name" placeholder="new name" value={name} onChange={(e) => setName(e.target.value)}
             onKeyDown={(e) => { if (e.key === 'Enter' && name.trim()) void rename(); }} />
           <button data-testid="usecase-rename" disabled={!name.trim() || target === id} onClick={() => void rename()}>Rename</button>
