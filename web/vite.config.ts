@@ -24,8 +24,14 @@ export default defineConfig({
     },
   },
   server: { proxy: { '/api': 'http://127.0.0.1:8080' } },
-  // Node by default; the component tests (test/components/*.test.tsx) say
-  // `// @vitest-environment jsdom` at their top and render against a real
-  // optio studio (test/components/studio.ts).
-  test: { environment: 'node', include: ['src/**/*.test.ts', 'test/**/*.test.{ts,tsx}'] },
+  // Two projects: the logic in Node, and the component tests in one jsdom per
+  // worker (isolate: false: React, jsdom and Testing Library load once, not
+  // per file), each file rendering against its own real optio studio
+  // (test/components/studio.ts).
+  test: {
+    projects: [
+      { extends: true, test: { name: 'node', environment: 'node', include: ['src/**/*.test.ts', 'test/*.test.ts'] } },
+      { extends: true, test: { name: 'components', environment: 'jsdom', isolate: false, include: ['test/components/**/*.test.tsx'] } },
+    ],
+  },
 });
