@@ -102,11 +102,11 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
       {explicit ? (
         <>
           <h4>Becomes true</h4>
-          <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-add-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
+          <FactList facts={edge.add ?? []} testId="edge-add-facts" label="Becomes true" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
+          <FactInput model={model} testId="edge-add-input" label="A fact that becomes true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
           <h4>Stops being true</h4>
-          <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
+          <FactList facts={edge.delete ?? []} testId="edge-del-facts" label="Stops being true" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
+          <FactInput model={model} testId="edge-del-input" label="A fact that stops being true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
         </>
       ) : (
         <ul className="changes" data-testid="edge-derived-changes" aria-label={`What ${edge.name} changes`}>

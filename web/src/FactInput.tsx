@@ -111,14 +111,14 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', onAdd 
         </ul>
       )}
       {hint && <div className="hint" id={`${testId}-hint`} data-testid={`${testId}-hint`}>{hint}</div>}
-      <FactPicker model={model} testId={`${testId}-pick`} onAdd={(fact) => onAdd(fact, model)} />
+      <FactPicker model={model} testId={`${testId}-pick`} label={`Pick ${label.charAt(0).toLowerCase()}${label.slice(1)}`} onAdd={(fact) => onAdd(fact, model)} />
     </div>
   );
 }
 
 // A fact without typing: a predicate, then for each of its arguments an
 // object of the right type, from lists; the fact reads in words before it is added.
-export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: string; onAdd: (fact: string) => void }) {
+export function FactPicker({ model, testId, onAdd, label = 'Pick a fact' }: { model: UseCase; testId: string; onAdd: (fact: string) => void; label?: string }) {
   const [predicate, setPredicate] = useState('');
   const [args, setArgs] = useState<string[]>([]);
   const [negated, setNegated] = useState(false);
@@ -131,7 +131,7 @@ export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: s
   const pick = () => { if (fact) { onAdd(fact); setArgs([]); setNegated(false); } };
   return (
     // Enter on a list of the picker adds the fact, as the Add button does.
-    <div className="row fact-picker" role="group" aria-label="Pick a fact"
+    <div className="row fact-picker" role="group" aria-label={label}
       onKeyDown={(e) => { if (e.key === 'Enter' && e.target instanceof HTMLSelectElement) { e.preventDefault(); pick(); } }}>
       <small>or pick:</small>
       <select data-testid={`${testId}-predicate`} aria-label="predicate" value={predicate} onChange={(e) => { setPredicate(e.target.value); setArgs([]); }}>
@@ -151,10 +151,10 @@ export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: s
   );
 }
 
-export function FactList({ facts, testId, onRemove, errorFacts }: { facts: string[]; testId: string; onRemove: (i: number) => void; errorFacts?: Set<string> }) {
+export function FactList({ facts, testId, onRemove, errorFacts, label = 'Facts' }: { facts: string[]; testId: string; onRemove: (i: number) => void; errorFacts?: Set<string>; label?: string }) {
   if (facts.length === 0) return <p className="empty">No facts yet.</p>;
   return (
-    <ul className="fact-list" data-testid={testId} aria-label="Facts">
+    <ul className="fact-list" data-testid={testId} aria-label={label}>
       {facts.map((f, i) => (
         <li key={`${f}-${i}`} className={errorFacts?.has(f) ? 'error' : ''} data-testid={`${testId}-item-${i}`}>
           <code>{f}</code>

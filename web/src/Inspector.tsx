@@ -98,8 +98,8 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
             </select></label>
           )}
           <h4>Facts that hold here</h4>
-          <FactList facts={state.facts ?? []} testId="state-facts" onRemove={(i) => onChange(updateState(model, state.id, { facts: (state.facts ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="fact-input" onAdd={(fact, m) => {
+          <FactList facts={state.facts ?? []} testId="state-facts" label="Facts that hold here" onRemove={(i) => onChange(updateState(model, state.id, { facts: (state.facts ?? []).filter((_, j) => j !== i) }))} />
+          <FactInput model={model} testId="fact-input" label="A fact that holds here" onAdd={(fact, m) => {
             const s = (m.states ?? []).find((x) => x.id === state.id)!;
             if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
           }} />
@@ -115,7 +115,7 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
       <section data-testid="problem-editor">
         <h3>Start and goal</h3>
         <div className="row">
-          <select data-testid="problem-select" value={current?.name ?? ''} onChange={(e) => onProblem(e.target.value)}>
+          <select data-testid="problem-select" aria-label="Problem" value={current?.name ?? ''} onChange={(e) => onProblem(e.target.value)}>
             {(model.problems ?? []).map((p) => <option key={p.name} value={p.name}>{p.name}</option>)}
           </select>
           <input data-testid="problem-name" aria-label="Name of a new problem" placeholder="new problem" value={problemName} onChange={(e) => setProblemName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addProblem()} />
@@ -124,21 +124,21 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
         {!current ? <p className="empty">No problem yet: add one to tell the robot where it starts and what to achieve.</p> : (
           <>
             <h4>At the start</h4>
-            <FactList facts={initialFacts} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialFacts[i]) }))} />
-            <FactInput model={model} testId="init-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
+            <FactList facts={initialFacts} testId="init-facts" label="At the start" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialFacts[i]) }))} />
+            <FactInput model={model} testId="init-input" label="A fact at the start" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
             <h4>Numbers at the start</h4>
             <NumberList items={initialValues} testId="init-values" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialValues[i]) }))} />
             <NumberForm model={model} kind="value" testId="init-value" onAdd={(text) => onChange(updateProblem(model, current.name, { initial: [...(current.initial ?? []).filter((x) => !sameTerm(x, text)), text] }))} />
             <h4>Goal: what must be true at the end</h4>
-            <FactList facts={current.goals ?? []} testId="goal-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
-            <FactInput model={model} testId="goal-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            <FactList facts={current.goals ?? []} testId="goal-facts" label="Goal" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
+            <FactInput model={model} testId="goal-input" label="A goal fact" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
             <h4>Best plan: the one that makes</h4>
             {current.metric ? (
               <NumberList items={[current.metric]} testId="metric" onRemove={() => onChange(updateProblem(model, current.name, { metric: undefined }))} />
             ) : <NumberForm model={model} kind="metric" testId="metric-form" addLabel="Set" onAdd={(text) => onChange(updateProblem(model, current.name, { metric: text }))} />}
             <h4>If no plan reaches the goal, pursue instead (every problem)</h4>
-            <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
-            <FactInput model={model} testId="fallback-input" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
+            <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" label="Fallback goals" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
+            <FactInput model={model} testId="fallback-input" label="A fallback goal" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
             {(model.problems ?? []).length > 1 && (
               <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
             )}

@@ -22,12 +22,15 @@ function renderInspector(initial: UseCase, edgeId: string, first: { compiled: Co
   function Parent() {
     const [model, setModel] = useState(initial);
     const [result, setResult] = useState(first);
+    const [failure, setFailure] = useState<unknown>(null);
     useEffect(() => {
       if (model === initial) return;
       let live = true;
-      void compile(model.name, model).then((r) => { if (live) setResult(r); });
+      // A compile still under way when the test has ended is dropped; one that fails during it fails the test.
+      compile(model.name, model).then((r) => { if (live) setResult(r); }, (e) => { if (live) setFailure(e); });
       return () => { live = false; };
     }, [model]);
+    if (failure) throw failure;
     const edge = (model.actions ?? []).find((a) => a.id === edgeId);
     if (!edge) return <p>no arrow</p>;
     return <EdgeInspector model={model} edge={edge} compiled={result.compiled} diagnostics={result.diagnostics}
@@ -87,12 +90,15 @@ describe('edge inspector', () => {
     // Ticking changes nothing that compiles.
     const recompiled = (await compile('announcer', latest()!)).compiled.get('go_to_hall')!;
     expect({ add: recompiled.add, delete: recompiled.delete }).toEqual({ add: compiled.add, delete: compiled.delete });
-    const [becomes] = screen.getAllByRole('group', { name: 'Pick a fact' });
+    const becomes = screen.getByRole('group', { name: 'Pick a fact that becomes true' });
     await user.selectOptions(within(becomes).getByRole('combobox', { name: 'predicate' }), 'sound_played');
     await user.selectOptions(within(becomes).getByRole('combobox', { name: 'the point' }), 'hall_announce');
     await user.click(within(becomes).getByRole('button', { name: 'Add' }));
     expect(latest()!.actions!.find((a) => a.id === 'go_to_hall')!.add).toEqual(['(robot_at hall_announce)', '(sound_played hall_announce)']);
-    expect(screen.getByRole('button', { name: 'Remove (sound_played hall_announce)' })).toBeTruthy();
+    expect(items(screen.getByRole('list', { name: 'Becomes true' }))).toEqual(['(robot_at hall_announce)×', '(sound_played hall_announce)×']);
+    expect(screen.getByRole('combobox', { name: 'A fact that stops being true' })).toBeTruthy();
+    await user.click(screen.getByRole('button', { name: 'Remove (sound_played hall_announce)' }));
+    expect(latest()!.actions!.find((a) => a.id === 'go_to_hall')!.add).toEqual(['(robot_at hall_announce)']);
   });
 
   it('a numeric change on the reminder writes the shown facts down with it', async () => {

@@ -97,7 +97,7 @@ describe('fact picker', () => {
   it('offers only objects of the right type, reads the fact in words, and adds it on Enter', async () => {
     const user = userEvent.setup();
     const { onAdd } = renderInput();
-    const picker = screen.getByRole('group', { name: 'Pick a fact' });
+    const picker = screen.getByRole('group', { name: 'Pick a fact of the box' });
     await user.selectOptions(within(picker).getByRole('combobox', { name: 'predicate' }), 'in_hall');
     const patient = within(picker).getByRole('combobox', { name: 'the patient' });
     const point = within(picker).getByRole('combobox', { name: 'the point' });
@@ -115,7 +115,7 @@ describe('fact picker', () => {
   it('"not" negates the picked fact', async () => {
     const user = userEvent.setup();
     const { onAdd } = renderInput();
-    const picker = screen.getByRole('group', { name: 'Pick a fact' });
+    const picker = screen.getByRole('group', { name: 'Pick a fact of the box' });
     await user.selectOptions(within(picker).getByRole('combobox', { name: 'predicate' }), 'robot_free');
     await user.click(within(picker).getByRole('checkbox', { name: 'not' }));
     await user.click(within(picker).getByRole('button', { name: 'Add' }));
