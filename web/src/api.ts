@@ -42,12 +42,14 @@ export async function call<T>(method: string, path: string, body?: unknown): Pro
   if (t) headers.Authorization = `Bearer ${t}`;
   if (body !== undefined) headers['Content-Type'] = 'application/json';
   let response: Response;
+  let text: string;
+  // A connection refused, and an answer cut off half way (the server stopped while sending), alike.
   try {
     response = await fetch(path, { method, headers, body: body === undefined ? undefined : JSON.stringify(body) });
+    text = await response.text();
   } catch {
     throw new ApiError(0, 'studio.offline', 'The studio server does not answer. Is `optio studio` still running?', {});
   }
-  const text = await response.text();
   let data: unknown;
   try {
     data = text ? JSON.parse(text) : null;
