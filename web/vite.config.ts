@@ -24,14 +24,23 @@ export default defineConfig({
     },
   },
   server: { proxy: { '/api': 'http://127.0.0.1:8080' } },
-  // Two projects: the logic in Node, and the component tests in one jsdom per
-  // worker (isolate: false: React, jsdom and Testing Library load once, not
-  // per file), each file rendering against its own real optio studio
-  // (test/components/studio.ts).
+  // Two projects: the logic in Node, and the component tests in jsdom, each
+  // component test file rendering against its own real optio studio
+  // (test/components/studio.ts). isolate: false runs a worker's files in one
+  // module graph (React, jsdom, Testing Library load once, not per file),
+  // which halves the CPU time of `npm test`; a test file must therefore leave
+  // no state behind (the studio helper restores fetch, cleanup unmounts).
   test: {
     projects: [
-      { extends: true, test: { name: 'node', environment: 'node', include: ['src/**/*.test.ts', 'test/*.test.ts'] } },
-      { extends: true, test: { name: 'components', environment: 'jsdom', isolate: false, include: ['test/components/**/*.test.tsx'] } },
+      { extends: true, test: { name: 'node', environment: 'node', isolate: false, include: ['src/**/*.test.ts', 'test/*.test.ts'] } },
+      // The limits bound the waits for a real studio's answers on a loaded machine; nothing waits for them to pass.
+      {
+        extends: true,
+        test: {
+          name: 'components', environment: 'jsdom', isolate: false, include: ['test/components/**/*.test.tsx'], setupFiles: ['test/components/setup.ts'],
+          testTimeout: 30000, hookTimeout: 30000, expect: { poll: { timeout: 10000 } },
+        },
+      },
     ],
   },
 });

@@ -122,6 +122,24 @@ describe('high-to-low editor', () => {
     await expect.poll(order).toEqual(['say', 'print', 'move']);
   });
 
+  it('a variant\'s condition is picked from the objects, negated or removed; a command is removed by name', async () => {
+    const user = userEvent.setup();
+    const { rule, block } = await editAction(example('announcer'), 'go_to_hall');
+    let card = await rule('Rule 2: when point2 is charging_base');
+    const value = within(card).getByRole('combobox', { name: 'value' });
+    expect(within(value).getAllByRole('option').map((o) => o.textContent)).toEqual(['charging_base', 'hall_announce']);
+    await user.selectOptions(value, 'hall_announce');
+    card = await rule('Rule 2: when point2 is hall_announce');
+    expect(block()).toContain('High: move(point1, point2), $point2 is hall_announce\n');
+    await user.selectOptions(within(card).getByRole('combobox', { name: 'is or is not' }), 'is not');
+    card = await rule('Rule 2: when point2 is not hall_announce');
+    await user.click(within(card).getByRole('button', { name: 'Remove say' }));
+    await expect.poll(() => within(card).getAllByRole('listitem').map((li) => li.querySelector('code')?.textContent)).toEqual(['print', 'move']);
+    await user.click(within(card).getByRole('button', { name: 'Remove this condition' }));
+    expect(await rule('Rule 2: always')).toBeTruthy();
+    expect(block()).not.toContain('hall_announce');
+  });
+
   it('an action without a rule says so; "Add a rule" starts one as Figure 11 does', async () => {
     const user = userEvent.setup();
     const model = example('announcer');
