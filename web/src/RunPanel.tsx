@@ -32,10 +32,19 @@ export const STATUS_TEXT: Record<string, string> = {
 
 function SpeedChoice({ value, onChange, disabled, testid }: { value: Speed; onChange: (s: Speed) => void; disabled?: boolean; testid: string }) {
   return (
-    <span className="speed" role="radiogroup" aria-label="Speed of the simulated clock">
+    // A radio group as ARIA has it: one stop for Tab (the chosen speed), the arrow keys choose another.
+    <span className="speed" role="radiogroup" aria-label="Speed of the simulated clock"
+      onKeyDown={(e) => {
+        const step = e.key === 'ArrowRight' || e.key === 'ArrowDown' ? 1 : e.key === 'ArrowLeft' || e.key === 'ArrowUp' ? -1 : 0;
+        if (step === 0 || disabled) return;
+        e.preventDefault();
+        const next = (Math.max(0, SPEEDS.findIndex((s) => s.speed === value)) + step + SPEEDS.length) % SPEEDS.length;
+        onChange(SPEEDS[next].speed);
+        (e.currentTarget.children[next] as HTMLElement | undefined)?.focus();
+      }}>
       {SPEEDS.map((s) => (
         <button key={s.speed} role="radio" aria-checked={value === s.speed} className={value === s.speed ? 'active' : ''} title={s.title}
-          data-testid={`${testid}-${s.speed}`} disabled={disabled} onClick={() => onChange(s.speed)}>{s.label}</button>
+          tabIndex={value === s.speed ? 0 : -1} data-testid={`${testid}-${s.speed}`} disabled={disabled} onClick={() => onChange(s.speed)}>{s.label}</button>
       ))}
     </span>
   );
