@@ -25,6 +25,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev
   libcpp-httplib-dev libsqlite3-dev sqlite3 libssl-dev
+  libhowardhinnant-date-dev tzdata
   mosquitto mosquitto-clients libmosquitto-dev
   libzeroc-ice-dev zeroc-ice-compilers
   clang libclang-rt-14-dev

@@ -7,7 +7,8 @@
 // 2. Latency: one robot on the wall clock whose commands take no time; from
 //    request() to the robot's first command, K times: p50, p99.
 // 3. Memory: one robot, a simulated week (virtual clock) of 20 missions a
-//    day; the resident set size at the end of each day.
+//    day requested and 3 from its schedule.yaml; the resident set size at
+//    the end of each day.
 // Prints figures; asserts nothing (docs/benchmarks-service.md).
 #include <chrono>
 #include <condition_variable>
@@ -205,6 +206,12 @@ void latency(int runs) {
 
 void week(int days) {
     const auto project = make_project("week");
+    // Three occurrences a day come from the schedule, besides the requests.
+    std::ofstream(project / "schedule.yaml")
+        << "timezone: Europe/Madrid\nentries:\n"
+           "  - {id: menu, usecase: announcer, at: \"12:45\"}\n"
+           "  - {id: morning, usecase: announcer, at: \"09:00\", deadline: 60m}\n"
+           "  - {id: evening, usecase: announcer, at: \"21:00\", deadline: 60m}\n";
     robot::VirtualClock clock;
     service::ServiceOptions options;
     options.project = project;
@@ -212,7 +219,8 @@ void week(int days) {
     auto service = std::move(service::Service::open(options, clock)).value();
     auto robot = make_robot(clock, "durations: {default: 1s, move: 30s}\n");
     (void)service->add_robot({"r0", robot.link.get(), (project / "robots" / "clarc").string()});
-    std::printf("memory: one robot, 20 missions a day, run history and store on disk\n");
+    std::printf(
+        "memory: one robot, 20 missions a day and 3 from schedule.yaml, run history and store on disk\n");
     for (int day = 0; day < days; ++day) {
         const Time start = DAY + day * 24LL * 3'600'000;
         for (int i = 0; i < 20; ++i)

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/file.h"
+#include "service/yaml_error.h"
 #include "usecase/robot_profile.h"
 
 namespace optio::service {
@@ -39,15 +40,6 @@ UseCasePolicy ServiceConfig::policy_of(const std::string& use_case) const {
 
 namespace {
 
-Diagnostic config_error(std::string code, const std::string& file, const YAML::Mark& mark,
-                        std::string message) {
-    Diagnostic diagnostic;
-    diagnostic.code = std::move(code);
-    diagnostic.span = span_at(file, mark.line, mark.column);
-    diagnostic.message = std::move(message);
-    return diagnostic;
-}
-
 // Throws DiagnosticError; caught in parse_service_config.
 class ConfigReader {
 public:
@@ -79,7 +71,7 @@ public:
 private:
     [[noreturn]] void fail(const std::string& code, const YAML::Node& node,
                            const std::string& message) const {
-        throw DiagnosticError(config_error(code, file_, node.Mark(), message));
+        throw DiagnosticError(yaml_error(code, file_, node.Mark(), message));
     }
 
     std::string scalar(const YAML::Node& node, const std::string& what) const {
@@ -200,7 +192,7 @@ Result<ServiceConfig> parse_service_config(const std::string& text, const std::s
     } catch (const DiagnosticError& error) {
         return error.diagnostic();
     } catch (const YAML::Exception& error) {
-        return config_error("service.config-syntax", file, error.mark, "invalid YAML: " + error.msg);
+        return yaml_error("service.config-syntax", file, error.mark, "invalid YAML: " + error.msg);
     }
 }
 

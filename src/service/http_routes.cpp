@@ -24,9 +24,60 @@ HttpResponse json_response(int status, const json& body) {
 }
 
 int status_of(const std::string& code) {
-    if (code == "service.unknown-mission") return 404;
-    if (code == "service.mission-final" || code == "service.not-paused") return 409;
+    if (code == "service.unknown-mission" || code == "schedule.unknown-entry") return 404;
+    if (code == "service.mission-final" || code == "service.not-paused" || code == "schedule.duplicate-id")
+        return 409;
+    if (code == "schedule.write-failed") return 500;
     return 400;
+}
+
+HttpResponse entry_answer(const Result<ScheduleEntry>& result, int status) {
+    if (!result.ok())
+        return error_response(status_of(first_error(result.diagnostics()).code), result.diagnostics());
+    return json_response(status, {{"entry", to_json(*result)}});
+}
+
+json occurrence_json(const ScheduledOccurrence& occurrence) {
+    return {{"entry", occurrence.entry},
+            {"at", iso_text(occurrence.at)},
+            {"usecase", occurrence.use_case},
+            {"label", occurrence.label},
+            {"robot", occurrence.robot.empty() ? json(nullptr) : json(occurrence.robot)},
+            {"mission", occurrence.mission ? json(occurrence.mission) : json(nullptr)},
+            {"state", occurrence.state}};
+}
+
+// ?from=ISO&to=ISO: absent is the default (today in the schedule's zone); malformed is refused.
+std::optional<Diagnostic> window_of(const HttpRequest& request, std::optional<Time>& from,
+                                    std::optional<Time>& to) {
+    for (const auto& [name, out] : {std::pair{"from", &from}, std::pair{"to", &to}}) {
+        const auto text = request.query_value(name);
+        if (text.empty()) continue;
+        *out = parse_iso_time(text);
+        if (!*out) {
+            Diagnostic diagnostic;
+            diagnostic.code = "schedule.bad-window";
+            diagnostic.span.file = std::string("?") + name;
+            diagnostic.message =
+                std::string(name) + ": expected a time with its zone such as 2026-12-17T00:00:00Z";
+            return diagnostic;
+        }
+    }
+    if (from && to && (*to <= *from || *to - *from > MAX_WINDOW_DAYS * 24LL * 3600 * 1000)) {
+        Diagnostic diagnostic;
+        diagnostic.code = "schedule.bad-window";
+        diagnostic.span.file = "?to";
+        diagnostic.message =
+            "to: expected after from, and at most " + std::to_string(MAX_WINDOW_DAYS) + " days later";
+        return diagnostic;
+    }
+    return std::nullopt;
+}
+
+HttpResponse refused(int status, Diagnostic diagnostic) {
+    DiagnosticList list;
+    list.add(std::move(diagnostic));
+    return error_response(status, list);
 }
 
 // "42" -> 42; nullopt for anything else (no sign, no leading zeros beyond "0", at most 18 digits).
@@ -155,6 +206,50 @@ std::vector<MountedRoute> http_routes(Service& service) {
                                service.events_since(static_cast<std::uint64_t>(after), timeout))
                               events.push_back(to_json(event));
                           return json_response(200, {{"events", events}});
+                      }});
+    routes.push_back(
+        {"GET",
+         {"api", "service", "schedule"},
+         0,
+         [&service](const HttpRequest& request, const std::vector<std::string>&, const json&) {
+             std::optional<Time> from;
+             std::optional<Time> to;
+             if (auto bad = window_of(request, from, to)) return refused(400, *bad);
+             const auto view = service.schedule(from, to);
+             json entries = json::array();
+             for (const auto& entry : view.entries) entries.push_back(to_json(entry));
+             json occurrences = json::array();
+             for (const auto& occurrence : view.occurrences)
+                 occurrences.push_back(occurrence_json(occurrence));
+             return json_response(
+                 200, {{"timezone", view.timezone}, {"entries", entries}, {"occurrences", occurrences}});
+         }});
+    routes.push_back({"POST",
+                      {"api", "service", "schedule", "entries"},
+                      REQUEST_BODY_LIMIT,
+                      [&service](const HttpRequest&, const std::vector<std::string>&, const json& body) {
+                          auto entry = entry_from_json(body);
+                          if (!entry.ok()) return error_response(400, entry.diagnostics());
+                          return entry_answer(service.add_schedule_entry(std::move(entry).value()), 201);
+                      }});
+    routes.push_back(
+        {"PUT",
+         {"api", "service", "schedule", "entries", "{}"},
+         REQUEST_BODY_LIMIT,
+         [&service](const HttpRequest&, const std::vector<std::string>& params, const json& body) {
+             auto entry = entry_from_json(body);
+             if (!entry.ok()) return error_response(400, entry.diagnostics());
+             return entry_answer(service.replace_schedule_entry(params[0], std::move(entry).value()), 200);
+         }});
+    routes.push_back({"DELETE",
+                      {"api", "service", "schedule", "entries", "{}"},
+                      0,
+                      [&service](const HttpRequest&, const std::vector<std::string>& params, const json&) {
+                          const auto removed = service.remove_schedule_entry(params[0]);
+                          if (!removed.ok())
+                              return error_response(status_of(first_error(removed.diagnostics()).code),
+                                                    removed.diagnostics());
+                          return json_response(200, {{"deleted", *removed}});
                       }});
     return routes;
 }

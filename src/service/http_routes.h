@@ -10,6 +10,10 @@
 //   POST /api/service/missions/{id}/cancel | pause | resume
 //   POST /api/service/missions/{id}/priority  {"priority": N}
 //   GET  /api/service/events?after=SEQ&wait=S events after SEQ (waits up to S seconds, at most 10, for one)
+//   GET    /api/service/schedule?from=ISO&to=ISO   entries and their occurrences (default: today)
+//   POST   /api/service/schedule/entries           add one (201)
+//   PUT    /api/service/schedule/entries/{id}      replace one
+//   DELETE /api/service/schedule/entries/{id}
 // Service events also go to the studio's /api/events stream as `event: service`.
 #pragma once
 

@@ -131,6 +131,21 @@ Result<std::unique_ptr<Service>> Service::open(ServiceOptions options, robot::Cl
         if (!history.ok()) return history.diagnostics();
         service->history_ = std::move(history).value();
     }
+    {
+        std::lock_guard lock(service->mutex_);
+        service->up_since_ = service->now();
+    }
+    service->schedule_path_ = (service->options_.project / "schedule.yaml").string();
+    auto schedule = read_schedule(service->schedule_path_, [&service](const ScheduleEntry& entry) {
+        auto loaded = service->load(entry.request, {});
+        return loaded.ok() ? DiagnosticList{} : loaded.diagnostics();
+    });
+    if (!schedule.ok()) return schedule.diagnostics();
+    {
+        std::lock_guard lock(service->mutex_);
+        service->schedule_ = std::move(schedule).value();
+        service->open_schedule_locked();
+    }
     if (service->config_.idle) {
         MissionRequest idle;
         idle.use_case = service->config_.idle->use_case;
@@ -373,9 +388,7 @@ Result<MissionRecord> Service::check(MissionRequest request) {
     MissionRecord mission;
     mission.request = request;
     mission.priority = request.priority.value_or(policy.priority);
-    mission.label = !request.label.empty()       ? request.label
-                    : !request.requester.empty() ? policy.label + " for " + request.requester
-                                                 : policy.label;
+    mission.label = label_of_locked(request);
     mission.estimate_ms = estimate_of(request.use_case);
     mission.accepted_at = now();
     bool any_capable = false;
@@ -406,6 +419,18 @@ Result<MissionRecord> Service::check(MissionRequest request) {
         }
     }
     return mission;
+}
+
+std::string Service::label_of_locked(const MissionRequest& request) const {
+    const auto policy = config_.policy_of(request.use_case);
+    return !request.label.empty()       ? request.label
+           : !request.requester.empty() ? policy.label + " for " + request.requester
+                                        : policy.label;
+}
+
+bool Service::serves_locked(const std::string& robot) const {
+    return std::any_of(slots_.begin(), slots_.end(),
+                       [&](const auto& slot) { return slot->spec.name == robot; });
 }
 
 Result<MissionRecord> Service::request(MissionRequest request) {
@@ -761,6 +786,7 @@ bool Service::step(Slot& slot) {
     {
         std::lock_guard lock(mutex_);
         const Time at = now();
+        review_schedule_locked(at);
         review_deadlines_locked(at);
         if (!slot.online || stopping_) return false;
         MissionRecord* next = next_for_locked(slot, at);
@@ -1025,6 +1051,7 @@ Time Service::next_wake_locked(Time horizon) const {
         for (const auto& at : {mission.request.earliest_start, mission.request.deadline})
             if (at && *at > now()) wake = std::min(wake, *at);
     }
+    if (next_due_ && *next_due_ > now()) wake = std::min(wake, *next_due_);
     return wake;
 }
 

@@ -44,6 +44,7 @@
 #include "robot/robot_link.h"
 #include "service/config.h"
 #include "service/mission.h"
+#include "service/schedule.h"
 
 namespace optio::executor {
 class Execution;
@@ -78,6 +79,23 @@ struct RobotView {
     std::map<std::string, std::string> variables;  // as the robot last reported them
 };
 
+// One occurrence of a schedule entry, as GET /api/service/schedule lists it.
+struct ScheduledOccurrence {
+    std::string entry;
+    Time at = 0;
+    std::string use_case;
+    std::string label;
+    std::string robot;         // the entry's or the mission's robot, "" for any
+    std::int64_t mission = 0;  // the mission it created, 0 if none
+    std::string state;         // upcoming, created, skipped, excepted
+};
+
+struct ScheduleView {
+    std::string timezone;
+    std::vector<ScheduleEntry> entries;
+    std::vector<ScheduledOccurrence> occurrences;
+};
+
 class Service {
 public:
     [[nodiscard]] static Result<std::unique_ptr<Service>> open(ServiceOptions options, robot::Clock& clock);
@@ -106,6 +124,18 @@ public:
                                                          std::chrono::milliseconds timeout);
     void subscribe(std::function<void(const ServiceEvent&)> subscriber);
 
+    // PROJECT/schedule.yaml (service/schedule.h). The window defaults to today,
+    // 00:00 to 24:00 in the schedule's zone. An occurrence before the entry
+    // existed (or before the service first ran) is not listed.
+    [[nodiscard]] ScheduleView schedule(std::optional<Time> from = std::nullopt,
+                                        std::optional<Time> to = std::nullopt) const;
+    // Checked like a mission request, written to schedule.yaml, in force at once.
+    // Errors: the request's (service.unknown-use-case, usecase.*, ...), schedule.duplicate-id,
+    // schedule.unknown-entry, schedule.bad-id, schedule.bad-zone, schedule.write-failed.
+    [[nodiscard]] Result<ScheduleEntry> add_schedule_entry(ScheduleEntry entry);
+    [[nodiscard]] Result<ScheduleEntry> replace_schedule_entry(const std::string& id, ScheduleEntry entry);
+    [[nodiscard]] Result<std::string> remove_schedule_entry(const std::string& id);
+
     [[nodiscard]] Time now() const;
     [[nodiscard]] const ServiceConfig& config() const { return config_; }
 
@@ -126,6 +156,25 @@ private:
     [[nodiscard]] Result<std::shared_ptr<const executor::LoadedMission>> load(const MissionRequest& request,
                                                                               const std::string& profile_dir);
     [[nodiscard]] Result<MissionRecord> check(MissionRequest request);
+    [[nodiscard]] std::string label_of_locked(const MissionRequest& request) const;
+    [[nodiscard]] bool serves_locked(const std::string& robot) const;
+
+    // Schedules (service_schedule.cpp).
+    void open_schedule_locked();
+    [[nodiscard]] Result<ScheduleEntry> checked_entry(ScheduleEntry entry);
+    [[nodiscard]] Result<ScheduleEntry> save_schedule_locked(Schedule schedule, const ScheduleEntry& changed,
+                                                             const std::string& verb);
+    // Replaces the entry `id` (or removes it, with no replacement) and saves the schedule.
+    [[nodiscard]] Result<ScheduleEntry> edit_entry_locked(const std::string& id,
+                                                          const ScheduleEntry* replacement);
+    // Creates the missions of the occurrences come due since the last review; after downtime, by each
+    // entry's after_downtime policy.
+    // force_horizon: store the horizon even when nothing came due (before an edit).
+    void review_schedule_locked(Time now, bool force_horizon = false);
+    void create_scheduled_locked(const ScheduleEntry& entry, Time at, const std::string& note);
+    void skip_scheduled_locked(const ScheduleEntry& entry, Time at, const std::string& why);
+    void arm_schedule_timer_locked();
+    [[nodiscard]] std::string when_text_locked(const ScheduleEntry& entry, Time at) const;
     [[nodiscard]] bool capable(const Slot& slot, const std::string& use_case) const;
     [[nodiscard]] std::int64_t estimate_of(const std::string& use_case) const;
     // Finds the mission, applies `change` under the lock (a diagnostic refuses it), then tells everyone.
@@ -172,6 +221,13 @@ private:
     std::vector<ServiceEvent> events_;  // the most recent, for events_since
     std::vector<ServiceEvent> outbox_;  // not yet given to subscribers
     std::vector<robot::TimerId> timers_;
+    Schedule schedule_;
+    std::string schedule_path_;
+    std::map<std::pair<std::string, Time>, std::pair<std::string, std::int64_t>> handled_;  // state, mission
+    Time schedule_horizon_ = 0;     // occurrences up to here were handled
+    Time up_since_ = 0;             // when this service opened: occurrences before it were due while down
+    Time schedule_timer_at_ = 0;    // the latest timer armed for an occurrence
+    std::optional<Time> next_due_;  // the next occurrence not excepted
     bool stopping_ = false;
     bool started_ = false;
 

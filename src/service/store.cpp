@@ -26,6 +26,8 @@ CREATE TABLE IF NOT EXISTS estimates (use_case TEXT PRIMARY KEY, ms INTEGER NOT 
 CREATE TABLE IF NOT EXISTS events (seq INTEGER PRIMARY KEY, at INTEGER NOT NULL, kind TEXT NOT NULL,
                                    mission INTEGER NOT NULL, robot TEXT NOT NULL, message TEXT NOT NULL);
 CREATE TABLE IF NOT EXISTS meta (key TEXT PRIMARY KEY, value TEXT NOT NULL);
+CREATE TABLE IF NOT EXISTS occurrences (entry TEXT NOT NULL, at INTEGER NOT NULL, state TEXT NOT NULL,
+                                        mission INTEGER NOT NULL, PRIMARY KEY (entry, at));
 )sql";
 
 }  // namespace
@@ -163,6 +165,36 @@ std::vector<ServiceEvent> MissionStore::events(std::uint64_t after, std::size_t 
 std::uint64_t MissionStore::last_sequence() const {
     Statement statement(db_, "SELECT COALESCE(MAX(seq), 0) FROM events");
     return statement.step() ? static_cast<std::uint64_t>(statement.integer(0)) : 0;
+}
+
+void MissionStore::save_scheduled(const MissionRecord& mission, Time at) {
+    exec("BEGIN IMMEDIATE;");
+    try {
+        save(mission);
+        Statement statement(
+            db_, "INSERT INTO occurrences (entry, at, state, mission) VALUES (?, ?, 'created', ?)");
+        statement.bind(1, mission.schedule_entry).bind(2, at).bind(3, mission.id);
+        statement.step();
+        exec("COMMIT;");
+    } catch (...) {
+        exec("ROLLBACK;");
+        throw;
+    }
+}
+
+void MissionStore::save_skipped(const std::string& entry, Time at) {
+    Statement statement(
+        db_, "INSERT OR IGNORE INTO occurrences (entry, at, state, mission) VALUES (?, ?, 'skipped', 0)");
+    statement.bind(1, entry).bind(2, at);
+    statement.step();
+}
+
+std::vector<MissionStore::StoredOccurrence> MissionStore::occurrences() const {
+    std::vector<StoredOccurrence> out;
+    Statement statement(db_, "SELECT entry, at, state, mission FROM occurrences ORDER BY at, entry");
+    while (statement.step())
+        out.push_back({statement.text(0), statement.integer(1), statement.text(2), statement.integer(3)});
+    return out;
 }
 
 void MissionStore::set_meta(const std::string& key, const std::string& value) {

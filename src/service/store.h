@@ -7,7 +7,9 @@
 //
 // Tables: missions(id, state, robot, record JSON), worlds(robot, facts JSON),
 // estimates(use_case, ms), events(seq, at, kind, mission, robot, message),
-// meta(key, value).
+// meta(key, value), occurrences(entry, at, state, mission): which occurrence
+// of which schedule entry was created (in the same transaction as its
+// mission) or skipped, so none is acted on twice.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +47,17 @@ public:
     void append(const ServiceEvent& event);
     [[nodiscard]] std::vector<ServiceEvent> events(std::uint64_t after, std::size_t limit) const;
     [[nodiscard]] std::uint64_t last_sequence() const;
+
+    // A schedule's occurrence, handled: `mission` and its occurrence in one transaction.
+    struct StoredOccurrence {
+        std::string entry;
+        Time at = 0;
+        std::string state;  // created, skipped
+        std::int64_t mission = 0;
+    };
+    void save_scheduled(const MissionRecord& mission, Time at);  // entry: mission.schedule_entry
+    void save_skipped(const std::string& entry, Time at);
+    [[nodiscard]] std::vector<StoredOccurrence> occurrences() const;
 
     void set_meta(const std::string& key, const std::string& value);
     [[nodiscard]] std::string meta(const std::string& key) const;

@@ -22,6 +22,31 @@ inline constexpr Time DAY = 1'797'465'600'000;
     return DAY + (hour * 60LL + minute) * 60'000;
 }
 
+// The compressed days' service.yaml: the announcer preempts, the call queues, charging when idle
+// and first when the battery is below 20.
+inline constexpr const char* HOME_DAY_SERVICE = R"(usecases:
+  announcer: {priority: 5, policy: preempt, estimate: 10m}
+  videocall: {priority: 3, policy: queue, estimate: 15m}
+  reminder: {priority: 2, policy: queue, estimate: 10m, label: medication round}
+  charge: {estimate: 5m}
+idle:
+  usecase: charge
+  when: battery_level < 20
+)";
+
+// Their robot: moves take 2 min, the battery drops to 15 at 15:00.
+inline constexpr const char* HOME_DAY_SCENARIO = R"(durations:
+  default: 10s
+  print: 1s
+  move: 2m
+  say: 50s
+variables:
+  battery_level: 80
+events:
+  - when: {at: 54000s}
+    set: {battery_level: 15}
+)";
+
 // A fresh folder with usecases/{announcer,videocall,reminder,charge}.yaml,
 // robots/clarc and the given service.yaml text.
 [[nodiscard]] std::filesystem::path make_home(const std::string& name, const std::string& service_yaml);

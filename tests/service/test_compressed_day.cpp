@@ -11,28 +11,6 @@
 namespace optio::service::testing {
 namespace {
 
-constexpr const char* HOME_SERVICE = R"(usecases:
-  announcer: {priority: 5, policy: preempt, estimate: 10m}
-  videocall: {priority: 3, policy: queue, estimate: 15m}
-  reminder: {priority: 2, policy: queue, estimate: 10m, label: medication round}
-  charge: {estimate: 5m}
-idle:
-  usecase: charge
-  when: battery_level < 20
-)";
-
-constexpr const char* DAY_SCENARIO = R"(durations:
-  default: 10s
-  print: 1s
-  move: 2m
-  say: 50s
-variables:
-  battery_level: 80
-events:
-  - when: {at: 54000s}
-    set: {battery_level: 15}
-)";
-
 MissionRequest announcer() {
     MissionRequest request;
     request.use_case = "announcer";
@@ -77,8 +55,8 @@ MissionRequest medication() {
 class CompressedDay : public ::testing::Test {
 protected:
     void SetUp() override {
-        home_ = make_home("day", HOME_SERVICE);
-        robot_ = std::make_unique<SimRobot>(clock_, DAY_SCENARIO);
+        home_ = make_home("day", HOME_DAY_SERVICE);
+        robot_ = std::make_unique<SimRobot>(clock_, HOME_DAY_SCENARIO);
         service_ = open_service(home_, clock_, &log_);
         ASSERT_TRUE(service_);
         ASSERT_TRUE(add_robot(*service_, "clarc1", *robot_->link, home_));

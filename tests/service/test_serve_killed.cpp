@@ -10,6 +10,7 @@
 
 #include "../robot/links/broker.h"
 #include "home.h"
+#include "service/arbiter.h"
 
 namespace optio::service::testing {
 namespace {
@@ -112,6 +113,80 @@ TEST_F(ServeKilled, KilledMidMissionThenRestartedLosesNothingAndRepeatsNothing) 
     EXPECT_EQ(count(all, "progress", "(say_menu hall_announce)"), 2) << all.dump(1);
     EXPECT_EQ(count(all, "started", "started announcer for the kitchen"), 1) << all.dump(1);
     EXPECT_EQ(count(all, "resumed", "resumed announcer for the kitchen"), 1) << all.dump(1);
+}
+
+// The wall clock's now, in ms since the epoch, as the service reads it.
+Time wall_now() {
+    return std::chrono::duration_cast<std::chrono::milliseconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+}
+
+TEST_F(ServeKilled, KilledWithAScheduleThenRestartedCreatesNoOccurrenceTwice) {
+    ASSERT_TRUE(fs::exists(OPTIO));
+    const std::string soon = "  - {id: soon, usecase: announcer, label: soon round, once: \"" +
+                             iso_text(wall_now() + 3000) + "\", after_downtime: {late: 10m}}\n";
+    std::ofstream(home_ / "schedule.yaml") << "entries:\n" << soon;
+    start_service();
+    // The scheduled mission's first action done (a safe point stored), then kill -9.
+    ASSERT_TRUE(wait_until(
+        [&] {
+            return count(events(), "progress", "soon round: done: (move charging_base hall_announce)") >= 1;
+        },
+        std::chrono::seconds(30)))
+        << serve_->output() << events().dump(1);
+    serve_->signal(SIGKILL);
+    EXPECT_EQ(serve_->wait(), 128 + SIGKILL);
+
+    // While it is down, two one-off entries come due: one may run late, one is skipped (the default).
+    const Time due = wall_now() + 1500;  // written to the second: still after the kill
+    std::ofstream(home_ / "schedule.yaml")
+        << "entries:\n"
+        << soon << "  - {id: late-one, usecase: announcer, label: late round, once: \"" << iso_text(due)
+        << "\", after_downtime: {late: 10m}}\n"
+        << "  - {id: skip-one, usecase: announcer, label: skipped round, once: \"" << iso_text(due)
+        << "\"}\n";
+    // Their time passes while the service is down.
+    ASSERT_TRUE(wait_until([&] { return wall_now() > due + 1000; }));
+
+    start_service();
+    const auto by_entry = [&](const std::string& entry) {
+        std::vector<json> out;
+        const auto missions = get("/api/service/missions")["missions"];
+        for (const auto& mission : missions)
+            if (mission["schedule_entry"] == entry) out.push_back(mission);
+        return out;
+    };
+    ASSERT_TRUE(wait_until(
+        [&] {
+            const auto soon_missions = by_entry("soon");
+            const auto late_missions = by_entry("late-one");
+            return soon_missions.size() == 1 && soon_missions[0]["state"] == "done" &&
+                   late_missions.size() == 1 && late_missions[0]["state"] == "done";
+        },
+        std::chrono::seconds(60)))
+        << serve_->output() << events().dump(1);
+    const auto all = events();
+    EXPECT_EQ(by_entry("soon").size(), 1U) << all.dump(1);
+    EXPECT_EQ(by_entry("soon")[0]["runs"], 2) << all.dump(1);  // resumed after the kill, not made again
+    EXPECT_EQ(by_entry("skip-one").size(), 0U) << all.dump(1);
+    EXPECT_EQ(count(all, "scheduled", "(entry soon"), 1) << all.dump(1);
+    EXPECT_EQ(count(all, "interrupted", "soon round was running when the service stopped"), 1) << all.dump(1);
+    EXPECT_EQ(
+        count(all, "scheduled", "(entry late-one, priority 0) late: the service was down when it was due"), 1)
+        << all.dump(1);
+    EXPECT_EQ(count(all, "skipped",
+                    "(entry skip-one): the service was down when it was due (after_downtime: skip)"),
+              1)
+        << all.dump(1);
+    // Each occurrence's state in the schedule.
+    const auto schedule = get("/api/service/schedule?from=" + iso_text(due - 3'600'000) +
+                              "&to=" + iso_text(due + 3'600'000))["occurrences"];
+    std::map<std::string, std::string> states;
+    for (const auto& occurrence : schedule) states[occurrence["entry"]] = occurrence["state"];
+    EXPECT_EQ(states["soon"], "created") << schedule.dump(1);
+    EXPECT_EQ(states["late-one"], "created") << schedule.dump(1);
+    EXPECT_EQ(states["skip-one"], "skipped") << schedule.dump(1);
 }
 
 TEST_F(ServeKilled, BadRequestsGetAClearErrorAndTheServiceKeepsServing) {
