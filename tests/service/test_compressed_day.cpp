@@ -2,7 +2,12 @@
 // an urgent call that preempts it at a safe point (the announcer resumed by
 // replanning), a video call for Ana at 12:50 that waits for the announcer, a
 // medication round that misses its deadline (reported before it passes), and
-// charging when idle and when the battery runs low.
+// charging when idle and when the battery runs low. The day is told twice:
+// with every mission requested (times in UTC), and with the announcer and the
+// medication round coming from a home in Madrid's schedule.yaml (local times,
+// UTC+1 in December), where the next day brings the menu again, once.
+#include <fstream>
+
 #include <gtest/gtest.h>
 
 #include "home.h"
@@ -11,42 +16,60 @@
 namespace optio::service::testing {
 namespace {
 
-MissionRequest announcer() {
+constexpr Time HOUR = 3'600'000;
+
+constexpr const char* HOME_SCHEDULE = R"(# The home's day, in Madrid.
+timezone: Europe/Madrid
+entries:
+  - id: menu
+    usecase: announcer
+    label: announcer
+    requester: the kitchen
+    at: "12:45"
+  - id: medication-noon
+    usecase: reminder
+    label: medication round
+    at: "12:50"
+    deadline: 10m
+)";
+
+// The day's missions, their times `shift` after the UTC ones.
+MissionRequest announcer(Time shift) {
     MissionRequest request;
     request.use_case = "announcer";
-    request.earliest_start = at(12, 45);
+    request.earliest_start = at(12, 45) + shift;
     request.requester = "the kitchen";
     request.label = "announcer";
     return request;
 }
 
-MissionRequest call_for_ana() {
+MissionRequest call_for_ana(Time shift) {
     MissionRequest request;
     request.use_case = "videocall";
     request.objects = {"ana:patient"};
     request.init = {"(in_hall ana hall_tv)", "(current_patient ana)"};
     request.goals = {"(attended ana)"};
-    request.earliest_start = at(12, 50);
+    request.earliest_start = at(12, 50) + shift;
     request.requester = "ana's family";
     request.label = "videocall for ana";
     return request;
 }
 
-MissionRequest urgent_call() {
+MissionRequest urgent_call(Time shift) {
     MissionRequest request;
     request.use_case = "videocall";
     request.priority = 9;
-    request.earliest_start = at(12, 47);
+    request.earliest_start = at(12, 47) + shift;
     request.requester = "the doctor";
     request.label = "urgent call";
     return request;
 }
 
-MissionRequest medication() {
+MissionRequest medication(Time shift) {
     MissionRequest request;
     request.use_case = "reminder";
-    request.earliest_start = at(12, 50);
-    request.deadline = at(13, 0);
+    request.earliest_start = at(12, 50) + shift;
+    request.deadline = at(13, 0) + shift;
     request.requester = "the nurse station";
     request.label = "medication round";
     return request;
@@ -54,8 +77,10 @@ MissionRequest medication() {
 
 class CompressedDay : public ::testing::Test {
 protected:
-    void SetUp() override {
-        home_ = make_home("day", HOME_DAY_SERVICE);
+    // The home, with its schedule.yaml when given.
+    void open(const char* schedule = nullptr) {
+        home_ = make_home(schedule ? "schedule-day" : "day", HOME_DAY_SERVICE);
+        if (schedule) std::ofstream(home_ / "schedule.yaml") << schedule;
         robot_ = std::make_unique<SimRobot>(clock_, HOME_DAY_SCENARIO);
         service_ = open_service(home_, clock_, &log_);
         ASSERT_TRUE(service_);
@@ -71,6 +96,66 @@ protected:
         EXPECT_TRUE(accepted.ok()) << (accepted.ok() ? "" : accepted.diagnostics().items().front().message);
         return accepted.ok() ? accepted->id : 0;
     }
+    Time at_of(int index) const { return log_.events[static_cast<std::size_t>(index)].at; }
+    std::vector<MissionRecord> made_by(const std::string& entry) const {
+        std::vector<MissionRecord> out;
+        for (const auto& mission : service_->missions())
+            if (mission.schedule_entry == entry) out.push_back(mission);
+        return out;
+    }
+
+    // Every start, preemption and resumption of the day, its times `shift` after the UTC ones.
+    void expect_the_day(Time shift) {
+        const auto trace = log_.text();
+        // Charging first: nothing is ready at midnight.
+        const int idle_charge = log_.find("started", "started charge on clarc1");
+        ASSERT_GE(idle_charge, 0) << trace;
+        EXPECT_LT(at_of(idle_charge), at(12, 45) + shift);
+
+        // The announcer at 12:45, preempted at a safe point for the urgent call, then resumed.
+        const int started = log_.find("started", "started announcer on clarc1");
+        ASSERT_GE(started, 0) << trace;
+        EXPECT_EQ(at_of(started), at(12, 45) + shift) << trace;
+        const int preempting = log_.find("preempting", "urgent call (priority 9) takes over from announcer");
+        const int preempted = log_.find("preempted", "announcer suspended");
+        const int urgent = log_.find("started", "started urgent call");
+        const int resumed =
+            log_.find("resumed", "resumed announcer on clarc1, replanning from the observed state");
+        ASSERT_GE(preempting, 0) << trace;
+        EXPECT_EQ(at_of(preempting), at(12, 47) + shift) << trace;
+        ASSERT_GT(preempted, preempting) << trace;
+        // The safe point: the running action (print 1 s, then move 2 min) ended first.
+        EXPECT_EQ(at_of(preempted), at(12, 47) + shift + 1'000) << trace;
+        ASSERT_GT(urgent, preempted) << trace;
+        ASSERT_GT(resumed, urgent) << trace;
+
+        // Ana's call waits for the announcer, and says why.
+        const int waits = log_.find("waits", "videocall for ana waits: announcer has priority until");
+        ASSERT_GE(waits, 0) << trace;
+        EXPECT_GT(waits, resumed) << trace;
+        const int ana = log_.find("started", "started videocall for ana");
+        ASSERT_GT(ana, waits) << trace;
+        EXPECT_GT(ana, log_.find("finished", "announcer done")) << trace;
+
+        // The medication round: reported at risk before its deadline, then missed.
+        const int risk = log_.find("deadline_at_risk", "medication round cannot meet its deadline");
+        const int missed = log_.find("missed", "medication round missed");
+        ASSERT_GE(risk, 0) << trace;
+        ASSERT_GT(missed, risk) << trace;
+        EXPECT_LT(at_of(risk), at(13, 0) + shift);
+        EXPECT_EQ(at_of(missed), at(13, 0) + shift) << trace;
+
+        // Low battery at 15:00 UTC: charging before anything else.
+        const int low = log_.find("idle", "charge first: battery_level < 20");
+        ASSERT_GE(low, 0) << trace;
+        EXPECT_EQ(at_of(low), at(15, 0)) << trace;
+
+        // The menu was said once: the resumed announcer did not start over.
+        int menus = 0;
+        for (const auto& line : log_.of("progress"))
+            menus += line.find("(say_menu hall_announce)") != std::string::npos;
+        EXPECT_EQ(menus, 1) << trace;
+    }
 
     robot::VirtualClock clock_;
     std::filesystem::path home_;
@@ -80,67 +165,61 @@ protected:
 };
 
 TEST_F(CompressedDay, EveryStartPreemptionAndResumptionIsInTheEventStream) {
-    const auto announcer_id = accept(announcer());
-    const auto ana_id = accept(call_for_ana());
-    const auto urgent_id = accept(urgent_call());
-    const auto medication_id = accept(medication());
+    open();
+    const auto announcer_id = accept(announcer(0));
+    const auto ana_id = accept(call_for_ana(0));
+    const auto urgent_id = accept(urgent_call(0));
+    const auto medication_id = accept(medication(0));
     service_->run_until(at(16, 0));
     const auto trace = log_.text();
-
-    // Charging first: nothing is ready at midnight.
-    const int idle_charge = log_.find("started", "started charge on clarc1");
-    ASSERT_GE(idle_charge, 0) << trace;
-    EXPECT_LT(log_.events[static_cast<std::size_t>(idle_charge)].at, at(12, 45));
-
-    // The announcer at 12:45, preempted at a safe point for the urgent call, then resumed.
-    const int started = log_.find("started", "started announcer on clarc1");
-    ASSERT_GE(started, 0) << trace;
-    EXPECT_EQ(log_.events[static_cast<std::size_t>(started)].at, at(12, 45)) << trace;
-    const int preempting = log_.find("preempting", "urgent call (priority 9) takes over from announcer");
-    const int preempted = log_.find("preempted", "announcer suspended");
-    const int urgent = log_.find("started", "started urgent call");
-    const int resumed =
-        log_.find("resumed", "resumed announcer on clarc1, replanning from the observed state");
-    ASSERT_GE(preempting, 0) << trace;
-    EXPECT_EQ(log_.events[static_cast<std::size_t>(preempting)].at, at(12, 47)) << trace;
-    ASSERT_GT(preempted, preempting) << trace;
-    // The safe point: the running action (print 1 s, then move 2 min) ended first.
-    EXPECT_EQ(log_.events[static_cast<std::size_t>(preempted)].at, at(12, 47) + 1'000) << trace;
-    ASSERT_GT(urgent, preempted) << trace;
-    ASSERT_GT(resumed, urgent) << trace;
-
-    // Ana's call waits for the announcer, and says why.
-    const int waits = log_.find("waits", "videocall for ana waits: announcer has priority until");
-    ASSERT_GE(waits, 0) << trace;
-    EXPECT_GT(waits, resumed) << trace;
-    const int ana = log_.find("started", "started videocall for ana");
-    ASSERT_GT(ana, waits) << trace;
-    EXPECT_GT(ana, log_.find("finished", "announcer done")) << trace;
-
-    // The medication round: reported at risk before its deadline, then missed.
-    const int risk = log_.find("deadline_at_risk", "medication round cannot meet its deadline 13:00");
-    const int missed = log_.find("missed", "medication round missed");
-    ASSERT_GE(risk, 0) << trace;
-    ASSERT_GT(missed, risk) << trace;
-    EXPECT_LT(log_.events[static_cast<std::size_t>(risk)].at, at(13, 0));
-    EXPECT_EQ(log_.events[static_cast<std::size_t>(missed)].at, at(13, 0)) << trace;
-
-    // Low battery at 15:00: charging before anything else.
-    const int low = log_.find("idle", "charge first: battery_level < 20");
-    ASSERT_GE(low, 0) << trace;
-    EXPECT_EQ(log_.events[static_cast<std::size_t>(low)].at, at(15, 0)) << trace;
+    expect_the_day(0);
+    EXPECT_GE(log_.find("deadline_at_risk", "medication round cannot meet its deadline 13:00"), 0) << trace;
 
     EXPECT_EQ(service_->mission(announcer_id)->state, MissionState::done) << trace;
     EXPECT_EQ(service_->mission(announcer_id)->runs, 2);
     EXPECT_EQ(service_->mission(urgent_id)->state, MissionState::done) << trace;
     EXPECT_EQ(service_->mission(ana_id)->state, MissionState::done) << trace;
     EXPECT_EQ(service_->mission(medication_id)->state, MissionState::missed) << trace;
+}
 
-    // The menu was said once: the resumed announcer did not start over.
-    int menus = 0;
-    for (const auto& line : log_.of("progress"))
-        menus += line.find("(say_menu hall_announce)") != std::string::npos;
-    EXPECT_EQ(menus, 1) << trace;
+TEST_F(CompressedDay, ScheduledMenuAndMedicationRoundAmongRequestedCalls) {
+    open(HOME_SCHEDULE);
+    const Time madrid = -HOUR;  // 12:45 in Madrid is 11:45 UTC
+    const auto ana_id = accept(call_for_ana(madrid));
+    const auto urgent_id = accept(urgent_call(madrid));
+    service_->run_until(at(16, 0));
+    const auto trace = log_.text();
+    expect_the_day(madrid);
+
+    // The menu and the round come from the schedule, at their local times.
+    const int menu = log_.find("scheduled", "scheduled announcer for 12:45 Europe/Madrid (entry menu");
+    ASSERT_GE(menu, 0) << trace;
+    EXPECT_EQ(at_of(menu), at(11, 45)) << trace;
+    EXPECT_LT(menu, log_.find("started", "started announcer on clarc1")) << trace;
+    const int round = log_.find("scheduled",
+                                "scheduled medication round for 12:50 Europe/Madrid (entry medication-noon, "
+                                "priority 2, deadline 13:00 Europe/Madrid)");
+    ASSERT_GE(round, 0) << trace;
+    EXPECT_EQ(at_of(round), at(11, 50)) << trace;
+    EXPECT_LT(round, log_.find("deadline_at_risk", "medication round cannot meet its deadline")) << trace;
+
+    const auto menus = made_by("menu");
+    ASSERT_EQ(menus.size(), 1U) << trace;
+    EXPECT_EQ(menus[0].state, MissionState::done) << trace;
+    EXPECT_EQ(menus[0].runs, 2);
+    EXPECT_EQ(menus[0].request.earliest_start, at(11, 45));
+    const auto rounds = made_by("medication-noon");
+    ASSERT_EQ(rounds.size(), 1U);
+    EXPECT_EQ(rounds[0].state, MissionState::missed);
+    EXPECT_EQ(rounds[0].request.deadline, at(12, 0));
+    EXPECT_EQ(service_->mission(urgent_id)->state, MissionState::done) << trace;
+    EXPECT_EQ(service_->mission(ana_id)->state, MissionState::done) << trace;
+
+    // The next day: the menu once more, at 12:45 local.
+    service_->run_until(at(24 + 12, 0));
+    ASSERT_EQ(made_by("menu").size(), 2U) << log_.text();
+    EXPECT_EQ(made_by("menu")[1].request.earliest_start, at(24 + 11, 45));
+    EXPECT_EQ(log_.of("scheduled").size(), 4U) << log_.text();
 }
 
 }  // namespace
