@@ -455,7 +455,21 @@ std::string schedule_yaml(const Schedule& schedule) {
     YAML::Emitter out;
     out << YAML::BeginMap << YAML::Key << "timezone" << YAML::Value << schedule.timezone;
     out << YAML::Key << "entries" << YAML::Value << YAML::BeginSeq;
-    for (const auto& entry : schedule.entries) emit_json(out, to_json(entry));
+    for (const auto& entry : schedule.entries) {
+        // The id and the use case first, so the file reads as a list of what is scheduled.
+        auto fields = to_json(entry);
+        out << YAML::BeginMap;
+        for (const auto* key : {"id", "usecase"}) {
+            out << YAML::Key << key << YAML::Value;
+            emit_json(out, fields[key]);
+            fields.erase(key);
+        }
+        for (const auto& [key, item] : fields.items()) {
+            out << YAML::Key << key << YAML::Value;
+            emit_json(out, item);
+        }
+        out << YAML::EndMap;
+    }
     out << YAML::EndSeq << YAML::EndMap;
     return std::string("# Written by optio serve (the schedule API): comments are not kept.\n") +
            out.c_str() + "\n";
