@@ -116,7 +116,14 @@ nlohmann::json status_json(Service& service) {
     }
     std::map<std::string, int> counts;
     for (const auto& mission : service.missions()) ++counts[to_string(mission.state)];
-    return {{"now", iso_text(service.now())}, {"robots", robots}, {"missions", counts}};
+    // Today's schedule (in its zone), so the retained MQTT status shows it too.
+    const auto schedule = service.schedule();
+    json today = json::array();
+    for (const auto& occurrence : schedule.occurrences) today.push_back(occurrence_json(occurrence));
+    return {{"now", iso_text(service.now())},
+            {"robots", robots},
+            {"missions", counts},
+            {"schedule", {{"timezone", schedule.timezone}, {"today", today}}}};
 }
 
 HttpResponse error_response(int status, const DiagnosticList& diagnostics) {

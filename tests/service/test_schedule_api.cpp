@@ -108,6 +108,11 @@ TEST_F(ScheduleApi, TodaysOccurrencesCarryTheirState) {
     EXPECT_EQ(tomorrow.second["occurrences"][0]["state"], "excepted");
     EXPECT_EQ(tomorrow.second["occurrences"][0]["at"], "2026-12-18T11:45:00Z");
 
+    // The status (retained on MQTT) lists today's schedule too.
+    const auto service_status = call("GET", "/api/service/status").second;
+    EXPECT_EQ(service_status["schedule"]["timezone"], "Europe/Madrid");
+    EXPECT_EQ(service_status["schedule"]["today"], day["occurrences"]) << service_status.dump();
+
     const auto bad = call("GET", "/api/service/schedule", nullptr, {{"from", "tomorrow"}});
     EXPECT_EQ(bad.first, 400);
     EXPECT_EQ(bad.second["error"]["code"], "schedule.bad-window");
