@@ -124,5 +124,19 @@ TEST_F(ScheduleRestart, MissedOccurrencesFollowTheirPolicyAndNoneIsCreatedTwice)
     EXPECT_EQ(made_by(*third->service, "tea"), 1);
 }
 
+TEST_F(ScheduleRestart, AnOccurrenceForARobotNotServedIsSkippedAndReported) {
+    std::ofstream(home_ / "schedule.yaml")
+        << "entries:\n  - {id: far, usecase: announcer, label: far round, robot: clarc9, at: \"12:30\"}\n";
+    auto running = open_at(at(12, 0));
+    ASSERT_TRUE(running);
+    running->service->run_until(at(13, 0));
+    EXPECT_GE(running->log.find("skipped",
+                                "skipped far round of 12:30 UTC (entry far): no robot named 'clarc9' is "
+                                "served"),
+              0)
+        << running->log.text();
+    EXPECT_EQ(made_by(*running->service, "far"), 0);
+}
+
 }  // namespace
 }  // namespace optio::service::testing
