@@ -718,13 +718,20 @@ private:
 
     void check_reachability() {
         std::vector<bool> ever(dom().actions.size(), false);
+        // A problem with no start facts is a start not written yet (a new use case's
+        // empty `main`): what can never apply is only said once some start exists.
+        bool any_start = false;
         for (std::size_t i = 0; i < bundle_.problems.size(); ++i) {
             const ReachabilityReport report = relaxed_reachability(dom(), bundle_.problems[i].problem);
-            for (std::size_t a = 0; a < ever.size(); ++a) ever[a] = ever[a] || report.applicable[a];
+            const usecase::Problem& problem = u_.problems[i];
+            if (!problem.init.empty() || !problem.init_values.empty()) {
+                any_start = true;
+                for (std::size_t a = 0; a < ever.size(); ++a) ever[a] = ever[a] || report.applicable[a];
+            }
             for (auto& diagnostic : unreachable_goal_diagnostics(report, u_.problems[i]))
                 d_.add(std::move(diagnostic));
         }
-        if (bundle_.problems.empty()) return;
+        if (!any_start) return;
         for (std::size_t a = 0; a < ever.size(); ++a) {
             const ActionOrigin& origin = bundle_.manifest.actions[a];
             // Handlers and recoveries wait for an event, which no initial state holds.
