@@ -7,7 +7,7 @@ import type { Selection } from './Canvas';
 import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
-import { compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { addStateAfter, compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateEdge, updateState, type History, type UseCase } from './model';
 import { RunHistory } from './RunHistory';
 import { RunPanel } from './RunPanel';
 import { edgeIndex, runRoute } from './runs';
@@ -247,9 +247,21 @@ export function App() {
       const taken = new Set((h.present.actions ?? []).map((a) => a.id));
       let unique = id;
       for (let i = 2; taken.has(unique); i++) unique = `${id}_${i}`;
-      setSelection({ kind: 'edge', id: unique });
+      setSelection({ kind: 'edge', id: unique, rename: true });
       return push(h, { ...h.present, actions: [...(h.present.actions ?? []), { id: unique, name: 'new_action', source, target }] });
     });
+  }, []);
+  // A drag to an empty place: a new box with the source's facts; type its name, then its arrow's.
+  const onConnectNew = useCallback((source: string, position: { x: number; y: number }) => {
+    setHistory((h) => {
+      if (!h) return h;
+      const made = addStateAfter(h.present, source, position);
+      setSelection({ kind: 'state', id: made.id, rename: true, then: { kind: 'edge', id: made.edge, rename: true, then: { kind: 'state', id: made.id } } });
+      return push(h, made.model);
+    });
+  }, []);
+  const onRenameEdge = useCallback((id: string, name: string) => {
+    setHistory((h) => (h ? push(h, updateEdge(h.present, id, { name })) : h));
   }, []);
 
   const createUseCase = async () => {
@@ -338,7 +350,7 @@ export function App() {
               <Canvas model={model} selection={selection} errorElements={errorElements} compiled={compiled} factText={factText}
                 planSteps={showRun ? session.view.planSteps : planSteps} plannedStates={showRun ? session.view.plannedStates : plannedStates}
                 currentEdge={showRun ? session.view.currentEdge : null} currentState={showRun ? session.view.currentState : null}
-                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
+                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onConnectNew={onConnectNew} onRenameState={onRenameState} onRenameEdge={onRenameEdge} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
             {showRun ? <Timeline session={session} /> : <BottomPanel words={(text) => inWords(model, text)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />}

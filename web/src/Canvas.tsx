@@ -1,17 +1,46 @@
 // The drawing: partial states as boxes listing their facts, actions as edges
 // labelled with their name and changes. Drag from a box's right handle to
-// another box to add an action; drag boxes to move them.
-import { memo, useCallback, useEffect, useMemo, useState } from 'react';
+// another box (its handle or anywhere on it) to add an action, or to an empty
+// place to add a new box after it; drag boxes to move them. Double-click a
+// box's or an arrow's title to rename it in place.
+import { memo, useCallback, useEffect, useMemo, useRef, useState } from 'react';
 import {
   Background, BaseEdge, Controls, EdgeLabelRenderer, getBezierPath, Handle, MiniMap, Position, ReactFlow,
-  applyNodeChanges, type Connection, type EdgeProps, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
+  applyNodeChanges, type Connection, type EdgeProps, type FinalConnectionState, type Node, type NodeChange, type NodeProps, type Edge as FlowEdge,
   type ReactFlowInstance, ReactFlowProvider,
 } from '@xyflow/react';
 import '@xyflow/react/dist/style.css';
 import { stateBoxSize, placeLabels, type Rect } from './geometry';
-import { edgeArguments, edgeChanges, edgeNeedsRule, labelRequests, optionColours, type CompiledEdges, type UseCase } from './model';
+import { edgeArguments, edgeChanges, edgeNeedsRule, labelRequests, optionColours, slug, type CompiledEdges, type UseCase } from './model';
 
-export interface Selection { kind: 'state' | 'edge'; id: string }
+// What is selected. `rename` opens its title for typing in place (a box or an
+// arrow just drawn); `then` is selected (and renamed, if it says so) once that
+// title is confirmed with Enter: a new box, then its arrow, then the box again.
+export interface Selection { kind: 'state' | 'edge'; id: string; rename?: boolean; then?: Selection }
+
+// How a title edit ended: Enter confirms and moves on, a click elsewhere only confirms, Escape drops it.
+type TitleEnd = 'enter' | 'blur' | 'escape';
+
+// A title typed in place: starts with the current text selected, so typing replaces it.
+function TitleInput({ value, testId, list, onEnd }: { value: string; testId: string; list?: string; onEnd: (text: string, how: TitleEnd) => void }) {
+  const [text, setText] = useState(value);
+  const done = useRef(false);
+  const end = (how: TitleEnd) => { if (done.current) return; done.current = true; onEnd(text, how); };
+  return (
+    <input
+      className="nodrag nopan title-input"
+      autoFocus
+      onFocus={(e) => e.target.select()}
+      data-testid={testId}
+      aria-label="New name"
+      list={list}
+      value={text}
+      onChange={(e) => setText(e.target.value)}
+      onBlur={() => end('blur')}
+      onKeyDown={(e) => { e.stopPropagation(); if (e.key === 'Enter') end('enter'); if (e.key === 'Escape') end('escape'); }}
+    />
+  );
+}
 
 interface StateData extends Record<string, unknown> {
   label: string;
@@ -22,29 +51,21 @@ interface StateData extends Record<string, unknown> {
   planned: boolean;
   focused: boolean;
   current: boolean;  // a run's belief matches this box
-  onRename: (label: string) => void;
+  renaming: boolean;  // the title is open for typing (a box just drawn)
+  onRename: (label: string, how: TitleEnd) => void;
+  onStartRename: () => void;
 }
 
 function StateBox({ id, data, selected }: NodeProps<Node<StateData>>) {
-  const [editing, setEditing] = useState(false);
-  const [label, setLabel] = useState(data.label);
   const classes = ['state-box', selected ? 'selected' : '', data.error ? 'has-error' : '', data.planned ? 'in-plan' : '',
     data.focused ? 'focused' : '', data.current ? 'run-current' : ''].join(' ');
   return (
     <div className={classes} data-testid={`state-box-${id}`} data-current={data.current ? 'true' : undefined}
       style={{ ...stateBoxSize(data.facts), ...(data.colour ? { borderTopColor: data.colour } : {}) }}>
       <Handle type="target" position={Position.Left} />
-      <div className="state-title" onDoubleClick={() => { setLabel(data.label); setEditing(true); }}>
-        {editing ? (
-          <input
-            className="nodrag"
-            autoFocus
-            data-testid={`state-label-edit-${id}`}
-            value={label}
-            onChange={(e) => setLabel(e.target.value)}
-            onBlur={() => { setEditing(false); data.onRename(label); }}
-            onKeyDown={(e) => { if (e.key === 'Enter') { setEditing(false); data.onRename(label); } if (e.key === 'Escape') setEditing(false); }}
-          />
+      <div className="state-title" onDoubleClick={(e) => { e.stopPropagation(); data.onStartRename(); }}>
+        {data.renaming ? (
+          <TitleInput value={data.label} testId={`state-label-edit-${id}`} onEnd={data.onRename} />
         ) : (
           <span>{data.label}</span>
         )}
@@ -73,6 +94,9 @@ interface EdgeData extends Record<string, unknown> {
   steps: number[];
   focused: boolean;
   current: boolean;  // a run's running action
+  renaming: boolean;  // the action name is open for typing (an arrow just drawn)
+  onRename: (name: string, how: TitleEnd) => void;
+  onStartRename: () => void;
   // Where the label goes (flow coordinates, top-left), from placeLabels.
   label?: Rect;
 }
@@ -111,7 +135,9 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
         >
           <div className="edge-name">
             {planned && <span className="step-numbers" data-testid={`edge-steps-${id}`}>{data!.steps.join(', ')}</span>}
-            <b data-testid={`edge-heading-${id}`}>{data?.name}</b>
+            {data?.renaming
+              ? <TitleInput value={data.name} testId={`edge-name-edit-${id}`} list="canvas-action-names" onEnd={data.onRename} />
+              : <b data-testid={`edge-heading-${id}`} onDoubleClick={(e) => { e.stopPropagation(); data?.onStartRename(); }}>{data?.name}</b>}
             {data?.needsRule && <span className="no-rule" data-testid={`edge-no-rule-${id}`} title="No translation rule decomposes this action: the robot would be sent nothing. Write its rule under Translation rules."> ⚠</span>}
           </div>
           {data?.args && <div className="args" title={data.args} data-testid={`edge-args-${id}`}>{data.args}</div>}
@@ -128,7 +154,7 @@ function ActionEdge(props: EdgeProps<FlowEdge<EdgeData>>) {
 // Whether a box shows the same (its rename callback aside).
 function sameBox(a: StateData, b: StateData): boolean {
   return a.label === b.label && a.checkpoint === b.checkpoint && a.colour === b.colour && a.error === b.error && a.planned === b.planned
-    && a.focused === b.focused && a.current === b.current && a.facts.length === b.facts.length && a.facts.every((f, i) => f === b.facts[i]);
+    && a.focused === b.focused && a.current === b.current && a.renaming === b.renaming && a.facts.length === b.facts.length && a.facts.every((f, i) => f === b.facts[i]);
 }
 
 const same = (fact: string) => fact;
@@ -151,7 +177,10 @@ interface Props {
   onSelect: (selection: Selection | null) => void;
   onMove: (moves: { id: string; x: number; y: number }[]) => void;
   onConnect: (source: string, target: string) => void;
+  // A drag from a box that ends on no box: a new box there, after the source.
+  onConnectNew: (source: string, position: { x: number; y: number }) => void;
   onRenameState: (id: string, label: string) => void;
+  onRenameEdge: (id: string, name: string) => void;
   // Set when a diagnostic is clicked: the canvas brings that box into view.
   focus: { id: string; serial: number } | null;
   layoutSerial: number;
@@ -164,9 +193,15 @@ function Canvas(props: Props) {
 }
 export default memo(Canvas);
 
-function FlowCanvas({ model, selection, errorElements, planSteps, compiled, factText = same, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onRenameState, focus, layoutSerial }: Props) {
+function FlowCanvas({ model, selection, errorElements, planSteps, compiled, factText = same, plannedStates, currentEdge = null, currentState = null, onSelect, onMove, onConnect, onConnectNew, onRenameState, onRenameEdge, focus, layoutSerial }: Props) {
   const colours = useMemo(() => optionColours(model), [model]);
   const [flow, setFlow] = useState<ReactFlowInstance<Node<StateData>, FlowEdge<EdgeData>> | null>(null);
+  const renaming = (kind: Selection['kind'], id: string) => !!selection?.rename && selection.kind === kind && selection.id === id;
+  // The end of a title edit: Enter goes on to what the selection says comes next.
+  const titleDone = useCallback((kind: Selection['kind'], id: string, how: TitleEnd) => {
+    const next = how === 'enter' ? selection?.then : undefined;
+    onSelect(next ?? { kind, id });
+  }, [selection, onSelect]);
   const derivedNodes = useMemo<Node<StateData>[]>(
     () => (model.states ?? []).map((s, i) => ({
       id: s.id,
@@ -177,10 +212,16 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, fact
         label: s.label || s.id, facts: (s.facts ?? []).map(factText), checkpoint: !!s.checkpoint, colour: colours.get(s.id),
         error: errorElements.has(s.id), planned: plannedStates.has(s.id),
         focused: selection?.kind === 'state' && selection.id === s.id, current: currentState === s.id,
-        onRename: (label: string) => onRenameState(s.id, label),
+        renaming: renaming('state', s.id),
+        onRename: (label: string, how: TitleEnd) => {
+          if (how !== 'escape' && label.trim() && label !== (s.label || s.id)) onRenameState(s.id, label.trim());
+          titleDone('state', s.id, how);
+        },
+        onStartRename: () => onSelect({ kind: 'state', id: s.id, rename: true }),
       },
     })),
-    [model, colours, errorElements, plannedStates, selection, onRenameState, currentState, factText],
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+    [model, colours, errorElements, plannedStates, selection, onRenameState, currentState, factText, titleDone, onSelect],
   );
   const [nodes, setNodes] = useState(derivedNodes);
   // A box whose content did not change keeps its node object (and React Flow its
@@ -215,10 +256,16 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, fact
         data: { name: e.name, args: edgeArguments(e, compiled), add: changes.add.map(factText), del: changes.del.map(factText), numeric: changes.numeric, pending: changes.pending,
           needsRule: edgeNeedsRule(e, compiled), onPick: () => onSelect({ kind: 'edge', id: e.id }), colour: colours.get(e.id), error: errorElements.has(e.id),
           steps: planSteps.get(e.id) ?? [], focused: selection?.kind === 'edge' && selection.id === e.id, label: labels.get(e.id),
-          current: currentEdge === e.id },
+          current: currentEdge === e.id, renaming: renaming('edge', e.id),
+          onRename: (name: string, how: TitleEnd) => {
+            if (how !== 'escape' && name.trim() && slug(name) !== e.name) onRenameEdge(e.id, slug(name));
+            titleDone('edge', e.id, how);
+          },
+          onStartRename: () => onSelect({ kind: 'edge', id: e.id, rename: true }) },
       };
     }),
-    [model, colours, errorElements, planSteps, selection, labels, compiled, onSelect, factText, currentEdge],
+    // eslint-disable-next-line react-hooks/exhaustive-deps
+    [model, colours, errorElements, planSteps, selection, labels, compiled, onSelect, factText, currentEdge, titleDone, onRenameEdge],
   );
 
   // Bring the element a diagnostic points at into view.
@@ -242,7 +289,25 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, fact
     onEdgeClick: (_: unknown, edge: FlowEdge<EdgeData>) => onSelect({ kind: 'edge', id: edge.id }),
     onPaneClick: () => onSelect(null),
     onConnect: (c: Connection) => { if (c.source && c.target) onConnect(c.source, c.target); },
-  }), [onMove, onSelect, onConnect]);
+    // A drag that ends elsewhere than on a handle: on a box's body it connects to that box,
+    // on the empty canvas it makes a new box there.
+    onConnectEnd: (event: MouseEvent | TouchEvent, state: FinalConnectionState) => {
+      if (state.isValid || !state.fromNode || !flow) return;
+      const point = 'changedTouches' in event ? event.changedTouches[0] : event;
+      if (!point) return;
+      const from = state.fromNode.id;
+      const reversed = state.fromHandle?.type === 'target';
+      const under = document.elementFromPoint(point.clientX, point.clientY);
+      const box = under?.closest('.react-flow__node')?.getAttribute('data-id');
+      if (box) {
+        if (box !== from) { if (reversed) onConnect(box, from); else onConnect(from, box); }
+        return;
+      }
+      if (reversed || !under?.closest('.react-flow__pane')) return;
+      const at = flow.screenToFlowPosition({ x: point.clientX, y: point.clientY });
+      onConnectNew(from, { x: Math.round(at.x), y: Math.round(at.y - 20) });
+    },
+  }), [onMove, onSelect, onConnect, onConnectNew, flow]);
 
   const onNodesChange = useCallback((changes: NodeChange<Node<StateData>>[]) => {
     setNodes((current) => applyNodeChanges(changes, current));
@@ -254,7 +319,7 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, fact
         <h2>Draw what the robot does</h2>
         <p>Each <b>box</b> is a situation the robot can be in, described by a few facts, like <code>(robot_at charging_base)</code>.</p>
         <p>Each <b>arrow</b> is an action that takes the robot from one situation to the next.</p>
-        <p>Start with <b>Add a situation</b> on the right. Then drag from the dot on the right of a box to another box to add an action.</p>
+        <p>Start with <b>Add a situation</b> on the right. Then drag from the dot on the right of a box to another box to add an action, or to an empty place to add the next situation, starting with the same facts.</p>
       </div>
     );
   }
@@ -273,7 +338,9 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, fact
         onEdgeClick={handlers.onEdgeClick}
         onPaneClick={handlers.onPaneClick}
         onConnect={handlers.onConnect}
+        onConnectEnd={handlers.onConnectEnd}
         deleteKeyCode={null}
+        zoomOnDoubleClick={false}
         fitView
         fitViewOptions={{ maxZoom: 1, padding: 0.15 }}
         minZoom={0.2}
@@ -282,6 +349,9 @@ function FlowCanvas({ model, selection, errorElements, planSteps, compiled, fact
         <MiniMap pannable zoomable />
         <Controls />
       </ReactFlow>
+      <datalist id="canvas-action-names">
+        {[...new Set((model.actions ?? []).map((a) => a.name))].map((n) => <option key={n} value={n} />)}
+      </datalist>
       {(model.options ?? []).length > 0 && (
         <div className="legend" data-testid="options-legend">
           {(model.options ?? []).map((o) => (

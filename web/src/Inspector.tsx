@@ -5,6 +5,7 @@ import { FactInput, FactList } from './FactInput';
 import type { Diagnostic } from './api';
 import { EdgeInspector } from './EdgeInspector';
 import { NumberForm, NumberList } from './NumberForm';
+import { OptionsEditor } from './OptionsEditor';
 import { isNumericValue, sameTerm } from './numbers';
 import { addEdge, addState, removeState, slug, updateProblem, updateState, type CompiledEdges, type UseCase } from './model';
 import type { Selection } from './Canvas';
@@ -111,6 +112,8 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
       )}
 
       {edge && <EdgeInspector model={model} edge={edge} compiled={compiled} diagnostics={diagnostics} onChange={onChange} onSelect={onSelect} />}
+
+      <OptionsEditor model={model} selection={state || edge ? selection : null} onChange={onChange} />
 
       <section data-testid="problem-editor">
         <h3>Start and goal</h3>

@@ -265,6 +265,18 @@ function nextPosition(model: UseCase): Position {
   return { x: (n % 4) * 260, y: Math.floor(n / 4) * 200 };
 }
 
+// A new box after `source`, reached by a new arrow: it starts with the source's
+// facts (the next situation usually differs in one or two), so the person edits
+// the differences. Returns the ids of the box and of the arrow.
+export function addStateAfter(model: UseCase, source: string, position: Position, label = 'New situation'):
+    { model: UseCase; id: string; edge: string } {
+  const from = (model.states ?? []).find((s) => s.id === source);
+  const made = addState(model, label, position);
+  const withFacts = from?.facts?.length ? updateState(made.model, made.id, { facts: [...from.facts] }) : made.model;
+  const edge = addEdge(withFacts, source, made.id, 'new_action');
+  return { model: edge.model, id: made.id, edge: edge.id };
+}
+
 export function updateState(model: UseCase, id: string, change: Partial<State>): UseCase {
   return { ...model, states: (model.states ?? []).map((s) => (s.id === id ? { ...s, ...change } : s)) };
 }
@@ -368,13 +380,59 @@ export function elementKind(model: UseCase, element: string): 'state' | 'edge' |
 // The option colour of each state and edge (the first option listing it wins).
 export function optionColours(model: UseCase): Map<string, string> {
   const colours = new Map<string, string>();
-  const palette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'];
   (model.options ?? []).forEach((o, i) => {
-    const colour = o.colour ?? palette[i % palette.length];
+    const colour = o.colour ?? OPTION_PALETTE[i % OPTION_PALETTE.length];
     for (const s of o.states ?? []) if (!colours.has(s)) colours.set(s, colour);
     for (const a of o.actions ?? []) if (!colours.has(a)) colours.set(a, colour);
   });
   return colours;
+}
+
+// --- options (coloured groups of boxes and arrows) ---
+
+export const OPTION_PALETTE = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'];
+
+// A new option, named uniquely, with the next colour of the palette, holding `element` if given.
+export function addOption(model: UseCase, name: string, element?: { kind: 'state' | 'edge'; id: string }): { model: UseCase; name: string } {
+  const options = model.options ?? [];
+  const unique = uniqueOptionName(options, name.trim() || 'option');
+  const option: OptionGroup = { name: unique, colour: OPTION_PALETTE[options.length % OPTION_PALETTE.length], states: [], actions: [] };
+  const made = { model: { ...model, options: [...options, option] }, name: unique };
+  return element ? { ...made, model: setInOption(made.model, unique, element, true) } : made;
+}
+
+function uniqueOptionName(options: readonly OptionGroup[], base: string): string {
+  const taken = new Set(options.map((o) => o.name));
+  if (!taken.has(base)) return base;
+  for (let i = 2; ; i++) if (!taken.has(`${base} ${i}`)) return `${base} ${i}`;
+}
+
+// Renames (refused when the name is empty or taken: the model is returned unchanged) or recolours an option.
+export function updateOption(model: UseCase, name: string, change: { name?: string; colour?: string; description?: string }): UseCase {
+  const options = model.options ?? [];
+  if (change.name !== undefined) {
+    const next = change.name.trim();
+    if (!next || (next !== name && options.some((o) => o.name === next))) return model;
+    change = { ...change, name: next };
+  }
+  return { ...model, options: options.map((o) => (o.name === name ? { ...o, ...change } : o)) };
+}
+
+export function removeOption(model: UseCase, name: string): UseCase {
+  return { ...model, options: (model.options ?? []).filter((o) => o.name !== name) };
+}
+
+// Puts a box or an arrow in an option, or takes it out.
+export function setInOption(model: UseCase, name: string, element: { kind: 'state' | 'edge'; id: string }, member: boolean): UseCase {
+  const key = element.kind === 'state' ? 'states' : 'actions';
+  return {
+    ...model,
+    options: (model.options ?? []).map((o) => {
+      if (o.name !== name) return o;
+      const list = (o[key] ?? []).filter((x) => x !== element.id);
+      return { ...o, [key]: member ? [...list, element.id] : list };
+    }),
+  };
 }
 
 // --- plain words ---

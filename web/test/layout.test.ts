@@ -6,7 +6,7 @@ import { readdirSync, readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parse } from 'yaml';
 import { overlappingPairs, placeLabels, stateBoxSize, type Rect } from '../src/geometry';
-import { autoLayout } from '../src/layout';
+import { autoLayout, ROW_WIDTH } from '../src/layout';
 import { canvasRects, type UseCase } from '../src/model';
 
 const folder = new URL('../../examples/usecases/', import.meta.url);
@@ -48,6 +48,43 @@ describe('automatic layout', () => {
       expect(overlappingPairs(allRects(boxes, labels))).toEqual([]);
     });
   }
+});
+
+// A chain of n boxes, each robot_at its own point, joined by move arrows (the newcomer's 11-box row).
+function chain(n: number): UseCase {
+  const ids = Array.from({ length: n }, (_, i) => `s${i}`);
+  return {
+    name: 'chain', types: [{ name: 'point' }], objects: ids.map((id) => ({ name: `p_${id}`, type: 'point' })),
+    predicates: [{ name: 'robot_at', parameters: ['point'] }],
+    states: ids.map((id) => ({ id, label: id, facts: [`(robot_at p_${id})`] })),
+    actions: ids.slice(1).map((id, i) => ({ id: `e${i}`, name: 'move', source: ids[i], target: id })),
+  };
+}
+
+describe('automatic layout of a long chain', () => {
+  for (const n of [11, 12, 25]) {
+    it(`${n} boxes wrap into rows no wider than a screen, read in order, with nothing overlapping`, () => {
+      const model = autoLayout(chain(n));
+      const { boxes, labels } = canvasRects(model);
+      const xs = [...boxes.values()].map((r) => r.x);
+      const width = Math.max(...[...boxes.values()].map((r) => r.x + r.width)) - Math.min(...xs);
+      expect(width).toBeLessThanOrEqual(ROW_WIDTH);
+      const rows = new Set([...boxes.values()].map((r) => r.y));
+      expect(rows.size).toBeGreaterThan(1);
+      // Like lines of text: each next box is to the right on the same row, or on a lower row.
+      for (let i = 1; i < n; i++) {
+        const a = boxes.get(`s${i - 1}`)!;
+        const b = boxes.get(`s${i}`)!;
+        expect(b.y > a.y || (b.y === a.y && b.x > a.x)).toBe(true);
+      }
+      expect(overlappingPairs(allRects(boxes, labels))).toEqual([]);
+    });
+  }
+
+  it('leaves a short chain on one row', () => {
+    const model = autoLayout(chain(4));
+    expect(new Set((model.states ?? []).map((s) => s.position!.y)).size).toBe(1);
+  });
 });
 
 describe('label placement', () => {

@@ -1,0 +1,65 @@
+// The drawing's edits behind the canvas gestures and the options editor:
+// a drag to an empty place (a new box after the source, with its facts), and
+// options created, renamed, recoloured and filled with boxes and arrows.
+import { describe, expect, it } from 'vitest';
+import { addOption, addStateAfter, optionColours, removeOption, setInOption, updateOption, type UseCase } from './model';
+
+const base: UseCase = {
+  name: 'u', types: [{ name: 'point' }], objects: [{ name: 'a', type: 'point' }, { name: 'b', type: 'point' }],
+  predicates: [{ name: 'robot_at', parameters: ['point'] }],
+  states: [{ id: 'at_a', label: 'At a', facts: ['(robot_at a)'], position: { x: 0, y: 0 } }],
+  actions: [],
+};
+
+describe('a new box after another', () => {
+  it('starts with the source box facts, at the place given, reached by a new arrow', () => {
+    const made = addStateAfter(base, 'at_a', { x: 300, y: 40 });
+    const state = made.model.states!.find((s) => s.id === made.id)!;
+    expect(state.facts).toEqual(['(robot_at a)']);
+    expect(state.position).toEqual({ x: 300, y: 40 });
+    expect(made.model.actions).toEqual([{ id: made.edge, name: 'new_action', source: 'at_a', target: made.id }]);
+    // The copy is the box's own: editing it leaves the source as it was.
+    state.facts!.push('(robot_at b)');
+    expect(base.states![0].facts).toEqual(['(robot_at a)']);
+  });
+
+  it('gives each new box and arrow an id of its own', () => {
+    const one = addStateAfter(base, 'at_a', { x: 300, y: 0 });
+    const two = addStateAfter(one.model, one.id, { x: 600, y: 0 });
+    expect(two.id).not.toBe(one.id);
+    expect(two.edge).not.toBe(one.edge);
+    expect(two.model.states).toHaveLength(3);
+  });
+});
+
+describe('options', () => {
+  it('are created with the selected element and the next colour, uniquely named', () => {
+    const first = addOption(base, 'visit', { kind: 'state', id: 'at_a' });
+    expect(first.model.options).toEqual([{ name: 'visit', colour: '#1f77b4', states: ['at_a'], actions: [] }]);
+    const second = addOption(first.model, 'visit');
+    expect(second.name).toBe('visit 2');
+    expect(second.model.options![1].colour).toBe('#ff7f0e');
+    expect(optionColours(second.model).get('at_a')).toBe('#1f77b4');
+  });
+
+  it('are renamed (not to an empty or taken name) and recoloured', () => {
+    const two = addOption(addOption(base, 'visit').model, 'cancel').model;
+    expect(updateOption(two, 'visit', { name: 'cancel' })).toBe(two);
+    expect(updateOption(two, 'visit', { name: '  ' })).toBe(two);
+    const renamed = updateOption(two, 'visit', { name: 'the visit', colour: '#000000' });
+    expect(renamed.options![0]).toMatchObject({ name: 'the visit', colour: '#000000' });
+  });
+
+  it('take boxes and arrows in and out, and are deleted without touching the drawing', () => {
+    const made = addStateAfter(base, 'at_a', { x: 300, y: 0 });
+    let model = addOption(made.model, 'visit').model;
+    model = setInOption(model, 'visit', { kind: 'edge', id: made.edge }, true);
+    model = setInOption(model, 'visit', { kind: 'edge', id: made.edge }, true);
+    expect(model.options![0].actions).toEqual([made.edge]);
+    model = setInOption(model, 'visit', { kind: 'edge', id: made.edge }, false);
+    expect(model.options![0].actions).toEqual([]);
+    const removed = removeOption(model, 'visit');
+    expect(removed.options).toEqual([]);
+    expect(removed.states).toHaveLength(2);
+  });
+});
