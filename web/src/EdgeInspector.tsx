@@ -44,6 +44,8 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
     onChange(block === text ? plan.model : { ...plan.model, rules: { ...plan.model.rules, high_to_low: text } });
   };
   const labelOf = (id: string) => states.find((s) => s.id === id)?.label || id;
+  // The facts of the two boxes: what a fact picked for this arrow starts with.
+  const around = [edge.source, edge.target].flatMap((id) => states.find((s) => s.id === id)?.facts ?? []);
   return (
     <section className="selected" data-testid="edge-inspector">
       <h3>Action <code>{edge.name}</code></h3>
@@ -92,10 +94,10 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
         <>
           <h4>Becomes true</h4>
           <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-add-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
+          <FactInput model={model} testId="edge-add-input" around={around} onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
           <h4>Stops being true</h4>
           <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-del-input" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
+          <FactInput model={model} testId="edge-del-input" around={around} onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
         </>
       ) : (
         <ul className="changes" data-testid="edge-derived-changes">
@@ -105,6 +107,14 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
           {changes.pending && <li className="pending">being checked…</li>}
           {!changes.pending && changes.add.length + changes.del.length + changes.numeric.length === 0 && <li className="empty">changes nothing</li>}
         </ul>
+      )}
+      {!explicit && !changes.pending && (
+        <>
+          <h4>It also makes true</h4>
+          {/* A fact added here writes the changes down: those shown, and this one. */}
+          <FactInput model={model} testId="edge-add-input" around={around} onAdd={(fact, m) => onChange(updateEdge(m, edge.id,
+            { add: changes.add.includes(fact) ? changes.add : [...changes.add, fact], delete: changes.del, numeric: changes.numeric.length ? changes.numeric : undefined }))} />
+        </>
       )}
       <h4>Numbers it changes</h4>
       <NumberList items={edge.numeric ?? []} testId="edge-numeric" onRemove={(i) => onChange(updateEdge(model, edge.id, { numeric: (edge.numeric ?? []).filter((_, j) => j !== i) }))} />

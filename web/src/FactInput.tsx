@@ -1,12 +1,14 @@
 // A box to type a fact: autocompletes predicates and objects, and offers to
 // declare an unknown predicate on the spot with argument types inferred.
 import { useState } from 'react';
-import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, type UseCase } from './model';
+import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, pickerDefaults, type UseCase } from './model';
 
 interface Props {
   model: UseCase;
   testId: string;
   placeholder?: string;
+  // The facts around (the box being edited): the picker starts with their objects.
+  around?: readonly string[];
   onAdd: (fact: string, model: UseCase) => void;
 }
 
@@ -17,7 +19,7 @@ function stillTyping(model: UseCase, text: string): boolean {
   return words.length === 1 && !text.endsWith(' ') && (model.predicates ?? []).some((p) => p.name.startsWith(words[0].toLowerCase()));
 }
 
-export function FactInput({ model, testId, placeholder, onAdd }: Props) {
+export function FactInput({ model, testId, placeholder, around, onAdd }: Props) {
   const [text, setText] = useState('');
   const [active, setActive] = useState(0);
   const [focused, setFocused] = useState(false);
@@ -96,14 +98,14 @@ export function FactInput({ model, testId, placeholder, onAdd }: Props) {
         </ul>
       )}
       {hint && <div className="hint" data-testid={`${testId}-hint`}>{hint}</div>}
-      <FactPicker model={model} testId={`${testId}-pick`} onAdd={(fact) => onAdd(fact, model)} />
+      <FactPicker model={model} testId={`${testId}-pick`} around={around} onAdd={(fact) => onAdd(fact, model)} />
     </div>
   );
 }
 
 // A fact without typing: a predicate, then for each of its arguments an
 // object of the right type, from lists; the fact reads in words before it is added.
-export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: string; onAdd: (fact: string) => void }) {
+export function FactPicker({ model, testId, around, onAdd }: { model: UseCase; testId: string; around?: readonly string[]; onAdd: (fact: string) => void }) {
   const [predicate, setPredicate] = useState('');
   const [args, setArgs] = useState<string[]>([]);
   const [negated, setNegated] = useState(false);
@@ -111,7 +113,8 @@ export function FactPicker({ model, testId, onAdd }: { model: UseCase; testId: s
   const chosen = predicates.find((p) => p.name === predicate);
   if (predicates.length === 0) return null;
   const fitting = (type: string) => (model.objects ?? []).filter((o) => isSubtype(model, o.type, type));
-  const values = chosen ? chosen.parameters.map((t, i) => args[i] || fitting(t)[0]?.name || '') : [];
+  const defaults = chosen ? pickerDefaults(model, chosen.name, around) : [];
+  const values = chosen ? chosen.parameters.map((_, i) => args[i] || defaults[i] || '') : [];
   const fact = chosen && values.every((v) => v) ? formatFact({ predicate: chosen.name, args: values, negated }) : null;
   return (
     <div className="row fact-picker" role="group" aria-label="Pick a fact">

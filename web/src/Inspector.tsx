@@ -1,6 +1,7 @@
 // Right column: add situations and actions, edit the selected box or arrow,
 // and the problems (where the robot starts and what it must achieve).
 import { useState } from 'react';
+import { BoxFacts } from './BoxFacts';
 import { FactInput, FactList } from './FactInput';
 import type { Diagnostic } from './api';
 import { EdgeInspector } from './EdgeInspector';
@@ -99,11 +100,19 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
             </select></label>
           )}
           <h4>Facts that hold here</h4>
-          <FactList facts={state.facts ?? []} testId="state-facts" onRemove={(i) => onChange(updateState(model, state.id, { facts: (state.facts ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="fact-input" onAdd={(fact, m) => {
+          <BoxFacts model={model} facts={state.facts ?? []} testId="state-facts" onChange={(facts) => onChange(updateState(model, state.id, { facts }))} />
+          <FactInput model={model} testId="fact-input" around={state.facts ?? []} onAdd={(fact, m) => {
             const s = (m.states ?? []).find((x) => x.id === state.id)!;
             if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
           }} />
+          {current && (
+            <div className="row" data-testid="state-problem-buttons">
+              <button data-testid="state-start-here" title={`The robot starts in this situation (the start of ${current.name})`}
+                onClick={() => onChange(updateProblem(model, current.name, { initial: [...(state.facts ?? []), ...(current.initial ?? []).filter(isNumericValue)] }))}>The robot starts here</button>
+              <button data-testid="state-goal-here" title={`Reaching this situation is the goal of ${current.name}`}
+                onClick={() => onChange(updateProblem(model, current.name, { goals: [...new Set([...(current.goals ?? []), ...(state.facts ?? [])])] }))}>Reach this in the end</button>
+            </div>
+          )}
           <h4>Numbers that must hold here</h4>
           <NumberList items={state.conditions ?? []} testId="state-conditions" onRemove={(i) => onChange(updateState(model, state.id, { conditions: (state.conditions ?? []).filter((_, j) => j !== i) }))} />
           <NumberForm model={model} kind="condition" testId="state-condition" onAdd={(text) => onChange(updateState(model, state.id, { conditions: [...(state.conditions ?? []), text] }))} />

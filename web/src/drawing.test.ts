@@ -2,7 +2,7 @@
 // a drag to an empty place (a new box after the source, with its facts), and
 // options created, renamed, recoloured and filled with boxes and arrows.
 import { describe, expect, it } from 'vitest';
-import { addOption, addStateAfter, optionColours, removeOption, setInOption, updateOption, type UseCase } from './model';
+import { addOption, addStateAfter, optionColours, pickerDefaults, removeOption, setInOption, updateOption, withArgument, type UseCase } from './model';
 
 const base: UseCase = {
   name: 'u', types: [{ name: 'point' }], objects: [{ name: 'a', type: 'point' }, { name: 'b', type: 'point' }],
@@ -61,5 +61,29 @@ describe('options', () => {
     const removed = removeOption(model, 'visit');
     expect(removed.options).toEqual([]);
     expect(removed.states).toHaveLength(2);
+  });
+});
+
+describe('the fact picker starts with the objects around', () => {
+  const model: UseCase = {
+    ...base,
+    types: [{ name: 'point' }, { name: 'patient' }],
+    objects: [{ name: 'a', type: 'point' }, { name: 'b', type: 'point' }, { name: 'ana', type: 'patient' }],
+    predicates: [{ name: 'robot_at', parameters: ['point'] }, { name: 'said', parameters: ['point'] }, { name: 'in_hall', parameters: ['patient', 'point'] }],
+    actions: [{ id: 'e', name: 'say', source: 'at_a', target: 'at_a', add: ['(said b)'] }],
+  };
+  it('takes the last object of the type among the facts around', () => {
+    expect(pickerDefaults(model, 'robot_at', ['(robot_at a)', '(robot_at b)'])).toEqual(['b']);
+    expect(pickerDefaults(model, 'in_hall', ['(robot_at b)'])).toEqual(['ana', 'b']);
+  });
+  it('else the objects the predicate is used with elsewhere, else the first of the type', () => {
+    expect(pickerDefaults(model, 'said')).toEqual(['b']);
+    expect(pickerDefaults(model, 'robot_at')).toEqual(['a']);
+    expect(pickerDefaults(model, 'nothing')).toEqual([]);
+  });
+  it('replaces one object of a fact', () => {
+    expect(withArgument('(in_hall ana a)', 1, 'b')).toBe('(in_hall ana b)');
+    expect(withArgument('(not (robot_at a))', 0, 'b')).toBe('(not (robot_at b))');
+    expect(withArgument('(robot_at a)', 3, 'b')).toBe('(robot_at a)');
   });
 });

@@ -153,6 +153,36 @@ export function factSuggestions(model: UseCase, input: string): Suggestion[] {
     });
 }
 
+// The objects a fact picker starts with for `predicate`: for each argument, the
+// last object of the right type among the facts around (the box being edited),
+// else the one the predicate is used with elsewhere in the use case, else the
+// first object of the type. '' where no object fits.
+export function pickerDefaults(model: UseCase, predicate: string, around: readonly string[] = []): string[] {
+  const signature = (model.predicates ?? []).find((p) => p.name === predicate);
+  if (!signature) return [];
+  const typeOf = new Map((model.objects ?? []).map((o) => [o.name, o.type]));
+  const fits = (object: string | undefined, type: string) => !!object && typeOf.has(object) && isSubtype(model, typeOf.get(object)!, type);
+  const near = around.flatMap((f) => parseFact(f)?.args ?? []);
+  const everywhere = [
+    ...(model.states ?? []).flatMap((s) => s.facts ?? []),
+    ...(model.actions ?? []).flatMap((e) => [...(e.add ?? []), ...(e.delete ?? [])]),
+    ...(model.problems ?? []).flatMap((p) => [...(p.initial ?? []), ...(p.goals ?? [])]),
+  ].map(parseFact).find((f) => f?.predicate === predicate && f.args.length === signature.parameters.length);
+  return signature.parameters.map((type, i) => {
+    const local = [...near].reverse().find((o) => fits(o, type));
+    if (local) return local;
+    if (fits(everywhere?.args[i], type)) return everywhere!.args[i];
+    return (model.objects ?? []).find((o) => isSubtype(model, o.type, type))?.name ?? '';
+  });
+}
+
+// A fact with its argument at `index` replaced (the box's fact list edits objects in place).
+export function withArgument(fact: string, index: number, object: string): string {
+  const parsed = parseFact(fact);
+  if (!parsed || index < 0 || index >= parsed.args.length) return fact;
+  return formatFact({ ...parsed, args: parsed.args.map((a, i) => (i === index ? object : a)) });
+}
+
 export function isSubtype(model: UseCase, type: string, ancestor: string): boolean {
   if (ancestor === 'object' || type === ancestor) return true;
   const seen = new Set<string>();

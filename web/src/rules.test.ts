@@ -14,6 +14,22 @@ const context: Context = {
 };
 
 describe('rule editor logic', () => {
+  it('suggests the commands of the same verb that the action can fill, and the speech its name holds', () => {
+    const robot = catalogues([
+      { name: 'LowActions.csv', rows: [['name', 'parameters', 'description'], ['print', 'text', ''], ['say', 'speech', ''], ['detect_person', '', ''],
+        ['identify_person', 'patient', ''], ['call_staff', 'text', ''], ['start_videocall', 'patient', '']] },
+      { name: 'Speech.csv', rows: [['id', 'type', 'text'], ['call_patient_1', 'call_patient', 'Hello'], ['bye_1', 'bye', 'Bye']] },
+    ]);
+    const patient: Context = { ...context, catalogues: robot, parameters: [{ name: '?point1', type: 'point', object: 'hall' }, { name: '?patient1', type: 'patient', object: 'ana' }] };
+    const names = (action: string) => suggestedLows(action, patient).map((l) => `${l.name}(${l.args.map(templateOf).join(', ')})`);
+    expect(names('detect_patient')).toEqual(['print(DETECT_PATIENT $patient1)', 'detect_person()']);
+    expect(names('identify_patient')).toEqual(['print(IDENTIFY_PATIENT $patient1)', 'identify_person($patient1)']);
+    // call_staff takes a text the action does not give: not suggested; the speech named in the action is.
+    expect(names('call_patient')).toEqual(['print(CALL_PATIENT $patient1)', 'say(call_patient)']);
+    expect(names('say_bye')).toEqual(['print(SAY_BYE $patient1)', 'say(bye)']);
+    // A command of the action's own name wins over those of its verb.
+    expect(names('start_videocall')).toEqual(['print(START_VIDEOCALL $patient1)', 'start_videocall($patient1)']);
+  });
   it('reads the robot catalogues', () => {
     expect(cats.lowActions.map((l) => `${l.name}/${l.parameters.join(',')}`)).toEqual(['move/point', 'say/speech', 'print/text', 'playSound/']);
     expect(cats.speechTypes).toEqual(['menu', 'rest']);
@@ -57,7 +73,9 @@ describe('rule editor logic', () => {
   });
   it('starts a rule with Figure 11\'s commands and a variant as a copy for the first object', () => {
     expect(suggestedLows('move', context).map((l) => l.name)).toEqual(['print', 'move']);
-    expect(suggestedLows('say_menu', context).map((l) => l.name)).toEqual(['print']);
+    // No command named say_menu: say, of the same verb, with the speech type the name holds.
+    expect(suggestedLows('say_menu', context).map((l) => templateOf(l.args[0] ?? []))).toEqual(['SAY_MENU $point2', 'menu']);
+    expect(suggestedLows('say_menu', context).map((l) => l.name)).toEqual(['print', 'say']);
     const variant = newVariant({ ...newRule('move', context.parameters), lows: suggestedLows('move', context) }, context);
     expect(variant.conditions).toEqual([{ parameter: { name: 'point2', sigil: '$' }, negated: false, value: { text: 'charging_base', quoted: false } }]);
     expect(variant.lows.map((l) => l.name)).toEqual(['print', 'move']);

@@ -137,12 +137,26 @@ export function newRule(action: string, parameters: readonly CompiledParameter[]
 }
 
 // The commands a new rule starts with, as in Figure 11: a console line when the
-// robot has `print`, then the robot's command of the same name when it has one.
+// robot has `print`; then the robot's command of the same name when it has one,
+// else its commands of the same verb whose arguments all come from the action
+// (`detect_person()` for detect_patient, `identify_person($patient1)` for
+// identify_patient, `say("menu")` for say_menu); and `say` of a Speech.csv type
+// that the action's name holds (`say("call_patient")` for call_patient).
 export function suggestedLows(action: string, context: Context): LowCall[] {
   const lows: LowCall[] = [];
-  const has = (name: string) => context.catalogues.lowActions.some((l) => l.name === name);
+  const catalogue = context.catalogues.lowActions;
+  const has = (name: string) => catalogue.some((l) => l.name === name);
+  const spoken = context.catalogues.speechTypes.find((s) => action.includes(s));
   if (has('print')) lows.push(newCall('print', action, context));
   if (has(action) && action !== 'print') lows.push(newCall(action, action, context));
+  else {
+    const verb = action.split('_')[0];
+    const fillable = (type: string) => (type === 'speech' ? !!spoken : context.parameters.some((p) => context.isSubtype(p.type, type)));
+    for (const low of catalogue) {
+      if (low.name !== 'print' && low.name !== action && low.name.split('_')[0] === verb && low.parameters.every(fillable)) lows.push(newCall(low.name, action, context));
+    }
+  }
+  if (spoken && has('say') && !lows.some((l) => l.name === 'say')) lows.push(newCall('say', action, context));
   return lows;
 }
 
