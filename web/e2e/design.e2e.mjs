@@ -11,19 +11,11 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  assert, finish, launchChromium, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step, suiteOptions, tid, waitFor,
+  actionCounter, assert, commandsSent, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step,
+  suiteOptions, tid, waitFor,
 } from './lib.mjs';
 
 const { webDir, repo, optio, keep } = suiteOptions();
-
-// Waits until the studio has answered at least one refresh after the current edit.
-async function refreshed(page) {
-  await waitFor('the studio to check the use case', async () => {
-    const status = await page.getAttribute(tid('refresh-status'), 'data-refreshes');
-    const text = await page.textContent(tid('refresh-status'));
-    return Number(status) > 0 && !text.includes('checking');
-  });
-}
 
 async function openUseCase(page, base, id) {
   await page.goto(`${base}#/usecase/${id}`);
@@ -81,13 +73,7 @@ async function main() {
     const withoutRules = example.replace(/\nrules:\n(?: {2}.*\n| *\n)*/, '\n');
     assert(!withoutRules.includes('High:'), 'the rules were taken out');
     writeFileSync(join(project, 'usecases', 'announcer_rules.yaml'), withoutRules.replace('name: announcer', 'name: announcer_rules'));
-    const count = { actions: 0, typed: [] };
-    const ui = {
-      click: async (id) => { count.actions += 1; await page.click(tid(id)); },
-      // A drop-down is two actions: open it, pick.
-      select: async (id, value) => { count.actions += 2; await page.selectOption(tid(id), value); },
-      type: async (id, text) => { count.actions += 1; count.typed.push(text); await page.fill(tid(id), text); await page.press(tid(id), 'Enter'); },
-    };
+    const { count, ui } = actionCounter(page);
     const preview = async (rule) => (await page.textContent(tid(`h2l-rule-${rule}-preview`))).trim();
     const waitPreview = (rule, text) => waitFor(`rule ${rule} to read ${JSON.stringify(text)}`, async () => (await preview(rule)) === text);
 
@@ -119,11 +105,9 @@ async function main() {
       await page.press(tid('h2l-rule-1-low-2-arg-0'), 'Enter');
       await waitFor('the type check cleared', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0-problem'))) === null);
       await screenshot(page, 'rules-move');
-      // say_menu: the print is Figure 11's; the menu speech is picked from Speech.csv's types.
+      // say_menu: the print is Figure 11's; say, of the same verb, takes the Speech.csv type its name holds.
       await ui.click('edge-label-announce_menu');
       await ui.click('h2l-add-rule');
-      await waitPreview(0, 'High: say_menu(point1)\nLows: print("SAY_MENU " + $point1)');
-      await ui.select('h2l-rule-0-add-low', 'say');
       await waitPreview(0, 'High: say_menu(point1)\nLows: print("SAY_MENU " + $point1)\n        say("menu")');
       // play_sound: Figure 11 sends playSound(), not the catalogue's play_sound().
       await ui.click('edge-label-notify_arrival');
@@ -147,25 +131,8 @@ async function main() {
       const saved = (await (await fetch(`${base}api/usecases/announcer_rules`)).json()).model.rules.high_to_low;
       const theirs = (await (await fetch(`${base}api/usecases/announcer`)).json()).model.rules.high_to_low;
       // Equivalent: the same rules once the head's parameters are named by their place.
-      const renamed = async (text) => {
-        const read = await post('api/rules/read', { text });
-        assert(read.ok, `rules read: ${JSON.stringify(read.diagnostics)}`);
-        return read.rules.high_to_low.map(({ start: _s, end: _e, text: _t, ...rule }) => {
-          const place = (name) => { const i = rule.parameters.indexOf(name); return i >= 0 ? `#${i}` : name; };
-          return JSON.stringify({
-            ...rule,
-            parameters: rule.parameters.map(place),
-            conditions: rule.conditions.map((c) => ({ ...c, parameter: { ...c.parameter, name: place(c.parameter.name) } })),
-            lows: rule.lows.map((l) => ({ ...l, args: l.args.map((a) => a.map((t) => (t.kind === 'parameter' ? { ...t, name: place(t.name) } : t))) })),
-          });
-        });
-      };
-      sameLines(await renamed(saved), await renamed(theirs), 'the saved rules, parameters by place');
-      const sent = (file) => {
-        const run = spawnSync(optio, ['run', file, '--robot', 'sim', '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
-        assert(run.status === 0, `optio run ${file} failed: ${run.stderr}`);
-        return `${run.stdout}${run.stderr}`.split('\n').filter((l) => l.includes('    -> ')).map((l) => l.replace(/^.*-> /, ''));
-      };
+      sameLines(await rulesByPlace(post, saved), await rulesByPlace(post, theirs), 'the saved rules, parameters by place');
+      const sent = (file) => commandsSent(optio, project, file);
       const ours = sent('usecases/announcer_rules.yaml');
       assert(ours.length === 9, `Figure 11's nine commands sent, got ${JSON.stringify(ours)}`);
       sameLines(ours, sent('usecases/announcer.yaml'), 'commands sent to the simulated robot');

@@ -2,7 +2,7 @@
 // e2e/*.e2e.mjs): a free port, polling without sleeps-as-synchronisation,
 // steps that keep going after a failure, screenshots, and the studio and
 // Debian's Chromium started the same way in every suite.
-import { spawn } from 'node:child_process';
+import { spawn, spawnSync } from 'node:child_process';
 import { cpSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
@@ -164,4 +164,82 @@ export function scratchProject(repo, prefix, useCases = []) {
   cpSync(join(repo, 'examples', 'robots'), join(project, 'robots'), { recursive: true });
   for (const f of useCases) cpSync(join(repo, 'examples', 'usecases', f), join(project, 'usecases', f));
   return { scratch, project };
+}
+
+// --- counting UI actions (issue 14, "Measure and report") ---
+// A click, a typed entry (with the Enter that confirms it), a drag or a
+// shortcut is one action; a drop-down is two (open it, pick). Everything a
+// counted build does goes through these, so the count is what a person does.
+export function actionCounter(page) {
+  const count = { actions: 0, typed: [] };
+  const ui = {
+    click: async (id) => { count.actions += 1; await page.click(tid(id)); },
+    clickAt: async (selector) => { count.actions += 1; await page.click(selector); },
+    select: async (id, value) => { count.actions += 2; await page.selectOption(tid(id), value); },
+    // A typed entry confirmed with Enter.
+    type: async (id, text) => { count.actions += 1; count.typed.push(text); await page.fill(tid(id), text); await page.press(tid(id), 'Enter'); },
+    // A typed entry left for the next field (no Enter).
+    fill: async (id, text) => { count.actions += 1; count.typed.push(text); await page.fill(tid(id), text); },
+    // Typed into whatever has the focus (a title opened in place), then Enter.
+    keys: async (text) => {
+      count.actions += 1;
+      count.typed.push(text);
+      await waitFor('a text field focused', () => page.evaluate(() => document.activeElement instanceof HTMLInputElement));
+      await page.keyboard.type(text);
+      await page.keyboard.press('Enter');
+    },
+    shortcut: async (keys) => { count.actions += 1; await page.keyboard.press(keys); },
+    // A drag with the mouse from the middle of one locator to a point (page coordinates).
+    drag: async (from, to) => {
+      count.actions += 1;
+      await page.mouse.move(from.x, from.y);
+      await page.mouse.down();
+      await page.mouse.move((from.x + to.x) / 2, (from.y + to.y) / 2, { steps: 8 });
+      await page.mouse.move(to.x, to.y, { steps: 8 });
+      await page.mouse.up();
+    },
+  };
+  return { count, ui };
+}
+
+// High-to-low rules as the server's rules library reads them, each head's
+// parameters named by their place (#0, #1), so two blocks that differ only in
+// parameter names (point vs point1) compare equal. `post` posts JSON to the studio.
+export async function rulesByPlace(post, text) {
+  const read = await post('api/rules/read', { text });
+  assert(read.ok, `rules read: ${JSON.stringify(read.diagnostics)}`);
+  return read.rules.high_to_low.map(({ start: _s, end: _e, text: _t, ...rule }) => {
+    const place = (name) => { const i = rule.parameters.indexOf(name); return i >= 0 ? `#${i}` : name; };
+    return JSON.stringify({
+      ...rule,
+      parameters: rule.parameters.map(place),
+      conditions: rule.conditions.map((c) => ({ ...c, parameter: { ...c.parameter, name: place(c.parameter.name) } })),
+      lows: rule.lows.map((l) => ({ ...l, args: l.args.map((a) => a.map((t) => (t.kind === 'parameter' ? { ...t, name: place(t.name) } : t))) })),
+    });
+  });
+}
+
+// The commands `optio run FILE --robot sim` sends, in order (run in the project folder).
+export function commandsSent(optio, project, file, extra = []) {
+  const run = spawnSync(optio, ['run', file, '--robot', 'sim', '--virtual-time', '--no-history', ...extra], { cwd: project, encoding: 'utf8' });
+  assert(run.status === 0, `optio run ${file} failed: ${run.stdout}${run.stderr}`);
+  return `${run.stdout}${run.stderr}`.split('\n').filter((l) => l.includes('    -> ')).map((l) => l.replace(/^.*-> /, ''));
+}
+
+// Waits until the studio has answered at least one refresh after the current edit.
+export async function refreshed(page) {
+  await waitFor('the studio to check the use case', async () => {
+    const status = await page.getAttribute(tid('refresh-status'), 'data-refreshes');
+    const text = await page.textContent(tid('refresh-status'));
+    return Number(status) > 0 && !text.includes('checking');
+  });
+}
+
+// A page of Debian's Chromium that records its errors, and a JSON poster for the studio at `base`.
+export async function studioPage(browser, base) {
+  const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+  const pageErrors = [];
+  page.on('pageerror', (e) => pageErrors.push(e.message));
+  const post = async (path, body) => (await fetch(`${base}${path}`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) })).json();
+  return { page, pageErrors, post };
 }

@@ -25,12 +25,27 @@ type TitleEnd = 'enter' | 'blur' | 'escape';
 function TitleInput({ value, testId, list, onEnd }: { value: string; testId: string; list?: string; onEnd: (text: string, how: TitleEnd) => void }) {
   const [text, setText] = useState(value);
   const done = useRef(false);
+  const input = useRef<HTMLInputElement>(null);
+  // Focused once it can be: React Flow keeps a new box hidden until it has measured
+  // it, and a hidden field takes no focus. Tried on each frame, for at most a second.
+  useEffect(() => {
+    let frame = 0;
+    let tries = 0;
+    const attempt = () => {
+      const field = input.current;
+      if (!field) return;
+      field.focus();
+      if (document.activeElement === field) { field.select(); return; }
+      if (++tries < 60) frame = window.requestAnimationFrame(attempt);
+    };
+    frame = window.requestAnimationFrame(attempt);
+    return () => window.cancelAnimationFrame(frame);
+  }, []);
   const end = (how: TitleEnd) => { if (done.current) return; done.current = true; onEnd(text, how); };
   return (
     <input
+      ref={input}
       className="nodrag nopan title-input"
-      autoFocus
-      onFocus={(e) => e.target.select()}
       data-testid={testId}
       aria-label="New name"
       list={list}
