@@ -11,6 +11,7 @@
 //   robot's variable and its handler: Figure 12's plan, rules equivalent to
 //   the example's, and the paper's cancellation scenario replans and ends at the base.
 // No PDDL is typed. The counts are printed; screenshots go to web/test-output/build/.
+import { spawnSync } from 'node:child_process';
 import { cpSync, existsSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import {
@@ -220,6 +221,200 @@ async function main() {
       const sent = commandsSent(optio, project, 'usecases/announcer.yaml');
       assert(sent.length === 9, `Figure 11's nine commands, got ${JSON.stringify(sent)}`);
       sameLines(sent, commandsSent(optio, project, theirs.file), 'the commands of the paper\'s announcer');
+    });
+
+    // ------------------------------------------------------------------ videocall
+    const v = build('videocall');
+    const vc = {};
+    // A fact of an explicit list (`edge-add-facts`, `edge-del-facts`) taken out, by its text.
+    const removeListed = async (list, fact) => {
+      const items = await page.$$eval(`${tid(list)} li code`, (codes) => codes.map((c) => c.textContent.trim()));
+      const i = items.indexOf(fact);
+      assert(i >= 0, `${fact} listed in ${list}: ${JSON.stringify(items)}`);
+      await v.ui.click(`${list}-remove-${i}`);
+      await waitFor(`${fact} taken out`, async () => !(await page.$$eval(`${tid(list)} li code`, (codes) => codes.map((c) => c.textContent.trim()))).includes(fact));
+    };
+    // "Set the changes myself" on the selected arrow, once its compiled changes are in.
+    const explicit = async () => {
+      await waitFor('the compiled changes', async () => !(await page.isDisabled(tid('edge-explicit'))));
+      await v.ui.click('edge-explicit');
+      await page.waitForSelector(tid('edge-add-input'));
+    };
+    const newBox = async (label, facts) => {
+      const before = new Set(await boxIds());
+      await v.ui.type('state-label', label);
+      await page.waitForSelector(tid('state-inspector'));
+      const id = (await boxIds()).find((b) => !before.has(b));
+      for (const [predicate, args] of facts) await v.pick('fact-input', predicate, args);
+      await waitFor(`the facts of ${label}`, async () => (await factsOf(id)).length === facts.length);
+      return id;
+    };
+
+    await step('videocall: vocabulary', async () => {
+      await v.ui.clickAt('a.brand');
+      await page.waitForSelector(tid('home'));
+      await v.ui.type('new-usecase-name', 'videocall');
+      await page.waitForSelector(tid('canvas-empty'));
+      for (const t of ['point', 'patient']) await v.ui.type('type-name', t);
+      for (const o of ['charging_base', 'hall_announce', 'hall_call']) await v.ui.type('object-name', o);
+      await v.ui.select('object-type', 'patient');
+      await v.ui.type('object-name', 'patient01');
+      await v.ui.type('predicate-name', 'robot_free');
+      const signatures = [['robot_at', 'point'], ['current_patient', 'patient'], ['in_hall', 'patient point'], ['call_room', 'point'],
+        ...['patient_called', 'patient_detected', 'patient_identified', 'in_call', 'call_finished', 'attended', 'call_cancelled'].map((p) => [p, 'patient'])];
+      for (const [p, params] of signatures) {
+        await v.ui.fill('predicate-name', p);
+        await v.ui.type('predicate-params', params);
+      }
+      await waitFor('twelve predicates', async () => (await page.$$(`${tid('predicate-list')} li`)).length === 12);
+      await screenshot(page, 'videocall-vocabulary');
+      v.report('vocabulary');
+    });
+
+    await step('videocall: the call drawn', async () => {
+      vc.base = await newBox('At the charging base', [['robot_at'], ['robot_free']]);
+      ({ id: vc.searching, edge: vc.goHall } = await v.next(vc.base, 160, 0, 'Looking for the patient', 'move'));
+      await v.ui.select('state-facts-0-arg-0', 'hall_announce');
+      await v.pick('fact-input', 'current_patient');
+      await v.pick('fact-input', 'in_hall');
+      await hasFact(vc.searching, '(in_hall patient01 hall_announce)');
+      // The move changes where the robot is, nothing else: the patient's facts hold already.
+      await v.selectArrow(vc.goHall);
+      await explicit();
+      await removeListed('edge-add-facts', '(current_patient patient01)');
+      await removeListed('edge-add-facts', '(in_hall patient01 hall_announce)');
+      ({ id: vc.called, edge: vc.call } = await v.next(vc.searching, 160, 0, 'Patient called, leaving the hall', 'call_patient'));
+      await v.ui.click('state-facts-remove-3');
+      await v.ui.click('state-facts-remove-2');
+      await waitFor('the patient\'s facts left out', async () => (await factsOf(vc.called)).length === 2);
+      await v.selectArrow(vc.call);
+      await v.pick('edge-add-input', 'patient_called');
+      vc.room = await newBox('In the call room with the patient', [['patient_called'], ['robot_at', { 0: 'hall_call' }], ['call_room']]);
+      await hasFact(vc.room, '(call_room hall_call)');
+      vc.goRoom = await v.connect(vc.called, vc.room, 'move');
+      await explicit();
+      await removeListed('edge-add-facts', '(patient_called patient01)');
+      await removeListed('edge-add-facts', '(call_room hall_call)');
+      vc.detected = await newBox('Patient detected', [['patient_detected']]);
+      vc.detect = await v.connect(vc.room, vc.detected, 'detect_patient');
+      await explicit();
+      await v.pick('edge-del-input', 'robot_free');
+      vc.identified = await newBox('Patient identified', [['patient_identified']]);
+      vc.identify = await v.connect(vc.detected, vc.identified, 'identify_patient');
+      vc.inCall = await newBox('Video call in progress', [['in_call']]);
+      vc.start = await v.connect(vc.identified, vc.inCall, 'start_videocall');
+      vc.finished = await newBox('Call finished', [['call_finished']]);
+      vc.finish = await v.connect(vc.inCall, vc.finished, 'finish_videocall');
+      await explicit();
+      await v.pick('edge-del-input', 'in_call');
+      vc.ready = await newBox('Ready to go back', [['robot_at', { 0: 'hall_call' }], ['robot_free']]);
+      vc.bye = await v.connect(vc.finished, vc.ready, 'say_bye');
+      await explicit();
+      await removeListed('edge-add-facts', '(robot_at hall_call)');
+      await v.pick('edge-add-input', 'attended');
+      vc.goBack = await v.connect(vc.ready, vc.base, 'move');
+      await screenshot(page, 'videocall-call-drawn');
+      v.report('the call drawn');
+    });
+
+    await step('videocall: the cancellation, its event linked to the robot\'s variable', async () => {
+      vc.cancelled = await newBox('Call cancelled', [['call_cancelled']]);
+      ({ id: vc.abandoned, edge: vc.cancel } = await v.next(vc.cancelled, 160, 0, 'Call abandoned, robot free', 'cancel_call'));
+      await v.ui.click('state-facts-remove-0');
+      await v.pick('fact-input', 'attended');
+      await v.pick('fact-input', 'robot_free');
+      await hasFact(vc.abandoned, '(robot_free)');
+      await v.selectArrow(vc.cancel);
+      await explicit();
+      await v.pick('edge-del-input', 'call_cancelled');
+      await v.pick('edge-del-input', 'in_call');
+      await v.ui.clickAt(`${tid('section-events')} summary`);
+      await v.ui.select('event-predicate', 'call_cancelled');
+      await v.ui.click('event-add');
+      await v.ui.click('event-link-add-call_cancelled');
+      await waitFor('the link shown', async () => (await page.textContent(tid('event-link-call_cancelled'))).includes('$call_cancelled is true'));
+      await screenshot(page, 'videocall-cancellation');
+      v.report('cancellation and event');
+    });
+
+    await step('videocall: start and goal, then Figure 12', async () => {
+      await v.selectBox(vc.base);
+      await v.ui.click('state-start-here');
+      for (const p of ['current_patient', 'in_hall', 'call_room']) await v.pick('init-input', p);
+      for (const p of ['attended', 'robot_at']) await v.pick('goal-input', p);
+      await waitFor('five facts at the start', async () => (await page.$$(`${tid('init-facts')} li`)).length === 5);
+      await v.ui.shortcut('Control+Enter');
+      sameLines((await planned()).map((l) => l.replace(/^\d+: /, '')), FIGURE_12, 'the videocall plan');
+      await screenshot(page, 'videocall-figure-12');
+      v.report('plan');
+    });
+
+    await step('videocall: its rules with the rule editor', async () => {
+      await v.selectArrow(vc.goHall);
+      await v.ui.click('h2l-add-rule');
+      await waitPreview(0, 'move($point2)');
+      await v.ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
+      await waitPreview(0, 'print("MOVE TO " + $point2)');
+      await v.ui.click('h2l-add-rule');
+      await waitPreview(1, '$point2 is charging_base');
+      await v.ui.select('h2l-rule-1-add-low', 'say');
+      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
+      await v.ui.type('h2l-rule-1-low-2-arg-0', 'rest');
+      await waitPreview(1, 'say("rest")');
+      await v.ui.click('h2l-rule-1-low-2-up');
+      await waitPreview(1, 'say("rest")\n        move($point2)');
+      await v.selectArrow(vc.call);
+      await v.ui.click('h2l-add-rule');
+      await waitPreview(0, 'say("call_patient")');
+      await v.ui.type('h2l-rule-0-low-0-arg-0', 'CALL_PATIENT $patient1 IN $point1');
+      await waitPreview(0, '" IN " + $point1');
+      await v.ui.select('h2l-rule-0-add-low', 'say');
+      await waitFor('say added', async () => (await page.$(tid('h2l-rule-0-low-2-arg-0'))) !== null);
+      await v.ui.type('h2l-rule-0-low-2-arg-0', 'follow_me');
+      await waitPreview(0, 'say("follow_me")');
+      await v.selectArrow(vc.detect);
+      await v.ui.click('h2l-add-rule');
+      await waitPreview(0, 'detect_person()');
+      await v.ui.type('h2l-rule-0-low-0-arg-0', 'DETECT_PATIENT $patient1');
+      await waitPreview(0, 'print("DETECT_PATIENT " + $patient1)');
+      for (const [edge, low] of [[vc.identify, 'identify_person($patient1)'], [vc.start, 'start_videocall($patient1)'], [vc.finish, 'finish_videocall()'], [vc.bye, 'say("bye")']]) {
+        await v.selectArrow(edge);
+        await v.ui.click('h2l-add-rule');
+        await waitPreview(0, low);
+      }
+      await v.selectArrow(vc.cancel);
+      await v.ui.click('h2l-add-rule');
+      await waitPreview(0, 'print(');
+      await v.ui.type('h2l-rule-0-low-0-arg-0', 'CALL CANCELLED $patient1');
+      await waitPreview(0, 'print("CALL CANCELLED " + $patient1)');
+      await v.ui.select('h2l-rule-0-add-low', 'finish_videocall');
+      await waitPreview(0, 'finish_videocall()');
+      await v.ui.select('h2l-rule-0-add-low', 'say');
+      await waitFor('say added', async () => (await page.$(tid('h2l-rule-0-low-2-arg-0'))) !== null);
+      await v.ui.type('h2l-rule-0-low-2-arg-0', 'call_cancelled');
+      await waitPreview(0, 'say("call_cancelled")');
+      await waitFor('no arrow left without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);
+      await v.ui.shortcut('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      await screenshot(page, 'videocall-rules');
+      v.report('rules and save');
+    });
+
+    await step('videocall: the saved rules are the example\'s; the cancellation replans and ends at the base', async () => {
+      const ours = await saved('videocall');
+      const theirs = paper('videocall');
+      sameLines(await rulesByPlace(post, ours.rules.high_to_low), await rulesByPlace(post, theirs.highToLow), 'the videocall rules, parameters by place');
+      const strip = async (text) => (await post('api/rules/read', { text })).rules.low_to_high.map(({ start: _s, end: _e, text: _t, ...r }) => JSON.stringify(r));
+      sameLines(await strip(ours.rules.low_to_high), await strip(theirs.lowToHigh), 'the low-to-high rule is Figure 8');
+      const run = spawnSync(optio, ['run', 'usecases/videocall.yaml', '--scenario', join(repo, 'examples', 'scenarios', 'videocall-call-cancelled.yaml'),
+        '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
+      const out = `${run.stdout}${run.stderr}`;
+      assert(run.status === 0, `optio run failed: ${out}`);
+      assert(out.includes('observed +(call_cancelled patient01)'), `the event is observed:\n${out}`);
+      assert(/replan for the goals/.test(out), 'it replans');
+      const actions = out.split('\n').filter((l) => / action \d+: /.test(l));
+      assert(actions[actions.length - 1].includes('(move hall_call charging_base)'), `the last action goes to the base: ${actions.slice(-2).join(' | ')}`);
+      assert(out.includes('run goals-reached'), 'the run reaches its goals');
     });
 
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);

@@ -17,7 +17,7 @@ export function BoxFacts({ model, facts, testId, onChange }: Props) {
     return (model.objects ?? []).filter((o) => !type || isSubtype(model, o.type, type)).map((o) => o.name);
   };
   return (
-    <ul className="fact-list" data-testid={testId}>
+    <ul className="fact-list box-facts" data-testid={testId}>
       {facts.map((f, i) => {
         const fact = parseFact(f);
         return (

@@ -290,9 +290,16 @@ export function addState(model: UseCase, label: string, position?: Position): { 
   return { model: { ...model, states: [...(model.states ?? []), state] }, id };
 }
 
+// A new box goes right of the last one drawn, on its row, or starts a row below
+// all boxes once the row is four boxes wide, so it does not land on the boxes drawn.
 function nextPosition(model: UseCase): Position {
-  const n = (model.states ?? []).length;
-  return { x: (n % 4) * 260, y: Math.floor(n / 4) * 200 };
+  const placed = (model.states ?? []).filter((s) => s.position);
+  const last = placed[placed.length - 1]?.position;
+  if (!last) return { x: (model.states ?? []).length * 300, y: 0 };
+  const left = Math.min(...placed.map((s) => s.position!.x));
+  if (last.x + 300 - left < 4 * 300) return { x: last.x + 300, y: last.y };
+  const bottom = Math.max(...placed.map((s) => s.position!.y + stateBoxSize(s.facts ?? []).height));
+  return { x: left, y: bottom + 120 };
 }
 
 // A new box after `source`, reached by a new arrow: it starts with the source's
