@@ -11,11 +11,10 @@
 //   robot's variable and its handler: Figure 12's plan, rules equivalent to
 //   the example's, and the paper's cancellation scenario replans and ends at the base.
 // No PDDL is typed. The counts are printed; screenshots go to web/test-output/build/.
-import { spawnSync } from 'node:child_process';
 import { cpSync, existsSync, readFileSync, rmSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  actionCounter, assert, commandsSent, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo,
+  actionCounter, assert, assertCancellationEndsAtBase, commandsSent, lowToHighRules, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo,
   settledBox, startStudio, step, studioPage, suiteOptions, tid, waitFor,
 } from './lib.mjs';
 
@@ -101,10 +100,17 @@ async function main() {
           await ui.keys(action);
           return (await edgeIds()).find((e) => !edgesBefore.has(e));
         },
-        // A fact picked from the lists of the picker `input` (its objects left as they start).
-        async pick(input, predicate, args = {}) {
+        // A fact added through the fact input `input` without typing: with one click when it is
+        // offered again (written elsewhere already), else picked from the lists, each object
+        // chosen only where the picker does not start with it.
+        async fact(input, text) {
+          const [predicate, ...args] = text.replace(/[()]/g, '').trim().split(/\s+/);
+          const again = tid(`${input}-reuse-${[predicate, ...args].join('-')}`);
+          if (await page.$(again)) { count.actions += 1; await page.click(again); return; }
           await ui.select(`${input}-pick-predicate`, predicate);
-          for (const [i, object] of Object.entries(args)) await ui.select(`${input}-pick-arg-${i}`, object);
+          for (let i = 0; i < args.length; i++) {
+            if ((await page.inputValue(tid(`${input}-pick-arg-${i}`))) !== args[i]) await ui.select(`${input}-pick-arg-${i}`, args[i]);
+          }
           await ui.click(`${input}-pick-add`);
         },
         async selectBox(id) { count.actions += 1; await page.click(`${tid(`state-box-${id}`)} .state-title`); await page.waitForSelector(tid('state-inspector')); },
@@ -122,6 +128,23 @@ async function main() {
       await page.waitForSelector(tid('plan-status'), { timeout: 15000 });
       await waitFor('a solved plan', async () => (await page.textContent(tid('plan-status'))).startsWith('Plan found'));
       return page.$$eval(`${tid('plan-list')} li code`, (items) => items.map((i) => i.textContent.trim()));
+    };
+
+    // Figure 11's move: the plain rule with its print retyped, and the variant for the way back to the base.
+    const moveRules = async (b, edge) => {
+      await b.selectArrow(edge);
+      await b.ui.click('h2l-add-rule');
+      await waitPreview(0, 'move($point2)');
+      await b.ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
+      await waitPreview(0, 'print("MOVE TO " + $point2)');
+      await b.ui.click('h2l-add-rule');
+      await waitPreview(1, '$point2 is charging_base');
+      await b.ui.select('h2l-rule-1-add-low', 'say');
+      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
+      await b.ui.type('h2l-rule-1-low-2-arg-0', 'rest');
+      await waitPreview(1, 'say("rest")');
+      await b.ui.click('h2l-rule-1-low-2-up');
+      await waitPreview(1, 'say("rest")\n        move($point2)');
     };
 
     // ------------------------------------------------------------------ announcer
@@ -149,19 +172,19 @@ async function main() {
       await a.ui.type('state-label', 'At the charging base');
       await page.waitForSelector(tid('state-inspector'));
       ids.base = (await boxIds())[0];
-      await a.pick('fact-input', 'robot_at');
+      await a.fact('fact-input', '(robot_at charging_base)');
       await hasFact(ids.base, '(robot_at charging_base)');
       ({ id: ids.hall, edge: ids.goHall } = await a.next(ids.base, 160, 0, 'In the hall', 'move'));
       await a.ui.select('state-facts-0-arg-0', 'hall_announce');
       await hasFact(ids.hall, '(robot_at hall_announce)');
       ({ id: ids.arrived, edge: ids.notify } = await a.next(ids.hall, 160, 0, 'Arrival announced', 'play_sound'));
-      await a.pick('fact-input', 'sound_played');
+      await a.fact('fact-input', '(sound_played hall_announce)');
       await hasFact(ids.arrived, '(sound_played hall_announce)');
       ({ id: ids.menu, edge: ids.sayMenu } = await a.next(ids.arrived, -120, 170, 'Menu announced, ready to leave', 'say_menu'));
       await a.ui.click('state-facts-remove-1');
       await waitFor('sound_played left out', async () => (await factsOf(ids.menu)).length === 1);
       await a.selectArrow(ids.sayMenu);
-      await a.pick('edge-add-input', 'menu_said');
+      await a.fact('edge-add-input', '(menu_said hall_announce)');
       await waitFor('say_menu adds menu_said', async () => (await page.textContent(tid('edge-add-facts'))).includes('(menu_said hall_announce)'));
       ids.goBack = await a.connect(ids.menu, ids.base, 'move');
       await waitFor('four arrows', async () => (await page.$$('.react-flow__edge')).length === 4);
@@ -173,7 +196,7 @@ async function main() {
       await a.selectBox(ids.base);
       await a.ui.click('state-start-here');
       await a.ui.click('state-goal-here');
-      await a.pick('goal-input', 'menu_said');
+      await a.fact('goal-input', '(menu_said hall_announce)');
       await waitFor('two goals', async () => (await page.$$(`${tid('goal-facts')} li`)).length === 2);
       await a.ui.shortcut('Control+Enter');
       sameLines((await planned()).map((l) => l.replace(/^\d+: /, '')), FIGURE_10, 'the announcer plan');
@@ -182,19 +205,7 @@ async function main() {
     });
 
     await step('announcer: Figure 11 with the rule editor', async () => {
-      await a.selectArrow(ids.goHall);
-      await a.ui.click('h2l-add-rule');
-      await waitPreview(0, 'move($point2)');
-      await a.ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
-      await waitPreview(0, 'print("MOVE TO " + $point2)');
-      await a.ui.click('h2l-add-rule');
-      await waitPreview(1, '$point2 is charging_base');
-      await a.ui.select('h2l-rule-1-add-low', 'say');
-      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
-      await a.ui.type('h2l-rule-1-low-2-arg-0', 'rest');
-      await waitPreview(1, 'say("rest")');
-      await a.ui.click('h2l-rule-1-low-2-up');
-      await waitPreview(1, 'say("rest")\n        move($point2)');
+      await moveRules(a, ids.goHall);
       await a.selectArrow(ids.sayMenu);
       await a.ui.click('h2l-add-rule');
       await waitPreview(0, 'say("menu")');
@@ -245,7 +256,7 @@ async function main() {
       await v.ui.type('state-label', label);
       await page.waitForSelector(tid('state-inspector'));
       const id = (await boxIds()).find((b) => !before.has(b));
-      for (const [predicate, args] of facts) await v.pick('fact-input', predicate, args);
+      for (const f of facts) await v.fact('fact-input', f);
       await waitFor(`the facts of ${label}`, async () => (await factsOf(id)).length === facts.length);
       return id;
     };
@@ -272,11 +283,11 @@ async function main() {
     });
 
     await step('videocall: the call drawn', async () => {
-      vc.base = await newBox('At the charging base', [['robot_at'], ['robot_free']]);
+      vc.base = await newBox('At the charging base', ['(robot_at charging_base)', '(robot_free)']);
       ({ id: vc.searching, edge: vc.goHall } = await v.next(vc.base, 160, 0, 'Looking for the patient', 'move'));
       await v.ui.select('state-facts-0-arg-0', 'hall_announce');
-      await v.pick('fact-input', 'current_patient');
-      await v.pick('fact-input', 'in_hall');
+      await v.fact('fact-input', '(current_patient patient01)');
+      await v.fact('fact-input', '(in_hall patient01 hall_announce)');
       await hasFact(vc.searching, '(in_hall patient01 hall_announce)');
       // The move changes where the robot is, nothing else: the patient's facts hold already.
       await v.selectArrow(vc.goHall);
@@ -288,46 +299,46 @@ async function main() {
       await v.ui.click('state-facts-remove-2');
       await waitFor('the patient\'s facts left out', async () => (await factsOf(vc.called)).length === 2);
       await v.selectArrow(vc.call);
-      await v.pick('edge-add-input', 'patient_called');
-      vc.room = await newBox('In the call room with the patient', [['patient_called'], ['robot_at', { 0: 'hall_call' }], ['call_room']]);
+      await v.fact('edge-add-input', '(patient_called patient01)');
+      vc.room = await newBox('In the call room with the patient', ['(patient_called patient01)', '(robot_at hall_call)', '(call_room hall_call)']);
       await hasFact(vc.room, '(call_room hall_call)');
       vc.goRoom = await v.connect(vc.called, vc.room, 'move');
       await explicit();
       await removeListed('edge-add-facts', '(patient_called patient01)');
       await removeListed('edge-add-facts', '(call_room hall_call)');
-      vc.detected = await newBox('Patient detected', [['patient_detected']]);
+      vc.detected = await newBox('Patient detected', ['(patient_detected patient01)']);
       vc.detect = await v.connect(vc.room, vc.detected, 'detect_patient');
       await explicit();
-      await v.pick('edge-del-input', 'robot_free');
-      vc.identified = await newBox('Patient identified', [['patient_identified']]);
+      await v.fact('edge-del-input', '(robot_free)');
+      vc.identified = await newBox('Patient identified', ['(patient_identified patient01)']);
       vc.identify = await v.connect(vc.detected, vc.identified, 'identify_patient');
-      vc.inCall = await newBox('Video call in progress', [['in_call']]);
+      vc.inCall = await newBox('Video call in progress', ['(in_call patient01)']);
       vc.start = await v.connect(vc.identified, vc.inCall, 'start_videocall');
-      vc.finished = await newBox('Call finished', [['call_finished']]);
+      vc.finished = await newBox('Call finished', ['(call_finished patient01)']);
       vc.finish = await v.connect(vc.inCall, vc.finished, 'finish_videocall');
       await explicit();
-      await v.pick('edge-del-input', 'in_call');
-      vc.ready = await newBox('Ready to go back', [['robot_at', { 0: 'hall_call' }], ['robot_free']]);
+      await v.fact('edge-del-input', '(in_call patient01)');
+      vc.ready = await newBox('Ready to go back', ['(robot_at hall_call)', '(robot_free)']);
       vc.bye = await v.connect(vc.finished, vc.ready, 'say_bye');
       await explicit();
       await removeListed('edge-add-facts', '(robot_at hall_call)');
-      await v.pick('edge-add-input', 'attended');
+      await v.fact('edge-add-input', '(attended patient01)');
       vc.goBack = await v.connect(vc.ready, vc.base, 'move');
       await screenshot(page, 'videocall-call-drawn');
       v.report('the call drawn');
     });
 
     await step('videocall: the cancellation, its event linked to the robot\'s variable', async () => {
-      vc.cancelled = await newBox('Call cancelled', [['call_cancelled']]);
+      vc.cancelled = await newBox('Call cancelled', ['(call_cancelled patient01)']);
       ({ id: vc.abandoned, edge: vc.cancel } = await v.next(vc.cancelled, 160, 0, 'Call abandoned, robot free', 'cancel_call'));
       await v.ui.click('state-facts-remove-0');
-      await v.pick('fact-input', 'attended');
-      await v.pick('fact-input', 'robot_free');
+      await v.fact('fact-input', '(attended patient01)');
+      await v.fact('fact-input', '(robot_free)');
       await hasFact(vc.abandoned, '(robot_free)');
       await v.selectArrow(vc.cancel);
       await explicit();
-      await v.pick('edge-del-input', 'call_cancelled');
-      await v.pick('edge-del-input', 'in_call');
+      await v.fact('edge-del-input', '(call_cancelled patient01)');
+      await v.fact('edge-del-input', '(in_call patient01)');
       await v.ui.clickAt(`${tid('section-events')} summary`);
       await v.ui.select('event-predicate', 'call_cancelled');
       await v.ui.click('event-add');
@@ -340,8 +351,8 @@ async function main() {
     await step('videocall: start and goal, then Figure 12', async () => {
       await v.selectBox(vc.base);
       await v.ui.click('state-start-here');
-      for (const p of ['current_patient', 'in_hall', 'call_room']) await v.pick('init-input', p);
-      for (const p of ['attended', 'robot_at']) await v.pick('goal-input', p);
+      for (const f of ['(current_patient patient01)', '(in_hall patient01 hall_announce)', '(call_room hall_call)']) await v.fact('init-input', f);
+      for (const f of ['(attended patient01)', '(robot_at charging_base)']) await v.fact('goal-input', f);
       await waitFor('five facts at the start', async () => (await page.$$(`${tid('init-facts')} li`)).length === 5);
       await v.ui.shortcut('Control+Enter');
       sameLines((await planned()).map((l) => l.replace(/^\d+: /, '')), FIGURE_12, 'the videocall plan');
@@ -350,19 +361,7 @@ async function main() {
     });
 
     await step('videocall: its rules with the rule editor', async () => {
-      await v.selectArrow(vc.goHall);
-      await v.ui.click('h2l-add-rule');
-      await waitPreview(0, 'move($point2)');
-      await v.ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
-      await waitPreview(0, 'print("MOVE TO " + $point2)');
-      await v.ui.click('h2l-add-rule');
-      await waitPreview(1, '$point2 is charging_base');
-      await v.ui.select('h2l-rule-1-add-low', 'say');
-      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
-      await v.ui.type('h2l-rule-1-low-2-arg-0', 'rest');
-      await waitPreview(1, 'say("rest")');
-      await v.ui.click('h2l-rule-1-low-2-up');
-      await waitPreview(1, 'say("rest")\n        move($point2)');
+      await moveRules(v, vc.goHall);
       await v.selectArrow(vc.call);
       await v.ui.click('h2l-add-rule');
       await waitPreview(0, 'say("call_patient")');
@@ -404,17 +403,8 @@ async function main() {
       const ours = await saved('videocall');
       const theirs = paper('videocall');
       sameLines(await rulesByPlace(post, ours.rules.high_to_low), await rulesByPlace(post, theirs.highToLow), 'the videocall rules, parameters by place');
-      const strip = async (text) => (await post('api/rules/read', { text })).rules.low_to_high.map(({ start: _s, end: _e, text: _t, ...r }) => JSON.stringify(r));
-      sameLines(await strip(ours.rules.low_to_high), await strip(theirs.lowToHigh), 'the low-to-high rule is Figure 8');
-      const run = spawnSync(optio, ['run', 'usecases/videocall.yaml', '--scenario', join(repo, 'examples', 'scenarios', 'videocall-call-cancelled.yaml'),
-        '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
-      const out = `${run.stdout}${run.stderr}`;
-      assert(run.status === 0, `optio run failed: ${out}`);
-      assert(out.includes('observed +(call_cancelled patient01)'), `the event is observed:\n${out}`);
-      assert(/replan for the goals/.test(out), 'it replans');
-      const actions = out.split('\n').filter((l) => / action \d+: /.test(l));
-      assert(actions[actions.length - 1].includes('(move hall_call charging_base)'), `the last action goes to the base: ${actions.slice(-2).join(' | ')}`);
-      assert(out.includes('run goals-reached'), 'the run reaches its goals');
+      sameLines(await lowToHighRules(post, ours.rules.low_to_high), await lowToHighRules(post, theirs.lowToHigh), 'the low-to-high rule is Figure 8');
+      assertCancellationEndsAtBase(optio, repo, project, 'usecases/videocall.yaml');
     });
 
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);

@@ -11,7 +11,7 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  actionCounter, assert, commandsSent, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step,
+  actionCounter, assert, assertCancellationEndsAtBase, commandsSent, lowToHighRules, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step,
   suiteOptions, tid, waitFor,
 } from './lib.mjs';
 
@@ -160,21 +160,12 @@ async function main() {
       await page.keyboard.press('Control+s');
       await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
       const saved = (await (await fetch(`${base}api/usecases/videocall_event`)).json()).model.rules.low_to_high;
-      const strip = async (text) => (await post('api/rules/read', { text })).rules.low_to_high.map(({ start: _s, end: _e, text: _t, ...r }) => JSON.stringify(r));
-      sameLines(await strip(saved), await strip('If: $call_cancelled is true\n add(call_cancelled $patient, state_pddl)\n'), 'the saved rule is Figure 8');
+      sameLines(await lowToHighRules(post, saved), await lowToHighRules(post, 'If: $call_cancelled is true\n add(call_cancelled $patient, state_pddl)\n'), 'the saved rule is Figure 8');
       console.log(`     videocall event link: ${count.actions} UI actions`);
     });
 
     await step('videocall: the simulated cancellation replans and ends at the base', async () => {
-      const run = spawnSync(optio, ['run', 'usecases/videocall_event.yaml', '--scenario', join(repo, 'examples', 'scenarios', 'videocall-call-cancelled.yaml'),
-        '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
-      const out = `${run.stdout}${run.stderr}`;
-      assert(run.status === 0, `optio run failed: ${out}`);
-      assert(out.includes('observed +(call_cancelled patient01)'), `the event is observed:\n${out}`);
-      assert(/replan for the goals/.test(out), 'it replans');
-      const actions = out.split('\n').filter((l) => / action \d+: /.test(l));
-      assert(actions[actions.length - 1].includes('(move hall_call charging_base)'), `the last action goes to the base: ${actions.slice(-2).join(' | ')}`);
-      assert(out.includes('run goals-reached'), 'the run reaches its goals');
+      assertCancellationEndsAtBase(optio, repo, project, 'usecases/videocall_event.yaml');
     });
 
     await step('numbers through forms: a condition, a change, an initial value and a metric reach the PDDL', async () => {
@@ -284,7 +275,7 @@ async function main() {
       await page.selectOption(tid('fact-input-pick-arg-0'), 'hall_tv');
       assert((await page.textContent(tid('fact-input-pick-reading'))).includes('hall tv'), 'the fact reads in words before it is added');
       await page.click(tid('fact-input-pick-add'));
-      await waitFor('the fact added', async () => (await page.textContent(tid('state-facts'))).includes('(robot_at hall_tv)'));
+      await waitFor('the fact added', async () => (await page.$$eval(`${tid('state-box-at_base')} li`, (items) => items.map((i) => i.getAttribute('title')))).includes('(robot_at hall_tv)'));
       await page.click(tid('words-toggle'));
       await waitFor('boxes in words', async () => (await page.textContent(tid('rf__node-at_base'))).includes('robot at charging base'));
       await screenshot(page, 'plain-words');

@@ -243,3 +243,22 @@ export async function studioPage(browser, base) {
   const post = async (path, body) => (await fetch(`${base}${path}`, { method: 'POST', headers: { 'Content-Type': 'application/json' }, body: JSON.stringify(body) })).json();
   return { page, pageErrors, post };
 }
+
+// The paper's cancellation scenario on a videocall use case FILE of the project:
+// the event is observed, the executor replans, the last action goes back to the base.
+export function assertCancellationEndsAtBase(optio, repo, project, file) {
+  const run = spawnSync(optio, ['run', file, '--scenario', join(repo, 'examples', 'scenarios', 'videocall-call-cancelled.yaml'),
+    '--virtual-time', '--no-history'], { cwd: project, encoding: 'utf8' });
+  const out = `${run.stdout}${run.stderr}`;
+  assert(run.status === 0, `optio run failed: ${out}`);
+  assert(out.includes('observed +(call_cancelled patient01)'), `the event is observed:\n${out}`);
+  assert(/replan for the goals/.test(out), 'it replans');
+  const actions = out.split('\n').filter((l) => / action \d+: /.test(l));
+  assert(actions[actions.length - 1].includes('(move hall_call charging_base)'), `the last action goes to the base: ${actions.slice(-2).join(' | ')}`);
+  assert(out.includes('run goals-reached'), 'the run reaches its goals');
+}
+
+// Low-to-high rules as the rules library reads them, without their places in the text.
+export async function lowToHighRules(post, text) {
+  return (await post('api/rules/read', { text })).rules.low_to_high.map(({ start: _s, end: _e, text: _t, ...r }) => JSON.stringify(r));
+}

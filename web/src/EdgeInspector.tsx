@@ -94,10 +94,10 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
         <>
           <h4>Becomes true</h4>
           <FactList facts={edge.add ?? []} testId="edge-add-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-add-input" around={around} onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
+          <FactInput model={model} testId="edge-add-input" around={around} present={edge.add ?? []} onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
           <h4>Stops being true</h4>
           <FactList facts={edge.delete ?? []} testId="edge-del-facts" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-del-input" around={around} onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
+          <FactInput model={model} testId="edge-del-input" around={around} present={edge.delete ?? []} onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
         </>
       ) : (
         <ul className="changes" data-testid="edge-derived-changes">
@@ -112,7 +112,7 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
         <>
           <h4>It also makes true</h4>
           {/* A fact added here writes the changes down: those shown, and this one. */}
-          <FactInput model={model} testId="edge-add-input" around={around} onAdd={(fact, m) => onChange(updateEdge(m, edge.id,
+          <FactInput model={model} testId="edge-add-input" around={around} present={changes.add} onAdd={(fact, m) => onChange(updateEdge(m, edge.id,
             { add: changes.add.includes(fact) ? changes.add : [...changes.add, fact], delete: changes.del, numeric: changes.numeric.length ? changes.numeric : undefined }))} />
         </>
       )}

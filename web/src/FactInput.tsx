@@ -1,7 +1,7 @@
 // A box to type a fact: autocompletes predicates and objects, and offers to
 // declare an unknown predicate on the spot with argument types inferred.
 import { useState } from 'react';
-import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, pickerDefaults, type UseCase } from './model';
+import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, pickerDefaults, reusableFacts, type UseCase } from './model';
 
 interface Props {
   model: UseCase;
@@ -9,6 +9,8 @@ interface Props {
   placeholder?: string;
   // The facts around (the box being edited): the picker starts with their objects.
   around?: readonly string[];
+  // The facts of the list this input adds to: facts written elsewhere and missing here are offered again.
+  present?: readonly string[];
   onAdd: (fact: string, model: UseCase) => void;
 }
 
@@ -19,7 +21,7 @@ function stillTyping(model: UseCase, text: string): boolean {
   return words.length === 1 && !text.endsWith(' ') && (model.predicates ?? []).some((p) => p.name.startsWith(words[0].toLowerCase()));
 }
 
-export function FactInput({ model, testId, placeholder, around, onAdd }: Props) {
+export function FactInput({ model, testId, placeholder, around, present, onAdd }: Props) {
   const [text, setText] = useState('');
   const [active, setActive] = useState(0);
   const [focused, setFocused] = useState(false);
@@ -99,6 +101,7 @@ export function FactInput({ model, testId, placeholder, around, onAdd }: Props) 
       )}
       {hint && <div className="hint" data-testid={`${testId}-hint`}>{hint}</div>}
       <FactPicker model={model} testId={`${testId}-pick`} around={around} onAdd={(fact) => onAdd(fact, model)} />
+      {present && <FactReuse model={model} testId={`${testId}-reuse`} present={present} around={around} onAdd={(fact) => onAdd(fact, model)} />}
     </div>
   );
 }
@@ -132,6 +135,20 @@ export function FactPicker({ model, testId, around, onAdd }: { model: UseCase; t
       {chosen && <label className="check"><input type="checkbox" checked={negated} onChange={(e) => setNegated(e.target.checked)} /> not</label>}
       {fact && <small className="reading" data-testid={`${testId}-reading`}>{factWords(model, fact)}</small>}
       <button data-testid={`${testId}-add`} disabled={!fact} onClick={() => { if (fact) { onAdd(fact); setArgs([]); setNegated(false); } }}>Add</button>
+    </div>
+  );
+}
+
+// Facts written elsewhere in the use case, each added here with one click.
+function FactReuse({ model, testId, present, around, onAdd }: { model: UseCase; testId: string; present: readonly string[]; around?: readonly string[]; onAdd: (fact: string) => void }) {
+  const facts = reusableFacts(model, present, around);
+  if (facts.length === 0) return null;
+  return (
+    <div className="row fact-reuse" role="group" aria-label="Add a fact written elsewhere">
+      <small>or again:</small>
+      {facts.map((f) => (
+        <button key={f} className="chip" data-testid={`${testId}-${f.replace(/[()]/g, '').trim().replace(/\s+/g, '-')}`} title={factWords(model, f)} onClick={() => onAdd(f)}>{f}</button>
+      ))}
     </div>
   );
 }

@@ -101,7 +101,7 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
           )}
           <h4>Facts that hold here</h4>
           <BoxFacts model={model} facts={state.facts ?? []} testId="state-facts" onChange={(facts) => onChange(updateState(model, state.id, { facts }))} />
-          <FactInput model={model} testId="fact-input" around={state.facts ?? []} onAdd={(fact, m) => {
+          <FactInput model={model} testId="fact-input" around={state.facts ?? []} present={state.facts ?? []} onAdd={(fact, m) => {
             const s = (m.states ?? []).find((x) => x.id === state.id)!;
             if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
           }} />
@@ -137,20 +137,20 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
           <>
             <h4>At the start</h4>
             <FactList facts={initialFacts} testId="init-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialFacts[i]) }))} />
-            <FactInput model={model} testId="init-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
+            <FactInput model={model} testId="init-input" present={initialFacts} onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
             <h4>Numbers at the start</h4>
             <NumberList items={initialValues} testId="init-values" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialValues[i]) }))} />
             <NumberForm model={model} kind="value" testId="init-value" onAdd={(text) => onChange(updateProblem(model, current.name, { initial: [...(current.initial ?? []).filter((x) => !sameTerm(x, text)), text] }))} />
             <h4>Goal: what must be true at the end</h4>
             <FactList facts={current.goals ?? []} testId="goal-facts" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
-            <FactInput model={model} testId="goal-input" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            <FactInput model={model} testId="goal-input" present={current.goals ?? []} onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
             <h4>Best plan: the one that makes</h4>
             {current.metric ? (
               <NumberList items={[current.metric]} testId="metric" onRemove={() => onChange(updateProblem(model, current.name, { metric: undefined }))} />
             ) : <NumberForm model={model} kind="metric" testId="metric-form" addLabel="Set" onAdd={(text) => onChange(updateProblem(model, current.name, { metric: text }))} />}
             <h4>If no plan reaches the goal, pursue instead (every problem)</h4>
             <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
-            <FactInput model={model} testId="fallback-input" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
+            <FactInput model={model} testId="fallback-input" present={model.fallback?.goals ?? []} onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
             {(model.problems ?? []).length > 1 && (
               <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
             )}

@@ -2,7 +2,7 @@
 // a drag to an empty place (a new box after the source, with its facts), and
 // options created, renamed, recoloured and filled with boxes and arrows.
 import { describe, expect, it } from 'vitest';
-import { addOption, addStateAfter, optionColours, pickerDefaults, removeOption, setInOption, updateOption, withArgument, type UseCase } from './model';
+import { addOption, addStateAfter, optionColours, pickerDefaults, removeOption, reusableFacts, setInOption, updateOption, withArgument, type UseCase } from './model';
 
 const base: UseCase = {
   name: 'u', types: [{ name: 'point' }], objects: [{ name: 'a', type: 'point' }, { name: 'b', type: 'point' }],
@@ -85,5 +85,25 @@ describe('the fact picker starts with the objects around', () => {
     expect(withArgument('(in_hall ana a)', 1, 'b')).toBe('(in_hall ana b)');
     expect(withArgument('(not (robot_at a))', 0, 'b')).toBe('(not (robot_at b))');
     expect(withArgument('(robot_at a)', 3, 'b')).toBe('(robot_at a)');
+  });
+});
+
+describe('facts offered again', () => {
+  const model: UseCase = {
+    ...base,
+    predicates: [{ name: 'robot_at', parameters: ['point'] }, { name: 'free', parameters: [] }],
+    states: [
+      { id: 's1', facts: ['(robot_at a)', '(free)'] },
+      { id: 's2', facts: ['(robot_at b)', '(not (free))'] },
+    ],
+    problems: [{ name: 'p', initial: ['(robot_at a)'], goals: ['(robot_at b)'] }],
+  };
+  it('lists each fact written elsewhere once, without those present or negated; one without objects fits anywhere', () => {
+    expect(reusableFacts(model, ['(robot_at b)'])).toEqual(['(free)', '(robot_at a)']);
+  });
+  it('puts first the facts whose objects stand among the facts around', () => {
+    expect(reusableFacts(model, [], ['(robot_at b)'])).toEqual(['(robot_at b)', '(free)', '(robot_at a)']);
+    // The most recently written first: the goal (robot_at b) before the start's (robot_at a).
+    expect(reusableFacts(model, ['(free)'], [], 1)).toEqual(['(robot_at b)']);
   });
 });

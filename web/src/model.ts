@@ -176,6 +176,24 @@ export function pickerDefaults(model: UseCase, predicate: string, around: readon
   });
 }
 
+// Facts already written somewhere in the use case (boxes, arrows, problems,
+// fallback) that `present` lacks, offered to add again with one click: first
+// those whose objects all stand among the facts `around`, then the most recently
+// written. At most `limit`.
+export function reusableFacts(model: UseCase, present: readonly string[], around: readonly string[] = [], limit = 16): string[] {
+  const written = [
+    ...(model.states ?? []).flatMap((s) => s.facts ?? []),
+    ...(model.actions ?? []).flatMap((e) => [...(e.add ?? []), ...(e.delete ?? [])]),
+    ...(model.problems ?? []).flatMap((p) => [...(p.initial ?? []), ...(p.goals ?? [])]),
+    ...(model.fallback?.goals ?? []),
+  ].map(normaliseFact).filter((f): f is string => f !== null && !f.startsWith('(not '));
+  const have = new Set(present.map((f) => normaliseFact(f) ?? f));
+  const recent = [...new Set([...written].reverse())].filter((f) => !have.has(f));
+  const near = new Set(around.flatMap((f) => parseFact(f)?.args ?? []));
+  const local = (f: string) => (parseFact(f)?.args ?? []).every((a) => near.has(a));
+  return [...recent.filter(local), ...recent.filter((f) => !local(f))].slice(0, limit);
+}
+
 // A fact with its argument at `index` replaced (the box's fact list edits objects in place).
 export function withArgument(fact: string, index: number, object: string): string {
   const parsed = parseFact(fact);
