@@ -228,6 +228,10 @@ async function main() {
     await step('announcer: the saved rules are the example\'s, the robot is sent Figure 11\'s commands', async () => {
       const ours = await saved('announcer');
       const theirs = paper('announcer');
+      // The boxes and arrows drawn on the canvas took ids from their names, not from their placeholders.
+      const allIds = [...ours.states.map((x) => x.id), ...ours.actions.map((x) => x.id)];
+      sameLines(allIds, ['at_the_charging_base', 'in_the_hall', 'arrival_announced', 'menu_announced_ready_to_leave',
+        'move_at_the_charging_base', 'play_sound_in_the_hall', 'say_menu_arrival_announced', 'move_menu_announced_ready_to_leave'], 'the ids saved');
       sameLines(await rulesByPlace(post, ours.rules.high_to_low), await rulesByPlace(post, theirs.highToLow), 'the announcer rules, parameters by place');
       const sent = commandsSent(optio, project, 'usecases/announcer.yaml');
       assert(sent.length === 9, `Figure 11's nine commands, got ${JSON.stringify(sent)}`);

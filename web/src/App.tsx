@@ -7,7 +7,7 @@ import type { Selection } from './Canvas';
 import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
 import { Sidebar } from './Sidebar';
-import { addStateAfter, compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateEdge, updateState, type History, type UseCase } from './model';
+import { addEdge, addStateAfter, compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, remapSelection, renameEdge, renameState, slug, undo, updateState, type History, type UseCase } from './model';
 import { RunHistory } from './RunHistory';
 import { RunPanel } from './RunPanel';
 import { edgeIndex, runRoute } from './runs';
@@ -229,8 +229,20 @@ export function App() {
     if (kind) setSelection({ kind, id: d.element });
     if (kind === 'state') setFocus((f) => ({ id: d.element, serial: (f?.serial ?? 0) + 1 }));
   };
+  // A box or arrow named in place may take an id from its name (model.ts renameState):
+  // what the canvas selects next, with the old id, is mapped to the new one.
+  const modelRef = useRef(model);
+  useEffect(() => { modelRef.current = model; }, [model]);
+  const renamedIds = useRef(new Map<string, string>());
   const onRenameState = useCallback((id: string, label: string) => {
-    setHistory((h) => (h ? push(h, updateState(h.present, id, { label })) : h));
+    if (modelRef.current) { const made = renameState(modelRef.current, id, label); if (made.id !== id) renamedIds.current.set(id, made.id); }
+    setHistory((h) => (h ? push(h, renameState(h.present, id, label).model) : h));
+  }, []);
+  // Each rename is followed by the selection it leads to: the ids are mapped once, then forgotten.
+  const onCanvasSelect = useCallback((next: Selection | null) => {
+    const mapped = remapSelection(next, renamedIds.current);
+    renamedIds.current = new Map();
+    setSelection(mapped);
   }, []);
   const onMove = useCallback((moves: { id: string; x: number; y: number }[]) => {
     setHistory((h) => {
@@ -243,12 +255,10 @@ export function App() {
   const onConnect = useCallback((source: string, target: string) => {
     setHistory((h) => {
       if (!h) return h;
-      const id = `action_${source}_${target}`.slice(0, 60);
-      const taken = new Set((h.present.actions ?? []).map((a) => a.id));
-      let unique = id;
-      for (let i = 2; taken.has(unique); i++) unique = `${id}_${i}`;
-      setSelection({ kind: 'edge', id: unique, rename: true });
-      return push(h, { ...h.present, actions: [...(h.present.actions ?? []), { id: unique, name: 'new_action', source, target }] });
+      // A placeholder name and id: the name is typed in place, and the id follows it (model.ts renameEdge).
+      const made = addEdge(h.present, source, target, 'new_action');
+      setSelection({ kind: 'edge', id: made.id, rename: true });
+      return push(h, made.model);
     });
   }, []);
   // A drag to an empty place: a new box with the source's facts; type its name, then its arrow's.
@@ -261,7 +271,8 @@ export function App() {
     });
   }, []);
   const onRenameEdge = useCallback((id: string, name: string) => {
-    setHistory((h) => (h ? push(h, updateEdge(h.present, id, { name })) : h));
+    if (modelRef.current) { const made = renameEdge(modelRef.current, id, name); if (made.id !== id) renamedIds.current.set(id, made.id); }
+    setHistory((h) => (h ? push(h, renameEdge(h.present, id, name).model) : h));
   }, []);
 
   const createUseCase = async () => {
@@ -350,7 +361,7 @@ export function App() {
               <Canvas model={model} selection={selection} errorElements={errorElements} compiled={compiled} factText={factText}
                 planSteps={showRun ? session.view.planSteps : planSteps} plannedStates={showRun ? session.view.plannedStates : plannedStates}
                 currentEdge={showRun ? session.view.currentEdge : null} currentState={showRun ? session.view.currentState : null}
-                onSelect={setSelection} onMove={onMove} onConnect={onConnect} onConnectNew={onConnectNew} onRenameState={onRenameState} onRenameEdge={onRenameEdge} focus={focus} layoutSerial={layoutSerial} />
+                onSelect={onCanvasSelect} onMove={onMove} onConnect={onConnect} onConnectNew={onConnectNew} onRenameState={onRenameState} onRenameEdge={onRenameEdge} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
             {showRun ? <Timeline session={session} /> : <BottomPanel words={(text) => inWords(model, text)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />}

@@ -2,7 +2,7 @@
 // a drag to an empty place (a new box after the source, with its facts), and
 // options created, renamed, recoloured and filled with boxes and arrows.
 import { describe, expect, it } from 'vitest';
-import { addOption, addStateAfter, optionColours, pickerDefaults, removeOption, reusableFacts, setInOption, updateOption, withArgument, type UseCase } from './model';
+import { addOption, addStateAfter, optionColours, pickerDefaults, remapSelection, removeOption, renameEdge, renameState, reusableFacts, setInOption, updateOption, withArgument, type UseCase } from './model';
 
 const base: UseCase = {
   name: 'u', types: [{ name: 'point' }], objects: [{ name: 'a', type: 'point' }, { name: 'b', type: 'point' }],
@@ -105,5 +105,32 @@ describe('facts offered again', () => {
     expect(reusableFacts(model, [], ['(robot_at b)'])).toEqual(['(robot_at b)', '(free)', '(robot_at a)']);
     // The most recently written first: the goal (robot_at b) before the start's (robot_at a).
     expect(reusableFacts(model, ['(free)'], [], 1)).toEqual(['(robot_at b)']);
+  });
+});
+
+describe('a box and an arrow drawn on the canvas take ids from their names', () => {
+  it('re-ids a placeholder box and its arrow, references following, and keeps every other id', () => {
+    const made = addStateAfter(addOption(base, 'visit', { kind: 'state', id: 'at_a' }).model, 'at_a', { x: 300, y: 0 });
+    const withOption = setInOption(setInOption(made.model, 'visit', { kind: 'state', id: made.id }, true), 'visit', { kind: 'edge', id: made.edge }, true);
+    const box = renameState(withOption, made.id, 'In the hall');
+    expect(box.id).toBe('in_the_hall');
+    expect(box.model.states!.map((s) => s.id)).toEqual(['at_a', 'in_the_hall']);
+    expect(box.model.actions![0].target).toBe('in_the_hall');
+    const arrow = renameEdge(box.model, made.edge, 'move');
+    expect(arrow.id).toBe('move_at_a');
+    expect(arrow.model.actions![0]).toMatchObject({ id: 'move_at_a', name: 'move', source: 'at_a', target: 'in_the_hall' });
+    expect(arrow.model.options![0]).toMatchObject({ states: ['at_a', 'in_the_hall'], actions: ['move_at_a'] });
+    // Named ids stay: renaming again changes the label only.
+    expect(renameState(arrow.model, 'in_the_hall', 'Hall').id).toBe('in_the_hall');
+    expect(renameEdge(arrow.model, 'move_at_a', 'go').model.actions![0].id).toBe('move_at_a');
+  });
+
+  it('maps a selection and what follows it to the new ids', () => {
+    interface Chain { id: string; then?: Chain }
+    const renamed = new Map([['new_situation', 'hall'], ['new_action_a', 'move_a']]);
+    const chain: Chain = { id: 'new_situation', then: { id: 'new_action_a', then: { id: 'new_situation' } } };
+    expect(remapSelection(chain, renamed))
+      .toEqual({ id: 'hall', then: { id: 'move_a', then: { id: 'hall' } } });
+    expect(remapSelection(null, renamed)).toBeNull();
   });
 });

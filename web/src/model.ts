@@ -332,6 +332,55 @@ export function addStateAfter(model: UseCase, source: string, position: Position
   return { model: edge.model, id: made.id, edge: edge.id };
 }
 
+// A box or an arrow drawn on the canvas first carries an id made from its
+// placeholder name (new_situation_2, new_action_at_base). Named, it takes an id
+// made from its name, the arrows and options that refer to it following; any
+// other id stays as it is (files and rules refer to it).
+const PLACEHOLDER_STATE = /^new_situation(_\d+)?$/;
+const PLACEHOLDER_EDGE = /^new_action_/;
+
+export function renameState(model: UseCase, id: string, label: string): { model: UseCase; id: string } {
+  const named = updateState(model, id, { label });
+  if (!PLACEHOLDER_STATE.test(id) || !label.trim()) return { model: named, id };
+  const fresh = uniqueId(slug(label), allIds(model).filter((x) => x !== id));
+  return {
+    id: fresh,
+    model: {
+      ...named,
+      states: (named.states ?? []).map((s) => (s.id === id ? { ...s, id: fresh } : s)),
+      actions: (named.actions ?? []).map((e) => ({ ...e, source: e.source === id ? fresh : e.source, target: e.target === id ? fresh : e.target })),
+      options: named.options?.map((o) => ({ ...o, states: o.states?.map((s) => (s === id ? fresh : s)) })),
+    },
+  };
+}
+
+export function renameEdge(model: UseCase, id: string, name: string): { model: UseCase; id: string } {
+  const named = updateEdge(model, id, { name });
+  const edge = (model.actions ?? []).find((e) => e.id === id);
+  if (!edge || !PLACEHOLDER_EDGE.test(id) || !name) return { model: named, id };
+  const fresh = uniqueId(`${name}_${edge.source}`.slice(0, 60), allIds(model).filter((x) => x !== id));
+  return {
+    id: fresh,
+    model: {
+      ...named,
+      actions: (named.actions ?? []).map((e) => (e.id === id ? { ...e, id: fresh } : e)),
+      options: named.options?.map((o) => ({ ...o, actions: o.actions?.map((a) => (a === id ? fresh : a)) })),
+    },
+  };
+}
+
+// A selection (and what it goes on to) with the ids that were renamed replaced.
+export function remapSelection<T extends { id: string; then?: T }>(selection: T | null, renamed: ReadonlyMap<string, string>): T | null {
+  if (!selection) return selection;
+  let depth = 0;
+  const map = (s: T): T => {
+    depth += 1;
+    const then = s.then && depth < 8 ? map(s.then) : undefined;
+    return { ...s, id: renamed.get(s.id) ?? s.id, ...(then ? { then } : {}) };
+  };
+  return map(selection);
+}
+
 export function updateState(model: UseCase, id: string, change: Partial<State>): UseCase {
   return { ...model, states: (model.states ?? []).map((s) => (s.id === id ? { ...s, ...change } : s)) };
 }
