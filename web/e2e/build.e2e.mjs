@@ -411,6 +411,44 @@ async function main() {
       assertCancellationEndsAtBase(optio, repo, project, 'usecases/videocall.yaml');
     });
 
+    // Not counted: the rest of the canvas frictions of issue 14, on the videocall just built.
+    await step('videocall: an option created, coloured, filled and renamed; titles renamed by double-click', async () => {
+      await page.click(`${tid(`state-box-${vc.cancelled}`)} .state-title`);
+      await page.fill(tid('option-new-name'), 'cancelled');
+      await page.press(tid('option-new-name'), 'Enter');
+      await page.waitForSelector(tid('option-0'));
+      await page.click(`${tid(`state-box-${vc.abandoned}`)} .state-title`);
+      await page.check(tid('option-0-member'));
+      await page.click(tid(`edge-label-${vc.cancel}`));
+      await page.check(tid('option-0-member'));
+      await page.fill(tid('option-0-colour'), '#d62728');
+      await page.fill(tid('option-0-name'), 'call cancelled');
+      await page.press(tid('option-0-name'), 'Enter');
+      await waitFor('the legend', async () => (await page.textContent(tid('options-legend'))).includes('call cancelled'));
+      const border = await page.$eval(tid(`state-box-${vc.abandoned}`), (e) => getComputedStyle(e).borderTopColor);
+      assert(border === 'rgb(214, 39, 40)', `the box takes the option's colour: ${border}`);
+      // Double-click on a title renames in place; Escape leaves it as it was.
+      await page.dblclick(`${tid(`state-box-${vc.ready}`)} .state-title span`);
+      await page.waitForSelector(tid(`state-label-edit-${vc.ready}`));
+      await waitFor('the title focused', () => page.evaluate(() => document.activeElement instanceof HTMLInputElement));
+      await page.keyboard.type('Ready to go back to the base');
+      await page.keyboard.press('Enter');
+      await waitFor('the box renamed', async () => (await page.textContent(tid(`state-box-${vc.ready}`))).includes('Ready to go back to the base'));
+      await page.dblclick(tid(`edge-heading-${vc.start}`));
+      await page.waitForSelector(tid(`edge-name-edit-${vc.start}`));
+      await waitFor('the name focused', () => page.evaluate(() => document.activeElement instanceof HTMLInputElement));
+      await page.keyboard.type('begin_call');
+      await page.keyboard.press('Escape');
+      await waitFor('the name kept', async () => (await page.textContent(tid(`edge-heading-${vc.start}`))) === 'start_videocall');
+      await screenshot(page, 'videocall-option-and-renames');
+      await page.keyboard.press('Control+s');
+      await waitFor('saved', async () => (await page.textContent(tid('save-status'))) === 'all changes saved');
+      const model = await saved('videocall');
+      const keysSorted = (o) => Object.fromEntries(Object.entries(o).sort(([a], [b]) => a.localeCompare(b)));
+      sameLines(model.options.map(keysSorted), [keysSorted({ name: 'call cancelled', colour: '#d62728', states: [vc.cancelled, vc.abandoned], actions: [vc.cancel] })], 'the option saved');
+      assert(model.states.find((x) => x.id === vc.ready).label === 'Ready to go back to the base', 'the new title saved');
+    });
+
     assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
   } finally {
     for (const [name, c] of Object.entries(counts)) {
