@@ -188,6 +188,10 @@ async function main() {
       await waitFor('say_menu adds menu_said', async () => (await page.textContent(tid('edge-add-facts'))).includes('(menu_said hall_announce)'));
       ids.goBack = await a.connect(ids.menu, ids.base, 'move');
       await waitFor('four arrows', async () => (await page.$$('.react-flow__edge')).length === 4);
+      // No start yet: no warning that the actions can never apply (they would, once a start is set).
+      await refreshed(page);
+      await page.waitForSelector(`${tid('diagnostics')} [data-code="compiler.missing-rule"]`);
+      assert((await page.$('[data-code="compiler.action-never-applies"]')) === null, 'no action-never-applies before a start exists');
       await screenshot(page, 'announcer-drawn');
       a.report('drawing');
     });
