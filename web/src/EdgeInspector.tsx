@@ -48,6 +48,8 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
   const [nameDraft, setNameDraft] = useState<{ id: string; text: string } | null>(null);
   const shownName = nameDraft?.id === edge.id ? nameDraft.text : edge.name;
   const labelOf = (id: string) => states.find((s) => s.id === id)?.label || id;
+  // The facts of the two boxes: what a fact picked for this arrow starts with.
+  const around = [edge.source, edge.target].flatMap((id) => states.find((s) => s.id === id)?.facts ?? []);
   return (
     <section className="selected" data-testid="edge-inspector" aria-label={`Action ${edge.name}`}>
       <h3>Action <code>{edge.name}</code></h3>
@@ -103,10 +105,10 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
         <>
           <h4>Becomes true</h4>
           <FactList facts={edge.add ?? []} testId="edge-add-facts" label="Becomes true" onRemove={(i) => onChange(updateEdge(model, edge.id, { add: (edge.add ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-add-input" label="A fact that becomes true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
+          <FactInput model={model} testId="edge-add-input" around={around} present={edge.add ?? []} label="A fact that becomes true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { add: [...(edge.add ?? []), fact], delete: edge.delete ?? [] }))} />
           <h4>Stops being true</h4>
           <FactList facts={edge.delete ?? []} testId="edge-del-facts" label="Stops being true" onRemove={(i) => onChange(updateEdge(model, edge.id, { delete: (edge.delete ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="edge-del-input" label="A fact that stops being true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
+          <FactInput model={model} testId="edge-del-input" around={around} present={edge.delete ?? []} label="A fact that stops being true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id, { delete: [...(edge.delete ?? []), fact], add: edge.add ?? [] }))} />
         </>
       ) : (
         <ul className="changes" data-testid="edge-derived-changes" aria-label={`What ${edge.name} changes`}>
@@ -116,6 +118,14 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
           {changes.pending && <li className="pending">being checked…</li>}
           {!changes.pending && changes.add.length + changes.del.length + changes.numeric.length === 0 && <li className="empty">changes nothing</li>}
         </ul>
+      )}
+      {!explicit && !changes.pending && (
+        <>
+          <h4>It also makes true</h4>
+          {/* A fact added here writes the changes down: those shown, and this one. */}
+          <FactInput model={model} testId="edge-add-input" around={around} present={changes.add} onAdd={(fact, m) => onChange(updateEdge(m, edge.id,
+            { add: changes.add.includes(fact) ? changes.add : [...changes.add, fact], delete: changes.del, numeric: changes.numeric.length ? changes.numeric : undefined }))} />
+        </>
       )}
       <h4>Numbers it changes</h4>
       <NumberList items={edge.numeric ?? []} testId="edge-numeric" onRemove={(i) => onChange(updateEdge(model, edge.id, { numeric: (edge.numeric ?? []).filter((_, j) => j !== i) }))} />

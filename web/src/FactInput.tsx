@@ -1,13 +1,17 @@
 // A box to type a fact: autocompletes predicates and objects, and offers to
 // declare an unknown predicate on the spot with argument types inferred.
 import { useState } from 'react';
-import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, type UseCase } from './model';
+import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, pickerDefaults, reusableFacts, type UseCase } from './model';
 
 interface Props {
   model: UseCase;
   testId: string;
   placeholder?: string;
   label?: string;  // the input's accessible name
+  // The facts around (the box being edited): the picker starts with their objects.
+  around?: readonly string[];
+  // The facts of the list this input adds to: facts written elsewhere and missing here are offered again.
+  present?: readonly string[];
   onAdd: (fact: string, model: UseCase) => void;
 }
 
@@ -18,7 +22,7 @@ function stillTyping(model: UseCase, text: string): boolean {
   return words.length === 1 && !text.endsWith(' ') && (model.predicates ?? []).some((p) => p.name.startsWith(words[0].toLowerCase()));
 }
 
-export function FactInput({ model, testId, placeholder, label = 'A fact', onAdd }: Props) {
+export function FactInput({ model, testId, placeholder, label = 'A fact', around, present, onAdd }: Props) {
   const [text, setText] = useState('');
   const [active, setActive] = useState(0);
   const [focused, setFocused] = useState(false);
@@ -111,14 +115,15 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', onAdd 
         </ul>
       )}
       {hint && <div className="hint" id={`${testId}-hint`} data-testid={`${testId}-hint`}>{hint}</div>}
-      <FactPicker model={model} testId={`${testId}-pick`} label={`Pick ${label.charAt(0).toLowerCase()}${label.slice(1)}`} onAdd={(fact) => onAdd(fact, model)} />
+      <FactPicker model={model} testId={`${testId}-pick`} label={`Pick ${label.charAt(0).toLowerCase()}${label.slice(1)}`} around={around} onAdd={(fact) => onAdd(fact, model)} />
+      {present && <FactReuse model={model} testId={`${testId}-reuse`} present={present} around={around} onAdd={(fact) => onAdd(fact, model)} />}
     </div>
   );
 }
 
 // A fact without typing: a predicate, then for each of its arguments an
 // object of the right type, from lists; the fact reads in words before it is added.
-export function FactPicker({ model, testId, onAdd, label = 'Pick a fact' }: { model: UseCase; testId: string; onAdd: (fact: string) => void; label?: string }) {
+export function FactPicker({ model, testId, around, onAdd, label = 'Pick a fact' }: { model: UseCase; testId: string; around?: readonly string[]; onAdd: (fact: string) => void; label?: string }) {
   const [predicate, setPredicate] = useState('');
   const [args, setArgs] = useState<string[]>([]);
   const [negated, setNegated] = useState(false);
@@ -126,7 +131,8 @@ export function FactPicker({ model, testId, onAdd, label = 'Pick a fact' }: { mo
   const chosen = predicates.find((p) => p.name === predicate);
   if (predicates.length === 0) return null;
   const fitting = (type: string) => (model.objects ?? []).filter((o) => isSubtype(model, o.type, type));
-  const values = chosen ? chosen.parameters.map((t, i) => args[i] || fitting(t)[0]?.name || '') : [];
+  const defaults = chosen ? pickerDefaults(model, chosen.name, around) : [];
+  const values = chosen ? chosen.parameters.map((_, i) => args[i] || defaults[i] || '') : [];
   const fact = chosen && values.every((v) => v) ? formatFact({ predicate: chosen.name, args: values, negated }) : null;
   const pick = () => { if (fact) { onAdd(fact); setArgs([]); setNegated(false); } };
   return (
@@ -147,6 +153,20 @@ export function FactPicker({ model, testId, onAdd, label = 'Pick a fact' }: { mo
       {chosen && <label className="check"><input type="checkbox" checked={negated} onChange={(e) => setNegated(e.target.checked)} /> not</label>}
       {fact && <small className="reading" data-testid={`${testId}-reading`}>{factWords(model, fact)}</small>}
       <button data-testid={`${testId}-add`} disabled={!fact} onClick={pick}>Add</button>
+    </div>
+  );
+}
+
+// Facts written elsewhere in the use case, each added here with one click.
+function FactReuse({ model, testId, present, around, onAdd }: { model: UseCase; testId: string; present: readonly string[]; around?: readonly string[]; onAdd: (fact: string) => void }) {
+  const facts = reusableFacts(model, present, around);
+  if (facts.length === 0) return null;
+  return (
+    <div className="row fact-reuse" role="group" aria-label="Add a fact written elsewhere">
+      <small>or again:</small>
+      {facts.map((f) => (
+        <button key={f} className="chip" data-testid={`${testId}-${f.replace(/[()]/g, '').trim().replace(/\s+/g, '-')}`} title={factWords(model, f)} onClick={() => onAdd(f)}>{f}</button>
+      ))}
     </div>
   );
 }

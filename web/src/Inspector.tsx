@@ -1,10 +1,12 @@
 // Right column: add situations and actions, edit the selected box or arrow,
 // and the problems (where the robot starts and what it must achieve).
 import { useState } from 'react';
+import { BoxFacts } from './BoxFacts';
 import { FactInput, FactList } from './FactInput';
 import type { Diagnostic } from './api';
 import { EdgeInspector } from './EdgeInspector';
 import { NumberForm, NumberList } from './NumberForm';
+import { OptionsEditor } from './OptionsEditor';
 import { isNumericValue, sameTerm } from './numbers';
 import { addEdge, addState, removeState, slug, updateProblem, updateState, type CompiledEdges, type UseCase } from './model';
 import type { Selection } from './Canvas';
@@ -98,11 +100,19 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
             </select></label>
           )}
           <h4>Facts that hold here</h4>
-          <FactList facts={state.facts ?? []} testId="state-facts" label="Facts that hold here" onRemove={(i) => onChange(updateState(model, state.id, { facts: (state.facts ?? []).filter((_, j) => j !== i) }))} />
-          <FactInput model={model} testId="fact-input" label="A fact that holds here" onAdd={(fact, m) => {
+          <BoxFacts model={model} facts={state.facts ?? []} testId="state-facts" label="Facts that hold here" onChange={(facts) => onChange(updateState(model, state.id, { facts }))} />
+          <FactInput model={model} testId="fact-input" label="A fact that holds here" around={state.facts ?? []} present={state.facts ?? []} onAdd={(fact, m) => {
             const s = (m.states ?? []).find((x) => x.id === state.id)!;
             if (!(s.facts ?? []).includes(fact)) onChange(updateState(m, state.id, { facts: [...(s.facts ?? []), fact] }));
           }} />
+          {current && (
+            <div className="row" data-testid="state-problem-buttons">
+              <button data-testid="state-start-here" title={`The robot starts in this situation (the start of ${current.name})`}
+                onClick={() => onChange(updateProblem(model, current.name, { initial: [...(state.facts ?? []), ...(current.initial ?? []).filter(isNumericValue)] }))}>The robot starts here</button>
+              <button data-testid="state-goal-here" title={`Reaching this situation is the goal of ${current.name}`}
+                onClick={() => onChange(updateProblem(model, current.name, { goals: [...new Set([...(current.goals ?? []), ...(state.facts ?? [])])] }))}>Reach this in the end</button>
+            </div>
+          )}
           <h4>Numbers that must hold here</h4>
           <NumberList items={state.conditions ?? []} testId="state-conditions" onRemove={(i) => onChange(updateState(model, state.id, { conditions: (state.conditions ?? []).filter((_, j) => j !== i) }))} />
           <NumberForm model={model} kind="condition" testId="state-condition" onAdd={(text) => onChange(updateState(model, state.id, { conditions: [...(state.conditions ?? []), text] }))} />
@@ -111,6 +121,8 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
       )}
 
       {edge && <EdgeInspector model={model} edge={edge} compiled={compiled} diagnostics={diagnostics} onChange={onChange} onSelect={onSelect} />}
+
+      <OptionsEditor model={model} selection={state || edge ? selection : null} onChange={onChange} />
 
       <section data-testid="problem-editor">
         <h3>Start and goal</h3>
@@ -125,20 +137,20 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
           <>
             <h4>At the start</h4>
             <FactList facts={initialFacts} testId="init-facts" label="At the start" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialFacts[i]) }))} />
-            <FactInput model={model} testId="init-input" label="A fact at the start" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
+            <FactInput model={model} testId="init-input" present={initialFacts} label="A fact at the start" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { initial: [...(current.initial ?? []), fact] }))} />
             <h4>Numbers at the start</h4>
             <NumberList items={initialValues} testId="init-values" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialValues[i]) }))} />
             <NumberForm model={model} kind="value" testId="init-value" onAdd={(text) => onChange(updateProblem(model, current.name, { initial: [...(current.initial ?? []).filter((x) => !sameTerm(x, text)), text] }))} />
             <h4>Goal: what must be true at the end</h4>
             <FactList facts={current.goals ?? []} testId="goal-facts" label="Goal" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
-            <FactInput model={model} testId="goal-input" label="A goal fact" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            <FactInput model={model} testId="goal-input" present={current.goals ?? []} label="A goal fact" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
             <h4>Best plan: the one that makes</h4>
             {current.metric ? (
               <NumberList items={[current.metric]} testId="metric" onRemove={() => onChange(updateProblem(model, current.name, { metric: undefined }))} />
             ) : <NumberForm model={model} kind="metric" testId="metric-form" addLabel="Set" onAdd={(text) => onChange(updateProblem(model, current.name, { metric: text }))} />}
             <h4>If no plan reaches the goal, pursue instead (every problem)</h4>
             <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" label="Fallback goals" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
-            <FactInput model={model} testId="fallback-input" label="A fallback goal" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
+            <FactInput model={model} testId="fallback-input" present={model.fallback?.goals ?? []} label="A fallback goal" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
             {(model.problems ?? []).length > 1 && (
               <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
             )}

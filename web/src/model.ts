@@ -153,6 +153,54 @@ export function factSuggestions(model: UseCase, input: string): Suggestion[] {
     });
 }
 
+// The objects a fact picker starts with for `predicate`: for each argument, the
+// last object of the right type among the facts around (the box being edited),
+// else the one the predicate is used with elsewhere in the use case, else the
+// first object of the type. '' where no object fits.
+export function pickerDefaults(model: UseCase, predicate: string, around: readonly string[] = []): string[] {
+  const signature = (model.predicates ?? []).find((p) => p.name === predicate);
+  if (!signature) return [];
+  const typeOf = new Map((model.objects ?? []).map((o) => [o.name, o.type]));
+  const fits = (object: string | undefined, type: string) => !!object && typeOf.has(object) && isSubtype(model, typeOf.get(object)!, type);
+  const near = around.flatMap((f) => parseFact(f)?.args ?? []);
+  const everywhere = [
+    ...(model.states ?? []).flatMap((s) => s.facts ?? []),
+    ...(model.actions ?? []).flatMap((e) => [...(e.add ?? []), ...(e.delete ?? [])]),
+    ...(model.problems ?? []).flatMap((p) => [...(p.initial ?? []), ...(p.goals ?? [])]),
+  ].map(parseFact).find((f) => f?.predicate === predicate && f.args.length === signature.parameters.length);
+  return signature.parameters.map((type, i) => {
+    const local = [...near].reverse().find((o) => fits(o, type));
+    if (local) return local;
+    if (fits(everywhere?.args[i], type)) return everywhere!.args[i];
+    return (model.objects ?? []).find((o) => isSubtype(model, o.type, type))?.name ?? '';
+  });
+}
+
+// Facts already written somewhere in the use case (boxes, arrows, problems,
+// fallback) that `present` lacks, offered to add again with one click: first
+// those whose objects all stand among the facts `around`, then the most recently
+// written. At most `limit`.
+export function reusableFacts(model: UseCase, present: readonly string[], around: readonly string[] = [], limit = 16): string[] {
+  const written = [
+    ...(model.states ?? []).flatMap((s) => s.facts ?? []),
+    ...(model.actions ?? []).flatMap((e) => [...(e.add ?? []), ...(e.delete ?? [])]),
+    ...(model.problems ?? []).flatMap((p) => [...(p.initial ?? []), ...(p.goals ?? [])]),
+    ...(model.fallback?.goals ?? []),
+  ].map(normaliseFact).filter((f): f is string => f !== null && !f.startsWith('(not '));
+  const have = new Set(present.map((f) => normaliseFact(f) ?? f));
+  const recent = [...new Set([...written].reverse())].filter((f) => !have.has(f));
+  const near = new Set(around.flatMap((f) => parseFact(f)?.args ?? []));
+  const local = (f: string) => (parseFact(f)?.args ?? []).every((a) => near.has(a));
+  return [...recent.filter(local), ...recent.filter((f) => !local(f))].slice(0, limit);
+}
+
+// A fact with its argument at `index` replaced (the box's fact list edits objects in place).
+export function withArgument(fact: string, index: number, object: string): string {
+  const parsed = parseFact(fact);
+  if (!parsed || index < 0 || index >= parsed.args.length) return fact;
+  return formatFact({ ...parsed, args: parsed.args.map((a, i) => (i === index ? object : a)) });
+}
+
 export function isSubtype(model: UseCase, type: string, ancestor: string): boolean {
   if (ancestor === 'object' || type === ancestor) return true;
   const seen = new Set<string>();
@@ -260,9 +308,77 @@ export function addState(model: UseCase, label: string, position?: Position): { 
   return { model: { ...model, states: [...(model.states ?? []), state] }, id };
 }
 
+// A new box goes right of the last one drawn, on its row, or starts a row below
+// all boxes once the row is four boxes wide, so it does not land on the boxes drawn.
 function nextPosition(model: UseCase): Position {
-  const n = (model.states ?? []).length;
-  return { x: (n % 4) * 260, y: Math.floor(n / 4) * 200 };
+  const placed = (model.states ?? []).filter((s) => s.position);
+  const last = placed[placed.length - 1]?.position;
+  if (!last) return { x: (model.states ?? []).length * 300, y: 0 };
+  const left = Math.min(...placed.map((s) => s.position!.x));
+  if (last.x + 300 - left < 4 * 300) return { x: last.x + 300, y: last.y };
+  const bottom = Math.max(...placed.map((s) => s.position!.y + stateBoxSize(s.facts ?? []).height));
+  return { x: left, y: bottom + 120 };
+}
+
+// A new box after `source`, reached by a new arrow: it starts with the source's
+// facts (the next situation usually differs in one or two), so the person edits
+// the differences. Returns the ids of the box and of the arrow.
+export function addStateAfter(model: UseCase, source: string, position: Position, label = 'New situation'):
+    { model: UseCase; id: string; edge: string } {
+  const from = (model.states ?? []).find((s) => s.id === source);
+  const made = addState(model, label, position);
+  const withFacts = from?.facts?.length ? updateState(made.model, made.id, { facts: [...from.facts] }) : made.model;
+  const edge = addEdge(withFacts, source, made.id, 'new_action');
+  return { model: edge.model, id: made.id, edge: edge.id };
+}
+
+// A box or an arrow drawn on the canvas first carries an id made from its
+// placeholder name (new_situation_2, new_action_at_base). Named, it takes an id
+// made from its name, the arrows and options that refer to it following; any
+// other id stays as it is (files and rules refer to it).
+const PLACEHOLDER_STATE = /^new_situation(_\d+)?$/;
+const PLACEHOLDER_EDGE = /^new_action_/;
+
+export function renameState(model: UseCase, id: string, label: string): { model: UseCase; id: string } {
+  const named = updateState(model, id, { label });
+  if (!PLACEHOLDER_STATE.test(id) || !label.trim()) return { model: named, id };
+  const fresh = uniqueId(slug(label), allIds(model).filter((x) => x !== id));
+  return {
+    id: fresh,
+    model: {
+      ...named,
+      states: (named.states ?? []).map((s) => (s.id === id ? { ...s, id: fresh } : s)),
+      actions: (named.actions ?? []).map((e) => ({ ...e, source: e.source === id ? fresh : e.source, target: e.target === id ? fresh : e.target })),
+      options: named.options?.map((o) => ({ ...o, states: o.states?.map((s) => (s === id ? fresh : s)) })),
+    },
+  };
+}
+
+export function renameEdge(model: UseCase, id: string, name: string): { model: UseCase; id: string } {
+  const named = updateEdge(model, id, { name });
+  const edge = (model.actions ?? []).find((e) => e.id === id);
+  if (!edge || !PLACEHOLDER_EDGE.test(id) || !name) return { model: named, id };
+  const fresh = uniqueId(`${name}_${edge.source}`.slice(0, 60), allIds(model).filter((x) => x !== id));
+  return {
+    id: fresh,
+    model: {
+      ...named,
+      actions: (named.actions ?? []).map((e) => (e.id === id ? { ...e, id: fresh } : e)),
+      options: named.options?.map((o) => ({ ...o, actions: o.actions?.map((a) => (a === id ? fresh : a)) })),
+    },
+  };
+}
+
+// A selection (and what it goes on to) with the ids that were renamed replaced.
+export function remapSelection<T extends { id: string; then?: T }>(selection: T | null, renamed: ReadonlyMap<string, string>): T | null {
+  if (!selection) return selection;
+  let depth = 0;
+  const map = (s: T): T => {
+    depth += 1;
+    const then = s.then && depth < 8 ? map(s.then) : undefined;
+    return { ...s, id: renamed.get(s.id) ?? s.id, ...(then ? { then } : {}) };
+  };
+  return map(selection);
 }
 
 export function updateState(model: UseCase, id: string, change: Partial<State>): UseCase {
@@ -368,13 +484,59 @@ export function elementKind(model: UseCase, element: string): 'state' | 'edge' |
 // The option colour of each state and edge (the first option listing it wins).
 export function optionColours(model: UseCase): Map<string, string> {
   const colours = new Map<string, string>();
-  const palette = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'];
   (model.options ?? []).forEach((o, i) => {
-    const colour = o.colour ?? palette[i % palette.length];
+    const colour = o.colour ?? OPTION_PALETTE[i % OPTION_PALETTE.length];
     for (const s of o.states ?? []) if (!colours.has(s)) colours.set(s, colour);
     for (const a of o.actions ?? []) if (!colours.has(a)) colours.set(a, colour);
   });
   return colours;
+}
+
+// --- options (coloured groups of boxes and arrows) ---
+
+export const OPTION_PALETTE = ['#1f77b4', '#ff7f0e', '#2ca02c', '#d62728', '#9467bd', '#8c564b'];
+
+// A new option, named uniquely, with the next colour of the palette, holding `element` if given.
+export function addOption(model: UseCase, name: string, element?: { kind: 'state' | 'edge'; id: string }): { model: UseCase; name: string } {
+  const options = model.options ?? [];
+  const unique = uniqueOptionName(options, name.trim() || 'option');
+  const option: OptionGroup = { name: unique, colour: OPTION_PALETTE[options.length % OPTION_PALETTE.length], states: [], actions: [] };
+  const made = { model: { ...model, options: [...options, option] }, name: unique };
+  return element ? { ...made, model: setInOption(made.model, unique, element, true) } : made;
+}
+
+function uniqueOptionName(options: readonly OptionGroup[], base: string): string {
+  const taken = new Set(options.map((o) => o.name));
+  if (!taken.has(base)) return base;
+  for (let i = 2; ; i++) if (!taken.has(`${base} ${i}`)) return `${base} ${i}`;
+}
+
+// Renames (refused when the name is empty or taken: the model is returned unchanged) or recolours an option.
+export function updateOption(model: UseCase, name: string, change: { name?: string; colour?: string; description?: string }): UseCase {
+  const options = model.options ?? [];
+  if (change.name !== undefined) {
+    const next = change.name.trim();
+    if (!next || (next !== name && options.some((o) => o.name === next))) return model;
+    change = { ...change, name: next };
+  }
+  return { ...model, options: options.map((o) => (o.name === name ? { ...o, ...change } : o)) };
+}
+
+export function removeOption(model: UseCase, name: string): UseCase {
+  return { ...model, options: (model.options ?? []).filter((o) => o.name !== name) };
+}
+
+// Puts a box or an arrow in an option, or takes it out.
+export function setInOption(model: UseCase, name: string, element: { kind: 'state' | 'edge'; id: string }, member: boolean): UseCase {
+  const key = element.kind === 'state' ? 'states' : 'actions';
+  return {
+    ...model,
+    options: (model.options ?? []).map((o) => {
+      if (o.name !== name) return o;
+      const list = (o[key] ?? []).filter((x) => x !== element.id);
+      return { ...o, [key]: member ? [...list, element.id] : list };
+    }),
+  };
 }
 
 // --- plain words ---
