@@ -114,6 +114,15 @@ json parse_body(const HttpRequest& request) {
     return body;
 }
 
+json diagnostic_json(const Diagnostic& d) {
+    json out = {{"code", d.code},         {"severity", to_string(d.severity)},
+                {"message", d.message},   {"element", d.element},
+                {"file", d.span.file},    {"line", d.span.line},
+                {"column", d.span.column}};
+    out["notes"] = d.notes;
+    return out;
+}
+
 std::string string_field(const json& body, const std::string& name, bool required) {
     auto it = body.find(name);
     if (it == body.end() || it->is_null()) {

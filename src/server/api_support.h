@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/diagnostic.h"
 #include "server/http.h"
 
 namespace optio::server {
@@ -26,6 +27,8 @@ constexpr int MAX_JSON_DEPTH = 256;
 [[nodiscard]] HttpResponse error_response(int status, const std::string& code, const std::string& message,
                                           const nlohmann::json& extra = nlohmann::json::object());
 [[nodiscard]] const char* type_name(const nlohmann::json& value);
+// {"code", "severity", "message", "element", "file", "line", "column", "notes"}.
+[[nodiscard]] nlohmann::json diagnostic_json(const Diagnostic& diagnostic);
 // The request's body as a JSON object; throws ApiError (studio.empty-body,
 // studio.bad-json with line and column, studio.bad-body).
 [[nodiscard]] nlohmann::json parse_body(const HttpRequest& request);

@@ -403,18 +403,32 @@ void Project::delete_robot(const std::string& name) {
 
 StoredFile Project::write_robot_file(const std::string& robot, const std::string& file,
                                      const std::string& content, const std::string& base_revision) {
+    return write_robot_file_checked(robot, file, content, base_revision, base_revision.empty());
+}
+
+StoredFile Project::replace_robot_file(const std::string& robot, const std::string& file,
+                                       const std::string& content, const std::string& base_revision) {
+    return write_robot_file_checked(robot, file, content, base_revision, false);
+}
+
+StoredFile Project::write_robot_file_checked(const std::string& robot, const std::string& file,
+                                             const std::string& content, const std::string& base_revision,
+                                             bool any_revision) {
     std::lock_guard lock(mutex_);
     ProjectLock across_processes(root_);
     const auto dir = robot_dir(robot);
     std::error_code error;
     if (!fs::is_directory(dir, error)) not_found("robot", robot);
     const auto path = robot_file_path(robot, file);
-    if (!base_revision.empty()) {
+    if (!any_revision) {
         const std::string current = fs::is_regular_file(path, error) ? revision_of(read_file_text(path)) : "";
         if (current != base_revision) {
+            const std::string what = "catalogue '" + file + "' of robot '" + robot + "'";
             throw ProjectError(409, "studio.conflict",
-                               "catalogue '" + file + "' of robot '" + robot + "' changed since revision " +
-                                   base_revision + " (now " + (current.empty() ? "deleted" : current) + ")",
+                               base_revision.empty()
+                                   ? what + " was created elsewhere (revision " + current + "); reload it"
+                                   : what + " changed since revision " + base_revision + " (now " +
+                                         (current.empty() ? "deleted" : current) + "); reload it",
                                current);
         }
     }

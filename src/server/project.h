@@ -96,6 +96,10 @@ public:
     // base_revision empty: create or overwrite; otherwise must match.
     StoredFile write_robot_file(const std::string& robot, const std::string& file, const std::string& content,
                                 const std::string& base_revision);
+    // Strict: replaces the file only while its revision is base_revision, "" meaning
+    // the file must not exist yet (a catalogue saved from the studio); 409 otherwise.
+    StoredFile replace_robot_file(const std::string& robot, const std::string& file,
+                                  const std::string& content, const std::string& base_revision);
     void delete_robot_file(const std::string& robot, const std::string& file);
     [[nodiscard]] std::filesystem::path robot_dir(const std::string& name) const;
 
@@ -105,6 +109,10 @@ private:
                                                         const std::string& file) const;
     // Resolves symlinks and checks the result lies inside the project.
     [[nodiscard]] std::filesystem::path inside(const std::filesystem::path& path) const;
+    // Writes a robot file under the locks; checks the revision unless `any_revision`.
+    StoredFile write_robot_file_checked(const std::string& robot, const std::string& file,
+                                        const std::string& content, const std::string& base_revision,
+                                        bool any_revision);
 
     std::filesystem::path root_;
     mutable std::mutex mutex_;  // serialises check-then-write sequences

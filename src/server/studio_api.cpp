@@ -10,6 +10,7 @@
 #include "core/json_text.h"
 #include "core/version.h"
 #include "server/api_support.h"
+#include "server/catalogues.h"
 #include "server/json_yaml.h"
 #include "server/runs_api.h"
 #include "server/studio_api_route.h"
@@ -238,6 +239,9 @@ const std::vector<StudioApi::Route>& StudioApi::routes() {
         {"POST", {"api", "robots", "{}", "rename"}, 16 * KIB, &StudioApi::rename_robot},
         {"PUT", {"api", "robots", "{}", "files", "{}"}, 8 * MIB, &StudioApi::write_robot_file},
         {"DELETE", {"api", "robots", "{}", "files", "{}"}, 0, &StudioApi::delete_robot_file},
+        {"GET", {"api", "robots", "{}", "catalogues", "{}"}, 0, &StudioApi::read_catalogue},
+        {"PUT", {"api", "robots", "{}", "catalogues", "{}"}, 4 * MIB, &StudioApi::save_catalogue},
+        {"POST", {"api", "robots", "{}", "catalogues", "{}", "check"}, 4 * MIB, &StudioApi::check_catalogue},
         {"GET", {"api", "runs"}, 0, &StudioApi::list_runs},
         {"POST", {"api", "runs"}, 64 * KIB, &StudioApi::start_run},
         {"GET", {"api", "runs", "{}"}, 0, &StudioApi::read_run},
@@ -699,6 +703,7 @@ HttpResponse StudioApi::write_robot_file(const Call& call) {
     const json body = parse_body(call.request);
     const std::string text = string_field(body, "text", true);
     const std::string revision = string_field(body, "revision", false);
+    check_catalogue_file(project_, name, file, text);
     try {
         const auto stored = project_.write_robot_file(name, file, text, revision);
         call.publish(events_, "saved",

@@ -11,6 +11,7 @@
 //   POST /api/check | /api/compile | /api/plan | /api/refresh   on a model in the body, or a saved id
 //   GET  /api/robots, /api/robots/{name}; POST /api/robots; DELETE; POST .../rename;
 //   PUT|DELETE /api/robots/{name}/files/{file}
+//   GET|PUT /api/robots/{name}/catalogues/{catalogue}; POST .../check   (robots_api.cpp)
 //   GET  /api/events                     server-sent events (streamed by the adapter)
 //   GET|POST /api/runs; GET /api/runs/{id}, .../events (SSE), .../trace.jsonl;
 //   POST /api/runs/{id}/control | inject | scenario; GET /api/scenarios;
@@ -111,6 +112,10 @@ private:
     HttpResponse rename_robot(const Call& call);
     HttpResponse write_robot_file(const Call& call);
     HttpResponse delete_robot_file(const Call& call);
+    // Catalogues as tables, checked by the profile reader (robots_api.cpp).
+    HttpResponse read_catalogue(const Call& call);
+    HttpResponse save_catalogue(const Call& call);
+    HttpResponse check_catalogue(const Call& call);
     // Runs (runs_api.cpp).
     HttpResponse list_runs(const Call& call);
     HttpResponse start_run(const Call& call);

@@ -15,6 +15,7 @@
 #include "pddl/writer.h"
 #include "rules/reader.h"
 #include "rules/writer.h"
+#include "server/api_support.h"
 #include "usecase/reader.h"
 #include "usecase/robot_profile.h"
 #include "usecase/validation.h"
@@ -41,12 +42,7 @@ double milliseconds_since(Clock::time_point start) {
 }
 
 json to_json(const Diagnostic& d) {
-    json out = {{"code", d.code},         {"severity", to_string(d.severity)},
-                {"message", d.message},   {"element", d.element},
-                {"file", d.span.file},    {"line", d.span.line},
-                {"column", d.span.column}};
-    out["notes"] = d.notes;
-    return out;
+    return diagnostic_json(d);
 }
 
 json to_json(const DiagnosticList& list) {

@@ -174,12 +174,12 @@ std::string quote(const std::string& cell, bool only_cell) {
     return out + "\"";
 }
 
-void write_row(std::string& out, const std::vector<std::string>& cells) {
+void write_row(std::string& out, const std::vector<std::string>& cells, std::string_view line_end) {
     for (std::size_t i = 0; i < cells.size(); ++i) {
         if (i) out += ',';
         out += quote(cells[i], cells.size() == 1);
     }
-    out += "\r\n";
+    out += line_end;
 }
 
 }  // namespace
@@ -214,10 +214,10 @@ Result<CsvTable> read_csv_file(const std::string& path) {
     return read_csv(*text, path);
 }
 
-std::string write_csv(const CsvTable& table) {
+std::string write_csv(const CsvTable& table, std::string_view line_end) {
     std::string out;
-    write_row(out, table.header.cells);
-    for (const auto& row : table.rows) write_row(out, row.cells);
+    write_row(out, table.header.cells, line_end);
+    for (const auto& row : table.rows) write_row(out, row.cells, line_end);
     return out;
 }
 

@@ -43,8 +43,9 @@ struct CsvTable {
 [[nodiscard]] Result<CsvTable> read_csv(std::string_view text, std::string file = "<csv>");
 [[nodiscard]] Result<CsvTable> read_csv_file(const std::string& path);
 
-// Writes header and rows with CRLF line ends (RFC 4180), quoting the fields
-// that need it. read_csv(write_csv(t)) gives the same cells.
-[[nodiscard]] std::string write_csv(const CsvTable& table);
+// Writes header and rows with CRLF line ends (RFC 4180; or `line_end`, "\n"
+// to keep a file's LF ends), quoting the fields that need it.
+// read_csv(write_csv(t)) gives the same cells.
+[[nodiscard]] std::string write_csv(const CsvTable& table, std::string_view line_end = "\r\n");
 
 }  // namespace optio::usecase
