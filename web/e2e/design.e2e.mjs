@@ -11,25 +11,10 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  assert, finish, launchChromium, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step, suiteOptions, tid, waitFor,
+  assert, finish, launchChromium, openUseCase, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step, suiteOptions, tid, waitFor,
 } from './lib.mjs';
 
 const { webDir, repo, optio, keep } = suiteOptions();
-
-// Waits until the studio has answered at least one refresh after the current edit.
-async function refreshed(page) {
-  await waitFor('the studio to check the use case', async () => {
-    const status = await page.getAttribute(tid('refresh-status'), 'data-refreshes');
-    const text = await page.textContent(tid('refresh-status'));
-    return Number(status) > 0 && !text.includes('checking');
-  });
-}
-
-async function openUseCase(page, base, id) {
-  await page.goto(`${base}#/usecase/${id}`);
-  await page.waitForSelector(tid('canvas'));
-  await refreshed(page);
-}
 
 async function main() {
   if (!existsSync(optio)) throw new Error(`no optio binary at ${optio}: build it first (cmake --build build --target optio)`);

@@ -3,7 +3,7 @@
 // steps that keep going after a failure, screenshots, and the studio and
 // Debian's Chromium started the same way in every suite.
 import { spawn } from 'node:child_process';
-import { cpSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -95,6 +95,28 @@ export const tid = (id) => `[data-testid="${id}"]`;
 export async function addFact(page, inputId, text) {
   await page.fill(tid(inputId), text);
   await page.press(tid(inputId), 'Enter');
+}
+
+// Waits until the studio has answered at least one refresh after the current edit.
+export async function refreshed(page) {
+  await waitFor('the studio to check the use case', async () => {
+    const status = await page.getAttribute(tid('refresh-status'), 'data-refreshes');
+    const text = await page.textContent(tid('refresh-status'));
+    return Number(status) > 0 && !text.includes('checking');
+  });
+}
+
+// Opens a use case by its address and waits for its drawing and first check.
+export async function openUseCase(page, base, id) {
+  await page.goto(`${base}#/usecase/${id}`);
+  await page.waitForSelector(tid('canvas'));
+  await refreshed(page);
+}
+
+// Refuses to start a suite without the optio binary and the built web app.
+export function checkBuilt(optio, webDir) {
+  if (!existsSync(optio)) throw new Error(`no optio binary at ${optio}: build it first (cmake --build build --target optio)`);
+  if (!existsSync(join(webDir, 'dist', 'index.html'))) throw new Error('web/dist is missing: run `npm run build` first');
 }
 
 export async function planLines(page) {

@@ -82,6 +82,7 @@ async function main() {
       await page.click(tid('catalogue-LowActions.csv'));
       await page.waitForSelector(tid('catalogue-table-LowActions.csv'));
       await screenshot(page, 'new-usecase-robot-catalogue');
+      await page.click(tid('cat-close'));  // the catalogue editor is a dialog over the studio
     });
 
     await step('declare types, objects and a predicate', async () => {

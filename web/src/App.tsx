@@ -6,8 +6,10 @@ import { BottomPanel, type Tab } from './BottomPanel';
 import type { Selection } from './Canvas';
 import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
-import { Sidebar } from './Sidebar';
-import { compiledEdges, elementKind, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
+import { diagnosticTarget } from './diagnosticTarget';
+import { robotChanged, useRobotRevision } from './robotRevision';
+import { Sidebar, type SidebarFocus } from './Sidebar';
+import { compiledEdges, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
 import { RunHistory } from './RunHistory';
 import { RunPanel } from './RunPanel';
 import { edgeIndex, runRoute } from './runs';
@@ -62,6 +64,7 @@ export function App() {
   const [hashId, setHashId] = useState(currentHashId());
   const [hash, setHash] = useState(window.location.hash);
   const [plainWords, setPlainWords] = useState(false);
+  const [sidebarFocus, setSidebarFocus] = useState<SidebarFocus | null>(null);
   const model = history?.present ?? null;
   const dirty = !!open && !!model && JSON.stringify(model) !== open.saved;
   const refreshSeq = useRef(0);
@@ -122,6 +125,7 @@ export function App() {
   // Other tabs' saves: warn that this copy is stale before the save is refused.
   useEffect(() => api.events((type, data) => {
     if (data.kind === 'usecase') loadList();
+    if (data.kind === 'robot' && typeof data.id === 'string') robotChanged(data.id);
     if (type === 'saved' && data.client !== CLIENT_ID && open && data.id === open.id && data.revision !== open.revision) setStaleNotice(true);
   }), [open, loadList]);
 
@@ -131,7 +135,9 @@ export function App() {
     setMessage((m) => (m?.kind === 'info' ? null : m));
   }, []);
 
-  // Diagnostics, generated files and plan, refreshed shortly after each edit.
+  // Diagnostics, generated files and plan, refreshed shortly after each edit
+  // and after a save of the robot's catalogues.
+  const robotRevision = useRobotRevision(model?.robot);
   useEffect(() => {
     if (!model || !open) return;
     const seq = ++refreshSeq.current;
@@ -146,7 +152,7 @@ export function App() {
       }, (error) => { if (seq === refreshSeq.current) { setBusy(false); reportError(error); } });
     }, REFRESH_DELAY_MS);
     return () => window.clearTimeout(timer);
-  }, [model, open, problem, showPlan]);
+  }, [model, open, problem, showPlan, robotRevision]);
 
   const save = useCallback(async (overwriteRevision?: string) => {
     if (!open || !model) return;
@@ -225,9 +231,11 @@ export function App() {
 
   const onDiagnostic = (d: Diagnostic) => {
     if (!model) return;
-    const kind = elementKind(model, d.element);
-    if (kind) setSelection({ kind, id: d.element });
-    if (kind === 'state') setFocus((f) => ({ id: d.element, serial: (f?.serial ?? 0) + 1 }));
+    const target = diagnosticTarget(model, d);
+    if (target?.kind === 'state' || target?.kind === 'edge') setSelection({ kind: target.kind, id: target.id });
+    if (target?.kind === 'state') setFocus((f) => ({ id: target.id, serial: (f?.serial ?? 0) + 1 }));
+    if (target?.kind === 'problem') setProblem(target.name);
+    if (target?.kind === 'sidebar' || target?.kind === 'catalogue') setSidebarFocus((f) => ({ target, serial: (f?.serial ?? 0) + 1 }));
   };
   const onRenameState = useCallback((id: string, label: string) => {
     setHistory((h) => (h ? push(h, updateState(h.present, id, { label })) : h));
@@ -332,7 +340,7 @@ export function App() {
         </main>
       ) : (
         <div className="workspace">
-          <SidebarPanel model={model} robots={robots} onChange={change} />
+          <SidebarPanel model={model} robots={robots} onChange={change} focus={sidebarFocus} />
           <div className="center">
             <Suspense fallback={<div className="canvas loading" data-testid="canvas-loading">Loading the drawing…</div>}>
               <Canvas model={model} selection={selection} errorElements={errorElements} compiled={compiled} factText={factText}

@@ -1,11 +1,17 @@
 // Left column: the robot and its catalogues, then the vocabulary of the use
 // case (types, objects, predicates, functions) and its exogenous events.
-import { useEffect, useState } from 'react';
-import { api, parseCsv, type RobotDocument, type RobotEntry } from './api';
+import { useEffect, useRef, useState } from 'react';
+import { api, CATALOGUE_NAMES, parseCsv, type CatalogueName, type RobotDocument, type RobotEntry } from './api';
+import { CatalogueEditor } from './CatalogueEditor';
+import { sidebarKey, type DiagnosticTarget, type SidebarKind } from './diagnosticTarget';
 import { LowToHighEditor, EventLink } from './LowToHighEditor';
 import { typeTree, type UseCase } from './model';
+import { useRobotRevision } from './robotRevision';
 
-interface Props { model: UseCase; robots: RobotEntry[]; onChange: (model: UseCase) => void }
+// What a diagnostic asked the sidebar to show: an entry, or a catalogue row (diagnosticTarget.ts).
+export type SidebarFocus = { target: Extract<DiagnosticTarget, { kind: 'sidebar' | 'catalogue' }>; serial: number };
+
+interface Props { model: UseCase; robots: RobotEntry[]; onChange: (model: UseCase) => void; focus?: SidebarFocus | null }
 
 function Section({ title, children, testId, open = true }: { title: string; children: React.ReactNode; testId: string; open?: boolean }) {
   return (
@@ -18,9 +24,12 @@ function Section({ title, children, testId, open = true }: { title: string; chil
 
 const NAME = /^[a-z][a-z0-9_-]*$/;
 
-export function Sidebar({ model, robots, onChange }: Props) {
+export function Sidebar({ model, robots, onChange, focus }: Props) {
   const [robot, setRobot] = useState<RobotDocument | null>(null);
-  const [openCatalogue, setOpenCatalogue] = useState<string | null>(null);
+  const [openCatalogue, setOpenCatalogue] = useState<{ name: CatalogueName; highlight?: string } | null>(null);
+  const [highlighted, setHighlighted] = useState('');
+  const aside = useRef<HTMLElement | null>(null);
+  const robotRevision = useRobotRevision(model.robot);
   const [typeName, setTypeName] = useState('');
   const [typeParent, setTypeParent] = useState('');
   const [objectName, setObjectName] = useState('');
@@ -36,7 +45,24 @@ export function Sidebar({ model, robots, onChange }: Props) {
   useEffect(() => {
     if (!model.robot) { setRobot(null); return; }
     api.readRobot(model.robot).then(setRobot, () => setRobot(null));
-  }, [model.robot]);
+  }, [model.robot, robotRevision]);
+
+  // A diagnostic clicked in the Problems tab: open its section, scroll to its entry and mark it.
+  useEffect(() => {
+    if (!focus) return;
+    const t = focus.target;
+    if (t.kind === 'catalogue') { setOpenCatalogue({ name: t.catalogue, highlight: t.name }); return; }
+    const key = sidebarKey(t.section, t.name);
+    setHighlighted(key);
+    const item = aside.current?.querySelector<HTMLElement>(`[data-sidebar-key="${CSS.escape(key)}"]`);
+    const section = item?.closest('details');
+    if (section) section.open = true;
+    item?.scrollIntoView({ block: 'nearest' });
+  }, [focus]);
+  const mark = (section: SidebarKind, name: string) => {
+    const key = sidebarKey(section, name);
+    return { 'data-sidebar-key': key, className: highlighted === key ? 'highlighted' : undefined };
+  };
 
   const addType = () => {
     const name = typeName.trim().toLowerCase();
@@ -63,7 +89,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
   const addFunction = () => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } };
 
   return (
-    <aside className="sidebar" data-testid="sidebar">
+    <aside className="sidebar" data-testid="sidebar" ref={aside}>
       <Section title="Robot" testId="section-robot">
         {robots.length === 0 ? (
           <p className="empty">This project has no robot profiles yet. Put one in the project's <code>robots/</code> folder (a folder of CSV catalogues).</p>
@@ -75,24 +101,21 @@ export function Sidebar({ model, robots, onChange }: Props) {
         )}
         {robot && (
           <ul className="catalogues" data-testid="robot-catalogues">
-            {robot.files.filter((f) => f.name.endsWith('.csv')).map((f) => {
-              const rows = parseCsv(f.text);
-              const open = openCatalogue === f.name;
+            {CATALOGUE_NAMES.map((name) => {
+              const file = robot.files.find((f) => f.name === `${name}.csv`);
+              const rows = file ? Math.max(0, parseCsv(file.text).length - 1) : null;
               return (
-                <li key={f.name}>
-                  <button className="link" data-testid={`catalogue-${f.name}`} onClick={() => setOpenCatalogue(open ? null : f.name)}>
-                    {open ? '▾' : '▸'} {f.name.replace('.csv', '')} ({Math.max(0, rows.length - 1)})
+                <li key={name}>
+                  <button className="link" data-testid={`catalogue-${name}.csv`} title={`Edit ${name}.csv`} onClick={() => setOpenCatalogue({ name })}>
+                    ✎ {name} ({rows === null ? 'none yet' : rows})
                   </button>
-                  {open && (
-                    <table className="catalogue" data-testid={`catalogue-table-${f.name}`}>
-                      <thead><tr>{rows[0]?.map((h, i) => <th key={i}>{h}</th>)}</tr></thead>
-                      <tbody>{rows.slice(1).map((r, i) => <tr key={i}>{r.map((c, j) => <td key={j}>{c}</td>)}</tr>)}</tbody>
-                    </table>
-                  )}
                 </li>
               );
             })}
           </ul>
+        )}
+        {openCatalogue && model.robot && (
+          <CatalogueEditor robot={model.robot} catalogue={openCatalogue.name} highlight={openCatalogue.highlight} onClose={() => setOpenCatalogue(null)} />
         )}
       </Section>
 
@@ -100,7 +123,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
         <p className="help">Kinds of things the robot deals with: places, people…</p>
         <ul className="tree" data-testid="type-list">
           {typeTree(model).map((t) => (
-            <li key={t.name} style={{ paddingLeft: 8 + t.depth * 14 }}>
+            <li key={t.name} style={{ paddingLeft: 8 + t.depth * 14 }} {...mark('type', t.name)}>
               {t.depth > 0 ? '└ ' : ''}{t.name}
               <button className="icon" title="Remove" onClick={() => onChange({ ...model, types: types.filter((x) => x.name !== t.name) })}>×</button>
             </li>
@@ -120,7 +143,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
         <p className="help">The actual places, people and things, each of a type.</p>
         <ul data-testid="object-list">
           {(model.objects ?? []).map((o) => (
-            <li key={o.name}>
+            <li key={o.name} {...mark('object', o.name)}>
               <code>{o.name}</code> <small>{o.type}</small>
               <button className="icon" title="Remove" onClick={() => onChange({ ...model, objects: (model.objects ?? []).filter((x) => x.name !== o.name) })}>×</button>
             </li>
@@ -141,7 +164,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
         <p className="help">Facts that can be true or false, e.g. <code>robot_at(point)</code>. You can also declare them while typing a fact.</p>
         <ul data-testid="predicate-list">
           {(model.predicates ?? []).map((p) => (
-            <li key={p.name}>
+            <li key={p.name} {...mark('predicate', p.name)}>
               <code>{p.name}({p.parameters.join(', ')})</code>
               <button className="icon" title="Remove" onClick={() => onChange({ ...model, predicates: (model.predicates ?? []).filter((x) => x.name !== p.name) })}>×</button>
             </li>
@@ -158,7 +181,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
         <p className="help">Numbers the robot tracks, e.g. <code>battery_level()</code>.</p>
         <ul>
           {(model.functions ?? []).map((p) => (
-            <li key={p.name}>
+            <li key={p.name} {...mark('function', p.name)}>
               <code>{p.name}({p.parameters.join(', ')})</code>
               <button className="icon" title="Remove" onClick={() => onChange({ ...model, functions: (model.functions ?? []).filter((x) => x.name !== p.name) })}>×</button>
             </li>
@@ -175,7 +198,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
         <p className="help">Things that can happen from outside and break the normal flow, like a cancelled call.</p>
         <ul data-testid="event-list">
           {(model.events ?? []).map((ev, i) => (
-            <li key={ev.predicate}>
+            <li key={ev.predicate} {...mark('event', ev.predicate)}>
               <code>{ev.predicate}</code>
               <select
                 value={ev.recovery ?? 'handlers'}
@@ -200,7 +223,7 @@ export function Sidebar({ model, robots, onChange }: Props) {
       </Section>
       <Section title="When the robot reports (low-to-high rules)" testId="section-low-to-high" open={!!model.rules?.low_to_high}>
         <p className="help">What a change of one of the robot's variables does to the plan's facts and numbers.</p>
-        <LowToHighEditor model={model} onChange={onChange} />
+        <div {...mark('low-to-high', '')}><LowToHighEditor model={model} onChange={onChange} /></div>
       </Section>
     </aside>
   );

@@ -21,6 +21,17 @@ export interface UseCaseDocument { id: string; revision: string; text: string; m
 export interface RobotEntry { name: string; files: { name: string; revision: string }[] }
 export interface RobotDocument { name: string; files: { name: string; revision: string; text: string }[] }
 
+// A robot's CSV catalogue as a table (docs/api.md#catalogues). A diagnostic
+// about one of its cells carries the cell's row (-1: the header) and column.
+export type CatalogueName = 'LowActions' | 'Variables' | 'Speech' | 'Animations';
+export const CATALOGUE_NAMES: CatalogueName[] = ['LowActions', 'Variables', 'Speech', 'Animations'];
+export interface CatalogueDiagnostic extends Diagnostic { row?: number; cell?: number }
+export interface CatalogueDocument {
+  robot: string; catalogue: CatalogueName; file: string; exists: boolean; readable: boolean; revision: string;
+  required: string[]; optional: string[]; columns: string[]; rows: string[][]; text: string; diagnostics: CatalogueDiagnostic[];
+}
+export interface CatalogueTable { columns: string[]; rows: string[][] }
+
 export class ApiError extends Error {
   constructor(public status: number, public code: string, message: string, public details: Record<string, unknown>) {
     super(message);
@@ -78,6 +89,12 @@ export const api = {
     call<unknown>('DELETE', `/api/usecases/${encodeURIComponent(id)}?revision=${encodeURIComponent(revision)}`),
   listRobots: () => call<{ robots: RobotEntry[] }>('GET', '/api/robots').then((r) => r.robots),
   readRobot: (name: string) => call<RobotDocument>('GET', `/api/robots/${encodeURIComponent(name)}`),
+  readCatalogue: (robot: string, catalogue: CatalogueName) =>
+    call<CatalogueDocument>('GET', `/api/robots/${encodeURIComponent(robot)}/catalogues/${catalogue}`),
+  checkCatalogue: (robot: string, catalogue: CatalogueName, table: CatalogueTable) =>
+    call<{ ok: boolean; diagnostics: CatalogueDiagnostic[] }>('POST', `/api/robots/${encodeURIComponent(robot)}/catalogues/${catalogue}/check`, table),
+  saveCatalogue: (robot: string, catalogue: CatalogueName, revision: string, table: CatalogueTable) =>
+    call<CatalogueDocument>('PUT', `/api/robots/${encodeURIComponent(robot)}/catalogues/${catalogue}`, { revision, ...table }),
   refresh: (id: string, model: UseCase, problem: string) => call<RefreshResult>('POST', '/api/refresh', { id, model, problem }),
   plan: (id: string, model: UseCase, problem: string) =>
     call<{ ok: boolean; diagnostics: Diagnostic[]; plan: PlanInfo }>('POST', '/api/plan', { id, model, problem }),

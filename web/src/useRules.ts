@@ -3,12 +3,14 @@
 import { useEffect, useState } from 'react';
 import { api, ApiError, parseCsv } from './api';
 import type { UseCase } from './model';
+import { useRobotRevision } from './robotRevision';
 import { catalogues, splice, type Catalogues, type HighRule, type LowRule, type ReadRules } from './rules';
 
 const EMPTY: Catalogues = { lowActions: [], speechTypes: [], speechIds: [], animations: [], variables: [] };
 
 export function useCatalogues(robot: string | undefined): Catalogues {
   const [value, setValue] = useState<Catalogues>(EMPTY);
+  const revision = useRobotRevision(robot);  // read again after a catalogue is saved
   useEffect(() => {
     if (!robot) { setValue(EMPTY); return; }
     let live = true;
@@ -16,7 +18,7 @@ export function useCatalogues(robot: string | undefined): Catalogues {
       (doc) => { if (live) setValue(catalogues(doc.files.map((f) => ({ name: f.name, rows: parseCsv(f.text) })))); },
       () => { if (live) setValue(EMPTY); });
     return () => { live = false; };
-  }, [robot]);
+  }, [robot, revision]);
   return value;
 }
 
