@@ -22,6 +22,12 @@ async function openCatalogue(page, name) {
   await page.waitForSelector(`${tid('catalogue-editor')} ${tid(`catalogue-table-${name}.csv`)}`);
 }
 
+// Each step starts from a freshly loaded studio, whatever an earlier one left open.
+async function fresh(page, base, id) {
+  await page.goto('about:blank');
+  await openUseCase(page, base, id);
+}
+
 const rowCount = async (page) => (await page.$$(`${tid('catalogue-editor')} tbody tr`)).length;
 const speechChoices = (page) => page.$$eval(`#h2l-rule-0-low-1-arg-0-choices option`, (os) => os.map((o) => o.value));
 
@@ -39,9 +45,11 @@ async function main() {
     const page = browser.context.pages()[0] ?? (await browser.context.newPage());
     const pageErrors = [];
     page.on('pageerror', (e) => pageErrors.push(e.message));
+    // Leaving with unsaved edits asks (beforeunload, confirm): this suite always says yes.
+    page.on('dialog', (dialog) => void dialog.accept());
 
     await step('a Speech row is added, checked cell by cell, saved, and offered in the rules editor', async () => {
-      await openUseCase(page, base, 'announcer');
+      await fresh(page, base, 'announcer');
       await page.click(tid('edge-label-announce_menu'));
       await page.waitForSelector(tid('h2l-rule-0-low-1-arg-0'));
       assert(!(await speechChoices(page)).includes('lunch_call'), 'no lunch_call speech type before the save');
@@ -54,14 +62,16 @@ async function main() {
       // Checked by the server's profile reader as you type: a type must be a name, a text not empty.
       await waitFor('the type refused', async () => (await page.$(tid(`cat-problem-${n}-1`))) !== null);
       assert((await page.textContent(tid(`cat-problem-${n}-1`))).includes("speech type 'lunch call' must be a name"), 'the reason is given');
-      assert((await page.$(tid(`cat-problem-${n}-2`))) !== null, 'the empty text is refused too');
-      await screenshot(page, 'speech-cells-checked');
+      await screenshot(page, 'speech-type-checked');
       await page.fill(tid(`cat-cell-${n}-1`), 'lunch_call');
+      await waitFor('the empty text refused', async () => (await page.$(tid(`cat-problem-${n}-2`))) !== null);
+      assert((await page.$(tid(`cat-problem-${n}-1`))) === null, 'the type accepted');
+      await screenshot(page, 'speech-text-checked');
       await page.fill(tid(`cat-cell-${n}-2`), 'Lunch is served, come to the dining room.');
       await waitFor('the problems gone', async () => (await page.$$('[data-testid^="cat-problem-"]')).length === 0);
       await page.click(tid('cat-save'));
       await page.waitForSelector(tid('cat-message-info'));
-      assert(readFileSync(speechFile, 'utf8').includes('lunch_call_1,lunch_call,"Lunch is served, come to the dining room."\n'), 'the row is in Speech.csv');
+      assert(/\nlunch_call_1,lunch_call,"Lunch is served, come to the dining room."\r?\n$/.test(readFileSync(speechFile, 'utf8')), 'the row is in Speech.csv');
       await screenshot(page, 'speech-saved');
       await page.click(tid('cat-close'));
       await waitFor('the new type offered', async () => (await speechChoices(page)).includes('lunch_call'));
@@ -73,6 +83,7 @@ async function main() {
     });
 
     await step('a second tab saving the same catalogue gets the conflict and overwrites nothing', async () => {
+      await fresh(page, base, 'announcer');
       const second = await browser.context.newPage();
       second.on('pageerror', (e) => pageErrors.push(e.message));
       await openUseCase(second, base, 'announcer');
@@ -96,24 +107,7 @@ async function main() {
     });
 
     await step('a diagnostic selects its predicate, interruption or catalogue entry in the sidebar', async () => {
-      await openUseCase(page, base, 'announcer');
-      // A predicate named with a PDDL keyword: the error names the predicate.
-      await page.fill(tid('predicate-name'), 'not');
-      await page.press(tid('predicate-name'), 'Enter');
-      const byElement = (element, code) => `${tid('diagnostics')} li[data-element="${element}"]${code ? `[data-code="${code}"]` : ''}`;
-      await page.waitForSelector(byElement('not', 'usecase.reserved-name'));
-      await page.click(byElement('not', 'usecase.reserved-name'));
-      await page.waitForSelector('[data-sidebar-key="predicate:not"].highlighted');
-      await screenshot(page, 'diagnostic-selects-predicate');
-      // An interruption that recovers at a checkpoint, in a use case without one.
-      await page.selectOption(tid('event-predicate'), 'menu_said');
-      await page.click(tid('event-add'));
-      await page.selectOption('[data-sidebar-key="event:menu_said"] select', 'checkpoint');
-      await page.waitForSelector(byElement('menu_said', 'usecase.no-checkpoint'));
-      await page.click(byElement('menu_said', 'usecase.no-checkpoint'));
-      await page.waitForSelector('[data-sidebar-key="event:menu_said"].highlighted');
-      assert((await page.$('[data-sidebar-key="predicate:not"].highlighted')) === null, 'one entry marked at a time');
-      await screenshot(page, 'diagnostic-selects-event');
+      await fresh(page, base, 'announcer');
       // A speech type no rule uses (a note): the catalogue opens at its row.
       await page.click(tid('toggle-notes'));
       const note = `${tid('diagnostics')} li[data-code="profile.unused-speech-type"]`;
@@ -126,10 +120,28 @@ async function main() {
       assert(cells[1] === element || cells[0] === element, `the marked row is ${element}'s, got ${JSON.stringify(cells)}`);
       await screenshot(page, 'diagnostic-opens-catalogue-row');
       await page.click(tid('cat-close'));
+      // A predicate named with a PDDL keyword: the error names the predicate.
+      await page.fill(tid('predicate-name'), 'not');
+      await page.press(tid('predicate-name'), 'Enter');
+      const byElement = (element, code) => `${tid('diagnostics')} li[data-element="${element}"]${code ? `[data-code="${code}"]` : ''}`;
+      await page.waitForSelector(byElement('not', 'usecase.reserved-name'));
+      await page.click(byElement('not', 'usecase.reserved-name'));
+      await page.waitForSelector('[data-sidebar-key="predicate:not"].highlighted');
+      await screenshot(page, 'diagnostic-selects-predicate');
+      // An interruption that recovers at a checkpoint, in a use case without one.
+      await page.click(`${tid('section-events')} > summary`);  // folded while there is none
+      await page.selectOption(tid('event-predicate'), 'menu_said');
+      await page.click(tid('event-add'));
+      await page.selectOption('[data-sidebar-key="event:menu_said"] select', 'checkpoint');
+      await page.waitForSelector(byElement('menu_said', 'usecase.no-checkpoint'));
+      await page.click(byElement('menu_said', 'usecase.no-checkpoint'));
+      await page.waitForSelector('[data-sidebar-key="event:menu_said"].highlighted');
+      assert((await page.$('[data-sidebar-key="predicate:not"].highlighted')) === null, 'one entry marked at a time');
+      await screenshot(page, 'diagnostic-selects-event');
     });
 
     await step('a fallback goal is entered with the fact picker and saved', async () => {
-      await openUseCase(page, base, 'announcer');
+      await fresh(page, base, 'announcer');
       await page.click(tid('fallback-facts-remove-0'));
       await page.selectOption(tid('fallback-input-pick-predicate'), 'robot_at');
       await page.selectOption(tid('fallback-input-pick-arg-0'), 'hall_announce');
