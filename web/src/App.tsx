@@ -6,7 +6,7 @@ import { BottomPanel, type Tab } from './BottomPanel';
 import type { Selection } from './Canvas';
 import { inWords } from './conflicts';
 import { Inspector } from './Inspector';
-import { diagnosticTarget } from './diagnosticTarget';
+import { diagnosticTarget, targetWords } from './diagnosticTarget';
 import { robotChanged, useRobotRevision } from './robotRevision';
 import { Sidebar, type SidebarFocus } from './Sidebar';
 import { compiledEdges, factWords, emptyUseCase, historyOf, push, redo, slug, undo, updateState, type History, type UseCase } from './model';
@@ -348,7 +348,7 @@ export function App() {
                 currentEdge={showRun ? session.view.currentEdge : null} currentState={showRun ? session.view.currentState : null}
                 onSelect={setSelection} onMove={onMove} onConnect={onConnect} onRenameState={onRenameState} focus={focus} layoutSerial={layoutSerial} />
             </Suspense>
-            {showRun ? <Timeline session={session} /> : <BottomPanel words={(text) => inWords(model, text)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
+            {showRun ? <Timeline session={session} /> : <BottomPanel words={(text) => inWords(model, text)} about={(d) => targetWords(model, d)} refreshes={refreshes} tab={tab} onTab={setTab} result={result} plan={plan} problem={problem} busy={busy} onDiagnostic={onDiagnostic}
               onStep={(edge) => edge && setSelection({ kind: 'edge', id: edge })} />}
           </div>
           {running ? (

@@ -20,6 +20,8 @@ interface Props {
   refreshes: number;
   // Element ids in messages become labels (conflicts.ts inWords).
   words?: (text: string) => string;
+  // What a diagnostic is about, in words (diagnosticTarget.ts targetWords).
+  about?: (d: Diagnostic) => string;
 }
 
 const STATUS_TEXT: Record<string, string> = {
@@ -31,7 +33,7 @@ const STATUS_TEXT: Record<string, string> = {
   'no-problem': 'Add a start and a goal first.',
 };
 
-export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep, refreshes, words = (t) => t }: Props) {
+export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnostic, onStep, refreshes, words = (t) => t, about = (d) => d.element }: Props) {
   const [showNotes, setShowNotes] = useState(false);
   const rank = { error: 0, warning: 1, info: 2 } as const;
   const all = [...(result?.diagnostics ?? [])].sort((a, b) => rank[a.severity] - rank[b.severity]);
@@ -74,7 +76,7 @@ export function BottomPanel({ tab, onTab, result, plan, problem, busy, onDiagnos
               {diagnostics.map((d, i) => (
                 <li key={i} className={d.severity} data-testid={`diagnostic-${i}`} data-element={d.element} data-code={d.code} onClick={() => onDiagnostic(d)}>
                   <span className="sev">{d.severity}</span> {words(d.message)}
-                  {d.element && <small> — {words(`'${d.element}'`).replace(/^'(.*)'$/, '$1')}</small>}
+                  {d.element && <small> — {about(d)}</small>}
                   {d.notes.map((n, j) => <div key={j} className="note">{words(n)}</div>)}
                 </li>
               ))}

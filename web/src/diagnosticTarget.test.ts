@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { catalogueOfFile, catalogueRowOf, diagnosticTarget } from './diagnosticTarget';
+import { catalogueOfFile, catalogueRowOf, diagnosticTarget, targetWords } from './diagnosticTarget';
 import type { UseCase } from './model';
 
 const model: UseCase = {
@@ -54,5 +54,18 @@ describe('the catalogue row of an entry', () => {
     expect(catalogueRowOf(columns, rows, 'rest_2')).toBe(2);
     expect(catalogueRowOf(columns, rows, 'rest')).toBe(1);
     expect(catalogueRowOf(columns, rows, 'lunch')).toBe(-1);
+  });
+});
+
+describe('what a diagnostic is about, in words', () => {
+  const words = (code: string, element: string, file = 'usecases/videocall.yaml') => targetWords(model, { code, element, file });
+  it('names boxes and arrows by their labels and the rest by what they are', () => {
+    expect(words('usecase.empty-state', 's1')).toBe('At the base');
+    expect(words('usecase.no-change', 'e1')).toBe('move (At the base → At the base)');
+    expect(words('usecase.event-never-cleared', 'call_cancelled')).toBe('interruption call_cancelled');
+    expect(words('rules.unknown-variable', 'rules.low_to_high')).toBe('the low-to-high rules');
+    expect(words('x', 'lunch')).toBe('problem lunch');
+    expect(words('profile.unused-animation', 'wave', 'robots/clarc/Animations.csv')).toBe('Animations.csv: wave');
+    expect(words('x.y', 'elsewhere')).toBe('elsewhere');
   });
 });

@@ -4,6 +4,7 @@
 // low-to-high rules), or a row of one of the robot's catalogues. Pure:
 // diagnosticTarget.test.ts.
 import type { CatalogueName, Diagnostic } from './api';
+import { elementWords } from './conflicts';
 import type { UseCase } from './model';
 
 export type SidebarKind = 'type' | 'object' | 'predicate' | 'function' | 'event' | 'low-to-high';
@@ -58,4 +59,22 @@ export function catalogueRowOf(columns: string[], rows: string[][], name: string
     if (row >= 0) return row;
   }
   return -1;
+}
+
+const SECTION_WORDS: Record<SidebarKind, string> = {
+  type: 'type', object: 'object', predicate: 'predicate', function: 'number', event: 'interruption', 'low-to-high': 'the low-to-high rules',
+};
+
+// What a diagnostic is about, in the words of the screen (boxes and arrows by
+// their labels, never an internal id): shown beside its message.
+export function targetWords(model: UseCase, d: Pick<Diagnostic, 'code' | 'element' | 'file'>): string {
+  const target = diagnosticTarget(model, d);
+  if (!target) return d.element ?? '';
+  switch (target.kind) {
+    case 'state':
+    case 'edge': return elementWords(model, target.id);
+    case 'problem': return `problem ${target.name}`;
+    case 'catalogue': return `${target.catalogue}.csv: ${target.name}`;
+    case 'sidebar': return target.section === 'low-to-high' ? SECTION_WORDS[target.section] : `${SECTION_WORDS[target.section]} ${target.name}`;
+  }
 }
