@@ -1,6 +1,9 @@
 // A robot's CSV catalogues read and saved as tables: revision conflicts,
 // saves refused with the reader's located diagnostics, hostile bodies, and
 // use cases checked against the saved catalogue.
+#include <algorithm>
+
+#include "server/catalogues.h"
 #include "studio_fixture.h"
 #include "usecase/csv.h"
 
@@ -32,6 +35,12 @@ protected:
         json table = read(catalogue);
         table["rows"].push_back(row);
         return {{"revision", table["revision"]}, {"columns", table["columns"]}, {"rows", table["rows"]}};
+    }
+
+    static std::size_t count_crlf(const std::string& text) {
+        std::size_t n = 0;
+        for (auto at = text.find("\r\n"); at != std::string::npos; at = text.find("\r\n", at + 2)) ++n;
+        return n;
     }
 
     static bool mentions(const json& diagnostics, const std::string& code, const std::string& word) {
@@ -72,7 +81,8 @@ TEST_F(CatalogueEndpoints, ASavedSpeechIsWrittenAsCsvAndTheNextCheckOfAUseCaseSe
     ASSERT_EQ(saved->status, 200) << saved->body;
     const std::string text = read_text(file("Speech.csv"));
     EXPECT_EQ(body_of(saved)["revision"], revision_of(text));
-    EXPECT_EQ(text.find('\r'), std::string::npos) << "the file's LF line ends are kept";
+    // Speech.csv's CRLF line ends are kept (LF ones in an LF file: the two-saves test).
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), static_cast<long>(count_crlf(text)));
     auto table = usecase::read_csv(text);
     ASSERT_TRUE(table.ok());
     EXPECT_EQ(table->rows.back().cells,
@@ -85,8 +95,9 @@ TEST_F(CatalogueEndpoints, ASavedSpeechIsWrittenAsCsvAndTheNextCheckOfAUseCaseSe
 }
 
 TEST_F(CatalogueEndpoints, TwoSavesFromOneRevisionGiveOneConflictAndLoseNothing) {
-    const json first = with_row("Animations", {"bow", "Bow to the audience"});
-    const json second = with_row("Animations", {"spin", "Turn round"});
+    write_text(file("Animations.csv"), "name,description\nwave,Wave the arm to greet\n");
+    const json first = with_row("Animations", {"bow_deep", "Bow to the audience"});
+    const json second = with_row("Animations", {"spin_round", "Turn round"});
     const auto won = put_json("/api/robots/clarc/catalogues/Animations", first);
     ASSERT_TRUE(won);
     ASSERT_EQ(won->status, 200) << won->body;
@@ -100,7 +111,8 @@ TEST_F(CatalogueEndpoints, TwoSavesFromOneRevisionGiveOneConflictAndLoseNothing)
     EXPECT_EQ(error["your_revision"], second["revision"]);
     EXPECT_EQ(error["current_revision"], revision_of(stored));
     EXPECT_EQ(read_text(file("Animations.csv")), stored);
-    EXPECT_NE(stored.find("bow,Bow to the audience"), std::string::npos);
+    EXPECT_NE(stored.find("\nbow_deep,Bow to the audience\n"), std::string::npos);
+    EXPECT_EQ(stored.find('\r'), std::string::npos) << "the file's LF line ends are kept";
 
     // "" claims the file is new: refused when it exists; no revision at all is a bad request.
     json blind = second;
@@ -119,9 +131,10 @@ TEST_F(CatalogueEndpoints, AnOptionalCatalogueNotYetWrittenIsCreatedFromRevision
     EXPECT_FALSE(empty["exists"]);
     EXPECT_EQ(empty["revision"], "");
     EXPECT_EQ(empty["columns"], json({"name", "description"}));
-    const auto created =
-        put_json("/api/robots/clarc/catalogues/Animations",
-                 {{"revision", ""}, {"columns", {"name", "description"}}, {"rows", {{"wave", "Wave"}}}});
+    const auto created = put_json("/api/robots/clarc/catalogues/Animations",
+                                  {{"revision", ""},
+                                   {"columns", {"name", "description"}},
+                                   {"rows", json::array({json::array({"wave", "Wave"})})}});
     ASSERT_TRUE(created);
     EXPECT_EQ(created->status, 200) << created->body;
     EXPECT_EQ(read_text(file("Animations.csv")), "name,description\nwave,Wave\n");
