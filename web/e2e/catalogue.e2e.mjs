@@ -9,10 +9,10 @@
 //   selects it in the sidebar (or opens the catalogue at its row);
 // - a fallback goal entered through the fact picker is saved.
 // Screenshots of each step go to web/test-output/catalogue/.
-import { readFileSync, rmSync } from 'node:fs';
+import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  assert, checkBuilt, finish, launchChromium, openUseCase, scratchProject, screenshot, screenshotsTo, startStudio, step, suiteOptions, tid, waitFor,
+  assert, checkBuilt, finish, openUseCase, screenshot, screenshotsTo, step, suiteOptions, tid, waitFor, withStudioPage,
 } from './lib.mjs';
 
 const { webDir, repo, optio, keep } = suiteOptions();
@@ -34,17 +34,8 @@ const speechChoices = (page) => page.$$eval(`#h2l-rule-0-low-1-arg-0-choices opt
 async function main() {
   checkBuilt(optio, webDir);
   screenshotsTo(join(webDir, 'test-output', 'catalogue'));
-  const { scratch, project } = scratchProject(repo, 'optio-e2e-catalogue-', ['announcer.yaml']);
-  const speechFile = join(project, 'robots', 'clarc', 'Speech.csv');
-  let studio;
-  let browser;
-  try {
-    studio = await startStudio(optio, project, join(webDir, 'dist'));
-    const { base } = studio;
-    browser = await launchChromium();
-    const page = browser.context.pages()[0] ?? (await browser.context.newPage());
-    const pageErrors = [];
-    page.on('pageerror', (e) => pageErrors.push(e.message));
+  await withStudioPage({ repo, webDir, optio, keep, prefix: 'optio-e2e-catalogue-', useCases: ['announcer.yaml'] }, async ({ base, project, browser, page, pageErrors }) => {
+    const speechFile = join(project, 'robots', 'clarc', 'Speech.csv');
     // Leaving with unsaved edits asks (beforeunload, confirm): this suite always says yes.
     page.on('dialog', (dialog) => void dialog.accept());
 
@@ -154,13 +145,7 @@ async function main() {
       assert(/fallback:\s+goals:\s+- \(robot_at hall_announce\)/.test(saved), `the fallback goal saved, got ${saved.slice(saved.indexOf('fallback'))}`);
       await screenshot(page, 'fallback-goal-picked');
     });
-
-    assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
-  } finally {
-    await browser?.close();
-    await studio?.stop();
-    if (!keep) rmSync(scratch, { recursive: true, force: true });
-  }
+  });
 }
 
 main().then(() => finish(), (error) => finish(error));

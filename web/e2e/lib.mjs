@@ -187,3 +187,27 @@ export function scratchProject(repo, prefix, useCases = []) {
   for (const f of useCases) cpSync(join(repo, 'examples', 'usecases', f), join(project, 'usecases', f));
   return { scratch, project };
 }
+
+// A suite's usual frame: a scratch project (the example robots and the named
+// example use cases), a studio on it, Debian's Chromium with one page whose
+// errors fail the suite; `body({ base, project, browser, page, pageErrors })`
+// runs the steps. Everything is stopped and removed afterwards (the project
+// kept with `keep`).
+export async function withStudioPage({ repo, webDir, optio, keep, prefix, useCases = [] }, body) {
+  const { scratch, project } = scratchProject(repo, prefix, useCases);
+  let studio;
+  let browser;
+  try {
+    studio = await startStudio(optio, project, join(webDir, 'dist'));
+    browser = await launchChromium();
+    const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+    const pageErrors = [];
+    page.on('pageerror', (e) => pageErrors.push(e.message));
+    await body({ base: studio.base, project, browser, page, pageErrors });
+    assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
+  } finally {
+    await browser?.close();
+    await studio?.stop();
+    if (!keep) rmSync(scratch, { recursive: true, force: true });
+  }
+}
