@@ -27,6 +27,9 @@ export function CatalogueEditor({ robot, catalogue, highlight, onClose }: Props)
   const [message, setMessage] = useState<{ kind: 'error' | 'info'; text: string } | null>(null);
   const [saving, setSaving] = useState(false);
   const highlightRef = useRef<HTMLTableRowElement | null>(null);
+  const dialogRef = useRef<HTMLDivElement | null>(null);
+  // The dialog takes the keyboard when it opens: Esc closes it, Tab walks its cells.
+  useEffect(() => { dialogRef.current?.focus(); }, []);
 
   const load = useCallback(() => {
     api.readCatalogue(robot, catalogue).then((d) => {
@@ -92,7 +95,7 @@ export function CatalogueEditor({ robot, catalogue, highlight, onClose }: Props)
 
   return (
     <div className="catalogue-backdrop" onClick={close}>
-      <div className="catalogue-editor" role="dialog" aria-modal="true" aria-label={`${catalogue} of robot ${robot}`}
+      <div className="catalogue-editor" role="dialog" aria-modal="true" aria-label={`${catalogue} of robot ${robot}`} ref={dialogRef} tabIndex={-1}
         data-testid="catalogue-editor" onClick={(e) => e.stopPropagation()} onKeyDown={onKeyDown}>
         <header>
           <h2>{catalogue} <small>of robot {robot}</small></h2>
