@@ -11,17 +11,11 @@ import { spawnSync } from 'node:child_process';
 import { readFileSync, readdirSync, rmSync, existsSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import {
-  actionCounter, assert, assertCancellationEndsAtBase, commandsSent, lowToHighRules, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step,
+  actionCounter, assert, assertCancellationEndsAtBase, commandsSent, lowToHighRules, finish, launchChromium, openUseCase, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo, startStudio, step,
   suiteOptions, tid, waitFor,
 } from './lib.mjs';
 
 const { webDir, repo, optio, keep } = suiteOptions();
-
-async function openUseCase(page, base, id) {
-  await page.goto(`${base}#/usecase/${id}`);
-  await page.waitForSelector(tid('canvas'));
-  await refreshed(page);
-}
 
 async function main() {
   if (!existsSync(optio)) throw new Error(`no optio binary at ${optio}: build it first (cmake --build build --target optio)`);

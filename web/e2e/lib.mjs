@@ -3,7 +3,7 @@
 // steps that keep going after a failure, screenshots, and the studio and
 // Debian's Chromium started the same way in every suite.
 import { spawn, spawnSync } from 'node:child_process';
-import { cpSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
+import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync } from 'node:fs';
 import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
@@ -95,6 +95,28 @@ export const tid = (id) => `[data-testid="${id}"]`;
 export async function addFact(page, inputId, text) {
   await page.fill(tid(inputId), text);
   await page.press(tid(inputId), 'Enter');
+}
+
+// Waits until the studio has answered at least one refresh after the current edit.
+export async function refreshed(page) {
+  await waitFor('the studio to check the use case', async () => {
+    const status = await page.getAttribute(tid('refresh-status'), 'data-refreshes');
+    const text = await page.textContent(tid('refresh-status'));
+    return Number(status) > 0 && !text.includes('checking');
+  });
+}
+
+// Opens a use case by its address and waits for its drawing and first check.
+export async function openUseCase(page, base, id) {
+  await page.goto(`${base}#/usecase/${id}`);
+  await page.waitForSelector(tid('canvas'));
+  await refreshed(page);
+}
+
+// Refuses to start a suite without the optio binary and the built web app.
+export function checkBuilt(optio, webDir) {
+  if (!existsSync(optio)) throw new Error(`no optio binary at ${optio}: build it first (cmake --build build --target optio)`);
+  if (!existsSync(join(webDir, 'dist', 'index.html'))) throw new Error('web/dist is missing: run `npm run build` first');
 }
 
 export async function planLines(page) {
@@ -226,15 +248,6 @@ export function commandsSent(optio, project, file, extra = []) {
   return `${run.stdout}${run.stderr}`.split('\n').filter((l) => l.includes('    -> ')).map((l) => l.replace(/^.*-> /, ''));
 }
 
-// Waits until the studio has answered at least one refresh after the current edit.
-export async function refreshed(page) {
-  await waitFor('the studio to check the use case', async () => {
-    const status = await page.getAttribute(tid('refresh-status'), 'data-refreshes');
-    const text = await page.textContent(tid('refresh-status'));
-    return Number(status) > 0 && !text.includes('checking');
-  });
-}
-
 // A page of Debian's Chromium that records its errors, and a JSON poster for the studio at `base`.
 export async function studioPage(browser, base) {
   const page = browser.context.pages()[0] ?? (await browser.context.newPage());
@@ -261,4 +274,28 @@ export function assertCancellationEndsAtBase(optio, repo, project, file) {
 // Low-to-high rules as the rules library reads them, without their places in the text.
 export async function lowToHighRules(post, text) {
   return (await post('api/rules/read', { text })).rules.low_to_high.map(({ start: _s, end: _e, text: _t, ...r }) => JSON.stringify(r));
+}
+
+// A suite's usual frame: a scratch project (the example robots and the named
+// example use cases), a studio on it, Debian's Chromium with one page whose
+// errors fail the suite; `body({ base, project, browser, page, pageErrors })`
+// runs the steps. Everything is stopped and removed afterwards (the project
+// kept with `keep`).
+export async function withStudioPage({ repo, webDir, optio, keep, prefix, useCases = [] }, body) {
+  const { scratch, project } = scratchProject(repo, prefix, useCases);
+  let studio;
+  let browser;
+  try {
+    studio = await startStudio(optio, project, join(webDir, 'dist'));
+    browser = await launchChromium();
+    const page = browser.context.pages()[0] ?? (await browser.context.newPage());
+    const pageErrors = [];
+    page.on('pageerror', (e) => pageErrors.push(e.message));
+    await body({ base: studio.base, project, browser, page, pageErrors });
+    assert(pageErrors.length === 0, `page errors: ${pageErrors.join('; ')}`);
+  } finally {
+    await browser?.close();
+    await studio?.stop();
+    if (!keep) rmSync(scratch, { recursive: true, force: true });
+  }
 }
