@@ -108,8 +108,8 @@ describe('fact picker', () => {
     point.focus();
     await user.keyboard('{Enter}');
     expect(onAdd).toHaveBeenCalledWith('(in_hall patient01 hall_call)', videocall);
-    // Added: the arguments start over.
-    expect(within(picker).getByRole('combobox', { name: 'the point' })).toHaveProperty('value', 'charging_base');
+    // Added: the arguments start over, from the object the predicate is used with elsewhere (the problem's in_hall).
+    expect(within(picker).getByRole('combobox', { name: 'the point' })).toHaveProperty('value', 'hall_announce');
   });
 
   it('"not" negates the picked fact', async () => {
