@@ -18,3 +18,7 @@ endif()
 add_executable(bench_planner_replanning replanning.cpp)
 target_link_libraries(bench_planner_replanning PRIVATE optio_planner optio_warnings)
 target_compile_definitions(bench_planner_replanning PRIVATE OPTIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The videocall at use-case scale (issue 16): PDDL generator for bench/planner/scale.py.
+add_executable(bench_planner_scale_videocall scale_videocall.cpp)
+target_link_libraries(bench_planner_scale_videocall PRIVATE optio_warnings)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <deque>
 #include <functional>
 #include <limits>
@@ -46,6 +47,10 @@ struct Schema {
     std::vector<CoreAtom> atoms;
     std::vector<Constraint> constraints;
     bool has_fluent_atom = false;
+    // Ground in halves (ActionPart): free_parameter[i] for the parameters the precondition does
+    // not read; they are bound by the second half only.
+    bool split = false;
+    std::vector<char> free_parameter;
 };
 
 struct Clause {
@@ -71,7 +76,8 @@ struct Linear {
 
 struct Instance {
     std::uint32_t schema;
-    std::vector<ObjectId> args;
+    std::vector<ObjectId> args;  // a half leaves the other half's parameters invalid
+    ActionPart part = ActionPart::whole;
 };
 
 class Grounder {
@@ -144,7 +150,11 @@ private:
                std::vector<std::size_t>& bound_here) const;
     void extend(const Schema& schema, std::vector<char>& used, Binding& binding, std::size_t left);
     void bind_free(const Schema& schema, Binding& binding, std::size_t parameter);
-    void record(const Schema& schema, const Binding& binding);
+    void record(const Schema& schema, const Binding& binding, ActionPart part = ActionPart::whole);
+    void record_halves(const Schema& schema, const Binding& binding);
+    void decide_split(Schema& schema);
+    [[nodiscard]] bool in_part(const std::vector<Term>& args, const Binding& binding) const;
+    void close_split_schemas(GroundTask& task);
     void relaxed_effects(const pddl::Action& action, EffectId id, Binding& binding);
     [[nodiscard]] bool may_hold(const pddl::Formulas& f, ConditionId id, const Binding& b,
                                 bool negated) const;
@@ -155,6 +165,12 @@ private:
 
     // final ground form
     Dnf dnf(const Scope& scope, ConditionId id, Binding& binding, bool negated);
+    Dnf quantified_dnf(const Scope& scope, ConditionId id, Binding& binding, bool negated);
+    const std::vector<std::uint32_t>& free_variables(const pddl::Formulas& f, ConditionId id);
+    void collect_free(const pddl::Formulas& f, ConditionId id, std::vector<std::uint32_t>& bound,
+                      std::vector<std::uint32_t>& out) const;
+    void collect_free(const pddl::Formulas& f, ExpressionId id, const std::vector<std::uint32_t>& bound,
+                      std::vector<std::uint32_t>& out) const;
     Dnf product(const Dnf& a, const Dnf& b);
     void limit(const Dnf& d, const SourceSpan& span);
     ExprStatus linear(const Scope& scope, ExpressionId id, const Binding& b, Linear& out);
@@ -189,7 +205,15 @@ private:
     std::deque<std::uint32_t> queue_;
     std::vector<GroundFact> fact_table_;
 
+    // Quantified sub-conditions in ground form, by (formulas, node, polarity, values of the node's
+    // free variables): a quantifier over all patients in every move is expanded once, not once per
+    // ground action (quantified_dnf).
+    std::unordered_map<std::string, Dnf> dnf_memo_;
+    std::map<std::pair<const pddl::Formulas*, std::uint32_t>, std::vector<std::uint32_t>> free_memo_;
+
     std::unordered_set<std::string> instance_keys_;
+    std::vector<char> second_halves_recorded_;       // per schema
+    ActionPart grounding_part_ = ActionPart::whole;  // of the instance being finished
     std::vector<Instance> instances_;
     std::vector<std::size_t> pending_;
 
@@ -321,6 +345,7 @@ void Grounder::build_schemas() {
         Schema schema;
         schema.id = pddl::ActionId(a);
         collect_core(domain_.formulas, domain_.actions[a].precondition, schema);
+        decide_split(schema);
         for (std::size_t i = 0; i < schema.atoms.size(); ++i)
             if (!schema.atoms[i].is_static)
                 triggers_[schema.atoms[i].predicate.index()].emplace_back(static_cast<std::uint32_t>(a),
@@ -446,10 +471,13 @@ void Grounder::bind_free(const Schema& schema, Binding& binding, std::size_t par
     if (parameter == action.parameter_count) {
         for (const Constraint& c : schema.constraints)
             if ((resolve(c.a, binding) == resolve(c.b, binding)) != c.equal) return;
-        record(schema, binding);
+        if (schema.split)
+            record_halves(schema, binding);
+        else
+            record(schema, binding);
         return;
     }
-    if (binding[parameter].valid()) {
+    if (binding[parameter].valid() || (schema.split && schema.free_parameter[parameter])) {
         bind_free(schema, binding, parameter + 1);
         return;
     }
@@ -460,15 +488,91 @@ void Grounder::bind_free(const Schema& schema, Binding& binding, std::size_t par
     binding[parameter] = ObjectId();
 }
 
-void Grounder::record(const Schema& schema, const Binding& binding) {
+void Grounder::record(const Schema& schema, const Binding& binding, ActionPart part) {
     const pddl::Action& action = domain_.action(schema.id);
     std::vector<ObjectId> args(binding.begin(),
                                binding.begin() + static_cast<std::ptrdiff_t>(action.parameter_count));
     std::string key = symbol_key(schema.id.value(), args);
+    key.push_back(static_cast<char>(part));
     if (!instance_keys_.insert(std::move(key)).second) return;
-    if (!may_hold(domain_.formulas, action.precondition, binding, false)) return;
+    // A second half has no precondition of its own (its first half has it).
+    if (part != ActionPart::second_half && !may_hold(domain_.formulas, action.precondition, binding, false))
+        return;
     pending_.push_back(instances_.size());
-    instances_.push_back(Instance{schema.id.value(), std::move(args)});
+    instances_.push_back(Instance{schema.id.value(), std::move(args), part});
+}
+
+// The first half for this binding of the precondition's parameters; the second halves (one per
+// binding of the free parameters) once per schema, when its first first half is reached.
+void Grounder::record_halves(const Schema& schema, const Binding& binding) {
+    record(schema, binding, ActionPart::first_half);
+    if (second_halves_recorded_[schema.id.index()]) return;
+    second_halves_recorded_[schema.id.index()] = 1;
+    const pddl::Action& action = domain_.action(schema.id);
+    std::vector<pddl::VariableId> free;
+    for (std::size_t i = 0; i < action.parameter_count; ++i)
+        if (schema.free_parameter[i]) free.emplace_back(i);
+    Binding second(action.variables.size());
+    for_each_binding(free, action.variables, second,
+                     [&] { record(schema, second, ActionPart::second_half); });
+}
+
+// Halves pay off when a schema's precondition leaves parameters unread and its effects split
+// into literals over those (second half) and literals over the others (first half), without a
+// first-half add that a second-half delete could undo (PDDL applies deletes before adds).
+void Grounder::decide_split(Schema& schema) {
+    if (options_.split_free_parameters == 0) return;
+    const pddl::Action& action = domain_.action(schema.id);
+    const std::size_t n = action.parameter_count;
+    std::vector<char> read(n, 0);
+    for (std::uint32_t v : free_variables(domain_.formulas, action.precondition))
+        if (v < n) read[v] = 1;
+    if (std::count(read.begin(), read.end(), 1) == 0 || std::count(read.begin(), read.end(), 0) == 0) return;
+    std::vector<EffectId> todo{action.effect};
+    bool first_adds = false;
+    bool second_deletes = false;
+    while (!todo.empty()) {  // conjunctions of literals only (no forall, when or numeric effect)
+        const EffectId id = todo.back();
+        todo.pop_back();
+        if (!id.valid()) continue;
+        const pddl::EffectNode& node = domain_.formulas.at(id);
+        if (node.kind == EffectKind::conjunction) {
+            todo.insert(todo.end(), node.children.begin(), node.children.end());
+            continue;
+        }
+        if (node.kind != EffectKind::add && node.kind != EffectKind::del) return;
+        bool reads = false;
+        bool frees = false;
+        for (const Term& t : node.args) {
+            if (!t.is_variable()) continue;
+            if (t.variable_id().index() >= n) return;
+            (read[t.variable_id().index()] ? reads : frees) = true;
+        }
+        if (reads && frees) return;
+        if (!frees && node.kind == EffectKind::add) first_adds = true;
+        if (frees && node.kind == EffectKind::del) second_deletes = true;
+    }
+    if (first_adds && second_deletes) return;
+    double pairs = 1.0;
+    for (std::size_t i = 0; i < n; ++i)
+        if (!read[i]) pairs *= static_cast<double>(objects_of(action.variables[i]).size());
+    if (pairs < static_cast<double>(options_.split_free_parameters)) return;
+    schema.split = true;
+    schema.free_parameter.assign(n, 0);
+    for (std::size_t i = 0; i < n; ++i) schema.free_parameter[i] = read[i] ? 0 : 1;
+}
+
+// Whether an effect literal belongs to the half being ground: its variables are bound there;
+// a literal without variables goes to the first half.
+bool Grounder::in_part(const std::vector<Term>& args, const Binding& binding) const {
+    if (grounding_part_ == ActionPart::whole) return true;
+    bool has_variable = false;
+    for (const Term& t : args) {
+        if (!t.is_variable()) continue;
+        has_variable = true;
+        if (!binding[t.variable_id().index()].valid()) return false;
+    }
+    return has_variable || grounding_part_ == ActionPart::first_half;
 }
 
 // Conservative test: false only if the formula is certainly false in every
@@ -517,7 +621,13 @@ void Grounder::relaxed_effects(const pddl::Action& action, EffectId id, Binding&
         case EffectKind::conjunction:
             for (EffectId child : node.children) relaxed_effects(action, child, binding);
             break;
-        case EffectKind::add: intern_atom(node.predicate, resolve_all(node.args, binding), false); break;
+        case EffectKind::add: {
+            std::vector<ObjectId> args = resolve_all(node.args, binding);
+            // A half binds only its own parameters: the other half's literals are not its own.
+            if (std::all_of(args.begin(), args.end(), [](ObjectId o) { return o.valid(); }))
+                intern_atom(node.predicate, args, false);
+            break;
+        }
         case EffectKind::forall: {
             // Expand one bound variable at a time.
             for_each_binding(node.bound, action.variables, binding,
@@ -680,26 +790,87 @@ Dnf Grounder::dnf(const Scope& scope, ConditionId id, Binding& binding, bool neg
             return out;
         }
         case ConditionKind::exists:
-        case ConditionKind::forall: {
-            const bool is_and = (node.kind == ConditionKind::forall) != negated;
-            Dnf out = is_and ? TRUE : FALSE;
-            bool is_true = false;
-            for_each_binding(node.bound, *scope.variables, binding, [&] {
-                if ((is_and && out.empty()) || is_true) return;  // already decided
-                Dnf d = dnf(scope, node.children[0], binding, negated);
-                if (is_and) {
-                    out = product(out, d);
-                } else if (has_empty_clause(d)) {
-                    is_true = true;
-                } else {
-                    out.insert(out.end(), d.begin(), d.end());
-                }
-                limit(out, node.span);
-            });
-            return is_true ? TRUE : out;
-        }
+        case ConditionKind::forall: return quantified_dnf(scope, id, binding, negated);
     }
     return FALSE;
+}
+
+// Variables of a sub-condition that are not bound inside it (sorted, unique): its ground form
+// depends on their values only.
+static void add_free_terms(const std::vector<Term>& terms, const std::vector<std::uint32_t>& bound,
+                           std::vector<std::uint32_t>& out) {
+    for (const Term& t : terms)
+        if (t.is_variable() && std::find(bound.begin(), bound.end(), t.variable_id().value()) == bound.end())
+            out.push_back(t.variable_id().value());
+}
+
+void Grounder::collect_free(const pddl::Formulas& f, ExpressionId id, const std::vector<std::uint32_t>& bound,
+                            std::vector<std::uint32_t>& out) const {
+    if (!id.valid()) return;
+    const pddl::ExpressionNode& node = f.at(id);
+    add_free_terms(node.args, bound, out);
+    for (ExpressionId child : node.children) collect_free(f, child, bound, out);
+}
+
+void Grounder::collect_free(const pddl::Formulas& f, ConditionId id, std::vector<std::uint32_t>& bound,
+                            std::vector<std::uint32_t>& out) const {
+    if (!id.valid()) return;
+    const pddl::ConditionNode& node = f.at(id);
+    add_free_terms(node.args, bound, out);
+    collect_free(f, node.lhs, bound, out);
+    collect_free(f, node.rhs, bound, out);
+    const std::size_t depth = bound.size();
+    for (pddl::VariableId v : node.bound) bound.push_back(v.value());
+    for (ConditionId child : node.children) collect_free(f, child, bound, out);
+    bound.resize(depth);
+}
+
+const std::vector<std::uint32_t>& Grounder::free_variables(const pddl::Formulas& f, ConditionId id) {
+    auto [it, inserted] = free_memo_.try_emplace({&f, id.value()});
+    if (inserted) {
+        std::vector<std::uint32_t> bound;
+        collect_free(f, id, bound, it->second);
+        std::sort(it->second.begin(), it->second.end());
+        it->second.erase(std::unique(it->second.begin(), it->second.end()), it->second.end());
+    }
+    return it->second;
+}
+
+// forall / exists, expanded over the typed objects; memoised by the values of the free variables
+// (conditions are nested at most ConditionAxiomOptions' depth, checked before grounding).
+Dnf Grounder::quantified_dnf(const Scope& scope, ConditionId id, Binding& binding, bool negated) {
+    constexpr std::size_t MEMO_ENTRIES = 1u << 16;  // bounded: beyond it, later keys are not kept
+    const std::vector<std::uint32_t>& free = free_variables(*scope.formulas, id);
+    std::string key(sizeof(const pddl::Formulas*) + 4 * (free.size() + 2), '\0');
+    const pddl::Formulas* formulas = scope.formulas;
+    const std::uint32_t head[2] = {id.value(), negated ? 1u : 0u};
+    std::memcpy(key.data(), &formulas, sizeof formulas);
+    std::memcpy(key.data() + sizeof formulas, head, sizeof head);
+    for (std::size_t i = 0; i < free.size(); ++i) {
+        const std::uint32_t value = binding[free[i]].value();
+        std::memcpy(key.data() + sizeof formulas + 4 * (i + 2), &value, 4);
+    }
+    if (auto it = dnf_memo_.find(key); it != dnf_memo_.end()) return it->second;
+    const pddl::ConditionNode& node = scope.formulas->at(id);
+    const bool is_and = (node.kind == ConditionKind::forall) != negated;
+    Dnf out;
+    if (is_and) out.emplace_back();  // true
+    bool is_true = false;
+    for_each_binding(node.bound, *scope.variables, binding, [&] {
+        if ((is_and && out.empty()) || is_true) return;  // already decided
+        Dnf d = dnf(scope, node.children[0], binding, negated);
+        if (is_and) {
+            out = product(out, d);
+        } else if (has_empty_clause(d)) {
+            is_true = true;
+        } else {
+            out.insert(out.end(), d.begin(), d.end());
+        }
+        limit(out, node.span);
+    });
+    if (is_true) out.assign(1, Clause{});
+    if (dnf_memo_.size() < MEMO_ENTRIES) dnf_memo_.emplace(std::move(key), out);
+    return out;
 }
 
 NumericVarId Grounder::numeric_var(pddl::FunctionId function, const std::vector<ObjectId>& args) {
@@ -813,6 +984,7 @@ void Grounder::ground_effects(const pddl::Action& action, EffectId id, Binding& 
             break;
         case EffectKind::add:
         case EffectKind::del: {
+            if (!in_part(node.args, binding)) break;
             auto it = atom_ids_.find(symbol_key(node.predicate.value(), resolve_all(node.args, binding)));
             if (it == atom_ids_.end() || atom_static_[it->second]) break;  // deleting an unreachable fact
             const FactId f(static_cast<std::size_t>(atom_fact_[it->second]));
@@ -912,11 +1084,15 @@ void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
     Binding binding(action.variables.size());
     std::copy(instance.args.begin(), instance.args.end(), binding.begin());
     const Scope scope{&domain_.formulas, &action.variables};
-    const Dnf pre = dnf(scope, action.precondition, binding, false);
+    grounding_part_ = instance.part;
+    const Dnf pre = instance.part == ActionPart::second_half
+                        ? Dnf{Clause{}}
+                        : dnf(scope, action.precondition, binding, false);
     if (pre.empty()) return;
     GroundAction base;
     base.schema = pddl::ActionId(instance.schema);
     base.args = instance.args;
+    base.part = instance.part;
     bool valid = true;
     std::map<std::string, double> deltas;
     cost_span_ = SourceSpan{};
@@ -933,7 +1109,7 @@ void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
                      " under the metric (" + (problem_.metric->minimize ? "minimize" : "maximize") +
                      "): the search needs non-negative action costs");
         }
-        base.cost = cost;
+        base.cost = instance.part == ActionPart::first_half ? 0.0 : cost;
     }
     sort_unique(base.add);
     sort_unique(base.del);
@@ -951,7 +1127,9 @@ void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
         sort_unique(a.precondition.positive);
         sort_unique(a.precondition.negative);
         // An add that is already required and not deleted changes nothing.
-        if (a.add.empty() && a.del.empty() && a.numeric.empty() && a.conditional.empty()) continue;
+        if (a.part == ActionPart::whole && a.add.empty() && a.del.empty() && a.numeric.empty() &&
+            a.conditional.empty())
+            continue;
         task.actions.push_back(std::move(a));
     }
 }
@@ -1011,11 +1189,42 @@ void Grounder::build_metric() {
     metric_usable_ = !metric_coefficients_.empty() || time_coefficient_ != 0.0;
 }
 
+// The pending fact of each schema ground in halves: its first halves make it true, its second
+// halves need it and make it false, every other action and the goal need it false.
+void Grounder::close_split_schemas(GroundTask& task) {
+    std::vector<FactId> pending(schemas_.size());
+    for (const GroundAction& a : task.actions) {
+        if (a.part == ActionPart::whole || pending[a.schema.index()].valid()) continue;
+        pending[a.schema.index()] = FactId(task.facts.size());
+        task.pending_facts.push_back(FactId(task.facts.size()));
+        task.facts.push_back(GroundFact{});
+    }
+    if (task.pending_facts.empty()) return;
+    for (GroundAction& a : task.actions) {
+        if (a.part == ActionPart::second_half) {
+            a.precondition.positive.push_back(pending[a.schema.index()]);
+            a.del.push_back(pending[a.schema.index()]);
+            sort_unique(a.precondition.positive);
+            sort_unique(a.del);
+            continue;
+        }
+        if (a.part == ActionPart::first_half) {
+            a.add.push_back(pending[a.schema.index()]);
+            sort_unique(a.add);
+        }
+        a.precondition.negative.insert(a.precondition.negative.end(), task.pending_facts.begin(),
+                                       task.pending_facts.end());
+        sort_unique(a.precondition.negative);
+    }
+    close_halves(task, task.goal);
+}
+
 GroundTask Grounder::run() {
     classify_symbols();
     build_type_table();
     build_schemas();
     by_predicate_.assign(domain_.predicates.size(), {});
+    second_halves_recorded_.assign(schemas_.size(), 0);
 
     build_metric();
 
@@ -1085,6 +1294,8 @@ GroundTask Grounder::run() {
             task.goal.positive.push_back(reached);
         }
     }
+
+    close_split_schemas(task);
 
     task.numeric_vars = numeric_vars_;
     task.initial_values.assign(numeric_vars_.size(), std::numeric_limits<double>::quiet_NaN());

@@ -36,6 +36,10 @@ struct GroundingOptions {
     // anyway (not folded away): the replanner's observed static predicates,
     // whose atoms the world changes. Marked in GroundingIndex::promoted_predicate.
     std::vector<pddl::PredicateId> fluent_predicates;
+    // A schema whose precondition leaves parameters unread (move ?from ?to: ?to) is ground in two
+    // halves (task.h, ActionPart) when those parameters have at least this many bindings: N + N
+    // ground actions instead of N * N. 0: never.
+    std::size_t split_free_parameters = 64;
 };
 
 // Derived predicates (the domain's axioms, and those made for large conditions) become

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <new>
+#include <optional>
 
 #include "planner/grounding.h"
 #include "planner/landmarks.h"
@@ -29,10 +30,21 @@ const char* to_string(PlanStatus status) {
 
 pddl::Plan to_plan(const GroundTask& task, const std::vector<OperatorId>& operators) {
     pddl::Plan plan;
+    const GroundAction* first = nullptr;  // a first half waiting for its second half
     for (OperatorId op : operators) {
         const GroundAction& a = task.actions[op.index()];
         if (a.artificial()) continue;
-        plan.steps.push_back(pddl::PlanStep{a.schema, a.args, {}});
+        if (a.part == ActionPart::first_half) {
+            first = &a;
+            continue;
+        }
+        pddl::PlanStep step{a.schema, a.args, {}};
+        if (a.part == ActionPart::second_half && first != nullptr) {
+            for (std::size_t i = 0; i < step.args.size() && i < first->args.size(); ++i)
+                if (!step.args[i].valid()) step.args[i] = first->args[i];
+            first = nullptr;
+        }
+        plan.steps.push_back(std::move(step));
     }
     return plan;
 }
@@ -77,7 +89,7 @@ double plan_cost(const GroundTask& task, const std::vector<OperatorId>& plan) {
     double cost = 0.0;
     for (OperatorId op : plan) {
         const GroundAction& a = task.actions[op.index()];
-        cost += a.artificial() ? 0.0 : (task.has_costs ? a.cost : 1.0);
+        cost += !a.is_step() ? 0.0 : (task.has_costs ? a.cost : 1.0);
     }
     return cost;
 }
@@ -119,7 +131,8 @@ void validate(const pddl::Domain& domain, const pddl::Problem& problem, PlanResu
 // plan returned is the same). Unit-cost tasks only: the bound counts steps.
 bool provably_shortest(const GroundTask& task, const State& initial, const Condition& goal,
                        const SearchResult& found, const std::shared_ptr<PreparedSearch>& prepared) {
-    if (task.has_costs || goal.positive.empty()) return false;
+    // Halves (ActionPart) are two ground actions per step: the bound counts ground actions.
+    if (task.has_costs || goal.positive.empty() || !task.pending_facts.empty()) return false;
     // A disjunctive goal adds an artificial step (cost 0) to every plan; a
     // shortest one needs only one of them.
     const bool artificial = std::any_of(task.actions.begin(), task.actions.end(),

@@ -386,6 +386,7 @@ MappedState map_state(const GroundTask& task, ReplanState& mapping,
         c.comparator = g.comparator;
         m.target.numeric.push_back(std::move(c));
     }
+    close_halves(task, m.target);  // no half action left pending (task.h, ActionPart)
     return m;
 }
 

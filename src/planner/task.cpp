@@ -169,4 +169,11 @@ void SuccessorGenerator::applicable_operators(const State& state, std::vector<Op
     std::sort(out.begin(), out.end());
 }
 
+void close_halves(const GroundTask& task, Condition& goal) {
+    if (task.pending_facts.empty()) return;
+    goal.negative.insert(goal.negative.end(), task.pending_facts.begin(), task.pending_facts.end());
+    std::sort(goal.negative.begin(), goal.negative.end());
+    goal.negative.erase(std::unique(goal.negative.begin(), goal.negative.end()), goal.negative.end());
+}
+
 }  // namespace optio::planner

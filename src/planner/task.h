@@ -68,9 +68,20 @@ struct ConditionalEffect {
     std::vector<NumericEffect> numeric;
 };
 
+// A schema whose parameters split into those its precondition reads and those only its effects
+// use (move ?from ?to: ?to is "free") is ground in two halves instead of one action per pair
+// (GroundingOptions::split_free_parameters): the first half has the precondition and the effects
+// on the precondition's parameters and makes the schema's pending fact true; the second has the
+// effects on the free parameters, needs the pending fact and makes it false. Every other action
+// and the goal need every pending fact false, so a second half always follows its first half at
+// once, and the pair is the original action (deletes of the first half, then the second half's
+// deletes and adds, as PDDL applies an action). N + N ground actions instead of N * N.
+enum class ActionPart : std::uint8_t { whole, first_half, second_half };
+
 struct GroundAction {
     pddl::ActionId schema;             // invalid for artificial goal actions
-    std::vector<pddl::ObjectId> args;  // parameters only
+    std::vector<pddl::ObjectId> args;  // parameters only; a half leaves the other half's invalid
+    ActionPart part = ActionPart::whole;
     Condition precondition;
     std::vector<FactId> add;
     std::vector<FactId> del;
@@ -78,6 +89,9 @@ struct GroundAction {
     std::vector<ConditionalEffect> conditional;
     double cost = 1.0;  // metric increase if constant, else 1
     [[nodiscard]] bool artificial() const { return !schema.valid(); }
+    // A step of the plan, counted in its length: not an artificial action, not a first half
+    // (a first half costs nothing; its second half carries the action's cost).
+    [[nodiscard]] bool is_step() const { return !artificial() && part != ActionPart::first_half; }
 };
 
 struct GroundFact {
@@ -136,6 +150,9 @@ struct GroundTask {
     bool has_costs = false;              // a metric gives non-unit action costs
     bool metric_maximize = false;
     bool goal_impossible = false;  // no goal alternative is relaxed-reachable
+    // One per schema ground in halves (ActionPart): true between a first and a second half.
+    // Every goal the search is given needs them false (close_halves).
+    std::vector<FactId> pending_facts;
     GroundingIndex index;
 
     [[nodiscard]] std::optional<FactId> find_fact(pddl::PredicateId predicate,
@@ -174,6 +191,8 @@ constexpr double NUMERIC_EPSILON = 1e-9;
 // The same, then the task's axioms evaluated in the new state.
 [[nodiscard]] State successor(const GroundTask& task, const GroundAction& action, const State& state);
 [[nodiscard]] bool is_goal(const GroundTask& task, const State& state);
+// Adds "no half action pending" to a goal of `task` (nothing for tasks without halves).
+void close_halves(const GroundTask& task, Condition& goal);
 
 // Applicable-operator lookup that touches only actions triggered by true facts.
 class SuccessorGenerator {

@@ -25,7 +25,7 @@ RelaxedTask build_relaxed_task(const GroundTask& task, bool use_costs) {
     };
     for (std::size_t i = 0; i < task.actions.size(); ++i) {
         const GroundAction& a = task.actions[i];
-        const double cost = use_costs ? a.cost : (a.artificial() ? 0.0 : 1.0);
+        const double cost = use_costs ? a.cost : (a.is_step() ? 1.0 : 0.0);
         RelaxedUnit main;
         main.action = OperatorId(i);
         main.precondition = a.precondition.positive;

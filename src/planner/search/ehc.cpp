@@ -71,7 +71,7 @@ SearchResult enforced_hill_climbing(const GroundTask& task, const State& initial
     }
     for (OperatorId op : result.plan) {
         const GroundAction& a = task.actions[op.index()];
-        result.cost += a.artificial() ? 0.0 : (task.has_costs ? a.cost : 1.0);
+        result.cost += !a.is_step() ? 0.0 : (task.has_costs ? a.cost : 1.0);
     }
     return finish(SearchOutcome::solved);
 }

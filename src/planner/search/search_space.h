@@ -62,7 +62,7 @@ public:
 
     [[nodiscard]] double cost(OperatorId op) const {
         const GroundAction& a = task_.actions[op.index()];
-        if (a.artificial()) return 0.0;
+        if (!a.is_step()) return 0.0;
         return task_.has_costs ? a.cost : 1.0;
     }
 
