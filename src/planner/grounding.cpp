@@ -1109,8 +1109,9 @@ void Grounder::finish_instance(const Instance& instance, GroundTask& task) {
                      " under the metric (" + (problem_.metric->minimize ? "minimize" : "maximize") +
                      "): the search needs non-negative action costs");
         }
-        base.cost = instance.part == ActionPart::first_half ? 0.0 : cost;
+        base.cost = cost;
     }
+    if (instance.part == ActionPart::first_half) base.cost = 0.0;  // its second half carries the cost
     sort_unique(base.add);
     sort_unique(base.del);
     for (ConditionalEffect& e : base.conditional) {

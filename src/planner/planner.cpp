@@ -8,6 +8,7 @@
 #include "planner/grounding.h"
 #include "planner/landmarks.h"
 #include "planner/mutexes.h"
+#include "planner/plan_improvement.h"
 #include "planner/solving.h"
 #if OPTIO_HAVE_PDDL_VALIDATOR
 #include "pddl/validator.h"
@@ -207,6 +208,15 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
             add_search_statistics(result.statistics, better);
             keep_if_cheaper(task, std::move(better), best);
         }
+    }
+    if (options.improve_plans && options.algorithm != SearchAlgorithm::astar) {
+        // The prepared successor generator if there is one (the replanner's), else one of its own.
+        std::optional<SuccessorGenerator> own;
+        const bool reuse = so.prepared && so.prepared->serves(task, goal);
+        if (!reuse) own.emplace(task);
+        const SuccessorGenerator& generator = reuse ? so.prepared->generator() : *own;
+        best.plan = improve_plan(task, generator, initial, goal, std::move(best.plan));
+        best.cost = plan_cost(task, best.plan);
     }
     if (!replays(task, initial, goal, best.plan)) {
         result.status = PlanStatus::planner_error;

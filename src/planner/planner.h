@@ -94,6 +94,10 @@ struct PlanOptions {
     // bounded A* (h_max) search: the result is then the shortest plan. The
     // budget counts expansions, not seconds, so the outcome stays deterministic.
     bool shorten_small_tasks = true;
+    // At every size, ehc/gbfs/wastar plans then go through plan improvement
+    // (plan_improvement.h: shortcuts and action elimination, bounded by work,
+    // not seconds): no detour that one step replaces, no step that can be left out.
+    bool improve_plans = true;
 };
 
 // Tasks with at most this many ground actions and axioms are shortened (PlanOptions::shorten_small_tasks).

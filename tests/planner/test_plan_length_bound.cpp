@@ -45,6 +45,7 @@ std::pair<PlanResult, PlanResult> greedy_and_shortened(const std::string& fixtur
     EmbeddedPlanner planner;
     PlanOptions plain;
     plain.shorten_small_tasks = false;
+    plain.improve_plans = false;  // the plan as the greedy search found it
     return {planner.plan(t.domain, t.problem, plain), planner.plan(t.domain, t.problem, PlanOptions{})};
 }
 
