@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <chrono>
 #include <new>
+#include <optional>
 
 #include "planner/grounding.h"
 #include "planner/landmarks.h"
 #include "planner/mutexes.h"
+#include "planner/plan_improvement.h"
 #include "planner/solving.h"
 #if OPTIO_HAVE_PDDL_VALIDATOR
 #include "pddl/validator.h"
@@ -29,10 +31,21 @@ const char* to_string(PlanStatus status) {
 
 pddl::Plan to_plan(const GroundTask& task, const std::vector<OperatorId>& operators) {
     pddl::Plan plan;
+    const GroundAction* first = nullptr;  // a first half waiting for its second half
     for (OperatorId op : operators) {
         const GroundAction& a = task.actions[op.index()];
         if (a.artificial()) continue;
-        plan.steps.push_back(pddl::PlanStep{a.schema, a.args, {}});
+        if (a.part == ActionPart::first_half) {
+            first = &a;
+            continue;
+        }
+        pddl::PlanStep step{a.schema, a.args, {}};
+        if (a.part == ActionPart::second_half && first != nullptr) {
+            for (std::size_t i = 0; i < step.args.size() && i < first->args.size(); ++i)
+                if (!step.args[i].valid()) step.args[i] = first->args[i];
+            first = nullptr;
+        }
+        plan.steps.push_back(std::move(step));
     }
     return plan;
 }
@@ -77,7 +90,7 @@ double plan_cost(const GroundTask& task, const std::vector<OperatorId>& plan) {
     double cost = 0.0;
     for (OperatorId op : plan) {
         const GroundAction& a = task.actions[op.index()];
-        cost += a.artificial() ? 0.0 : (task.has_costs ? a.cost : 1.0);
+        cost += !a.is_step() ? 0.0 : (task.has_costs ? a.cost : 1.0);
     }
     return cost;
 }
@@ -119,7 +132,8 @@ void validate(const pddl::Domain& domain, const pddl::Problem& problem, PlanResu
 // plan returned is the same). Unit-cost tasks only: the bound counts steps.
 bool provably_shortest(const GroundTask& task, const State& initial, const Condition& goal,
                        const SearchResult& found, const std::shared_ptr<PreparedSearch>& prepared) {
-    if (task.has_costs || goal.positive.empty()) return false;
+    // Halves (ActionPart) are two ground actions per step: the bound counts ground actions.
+    if (task.has_costs || goal.positive.empty() || !task.pending_facts.empty()) return false;
     // A disjunctive goal adds an artificial step (cost 0) to every plan; a
     // shortest one needs only one of them.
     const bool artificial = std::any_of(task.actions.begin(), task.actions.end(),
@@ -194,6 +208,15 @@ void solve(const GroundTask& task, const State& initial, const Condition& goal, 
             add_search_statistics(result.statistics, better);
             keep_if_cheaper(task, std::move(better), best);
         }
+    }
+    if (options.improve_plans && options.algorithm != SearchAlgorithm::astar) {
+        // The prepared successor generator if there is one (the replanner's), else one of its own.
+        std::optional<SuccessorGenerator> own;
+        const bool reuse = so.prepared && so.prepared->serves(task, goal);
+        if (!reuse) own.emplace(task);
+        const SuccessorGenerator& generator = reuse ? so.prepared->generator() : *own;
+        best.plan = improve_plan(task, generator, initial, goal, std::move(best.plan));
+        best.cost = plan_cost(task, best.plan);
     }
     if (!replays(task, initial, goal, best.plan)) {
         result.status = PlanStatus::planner_error;
