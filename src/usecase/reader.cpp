@@ -11,6 +11,7 @@
 #include "core/file.h"
 #include "core/text.h"
 #include "rules/reader.h"
+#include "rules/writer.h"
 
 namespace optio::usecase {
 
@@ -731,16 +732,16 @@ private:
         if (!expect_map(node, "'rules'", "rules")) return;
         check_keys(node, {"high_to_low", "low_to_high"}, "rules");
         if (auto block = get(node, "high_to_low"); block && !block->IsNull()) {
-            read_rule_text(*block, "high_to_low", use_case.rules.high_to_low,
-                           use_case.rules.high_to_low_span);
+            read_rule_text(*block, "high_to_low", use_case.rules.high_to_low, use_case.rules.high_to_low_span,
+                           use_case.rules.high_to_low_text);
             if (!use_case.rules.high_to_low.low_to_high.empty()) {
                 error("usecase.misplaced-rule", use_case.rules.high_to_low.low_to_high.front().span,
                       "an If: rule belongs under 'low_to_high'", "rules.high_to_low");
             }
         }
         if (auto block = get(node, "low_to_high"); block && !block->IsNull()) {
-            read_rule_text(*block, "low_to_high", use_case.rules.low_to_high,
-                           use_case.rules.low_to_high_span);
+            read_rule_text(*block, "low_to_high", use_case.rules.low_to_high, use_case.rules.low_to_high_span,
+                           use_case.rules.low_to_high_text);
             if (!use_case.rules.low_to_high.high_to_low.empty()) {
                 error("usecase.misplaced-rule", use_case.rules.low_to_high.high_to_low.front().span,
                       "a High: rule belongs under 'high_to_low'", "rules.low_to_high");
@@ -837,7 +838,7 @@ private:
     }
 
     void read_rule_text(const YAML::Node& node, const std::string& key, rules::RuleSet& out,
-                        SourceSpan& where) {
+                        SourceSpan& where, RuleBlockText& as_read) {
         auto text = scalar(node, "'" + key + "'", "rules." + key);
         if (!text) return;
         const Origin origin = block_origin(node);
@@ -853,6 +854,8 @@ private:
         out = std::move(result.value());
         out.file = file_;
         shift_all(out, origin);
+        as_read.source = *text;
+        as_read.canonical = rules::write_rules(out);
     }
 
     std::string_view text_;

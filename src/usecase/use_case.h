@@ -216,6 +216,16 @@ struct Problem {
     SourceSpan span;
 };
 
+// A rules block's text as read, comments and layout included, and the
+// canonical text (rules::write_rules) of the set read from it: while the set
+// still writes to `canonical`, usecase/writer.h prints `source` unchanged;
+// once code has changed the set, it prints the set afresh. Both are empty for
+// rules built in memory.
+struct RuleBlockText {
+    std::string source;
+    std::string canonical;
+};
+
 // The translation rules, as written inside the use case; the spans locate
 // each block in the YAML file (rule diagnostics are shifted to it).
 struct Rules {
@@ -223,6 +233,8 @@ struct Rules {
     rules::RuleSet low_to_high;
     SourceSpan high_to_low_span;
     SourceSpan low_to_high_span;
+    RuleBlockText high_to_low_text;
+    RuleBlockText low_to_high_text;
 };
 
 // What the robot pursues when no plan reaches the problem's goals.

@@ -171,12 +171,12 @@ public:
                 }
             }
         }
-        const bool h2l = !u.rules.high_to_low.high_to_low.empty();
-        const bool l2h = !u.rules.low_to_high.low_to_high.empty();
-        if (h2l || l2h) {
+        const std::string h2l = rule_text(u.rules.high_to_low, u.rules.high_to_low_text);
+        const std::string l2h = rule_text(u.rules.low_to_high, u.rules.low_to_high_text);
+        if (!h2l.empty() || !l2h.empty()) {
             key(0, "rules");
-            if (h2l) block(1, "high_to_low", rules::write_rules(u.rules.high_to_low));
-            if (l2h) block(1, "low_to_high", rules::write_rules(u.rules.low_to_high));
+            if (!h2l.empty()) block(1, "high_to_low", h2l);
+            if (!l2h.empty()) block(1, "low_to_high", l2h);
         }
         if (u.fallback) {
             key(0, "fallback");
@@ -209,10 +209,15 @@ private:
         }
     }
     void block(int level, const std::string& name, std::string value) {
-        // "|-" keeps the value free of a trailing newline when it had none.
-        const bool newline = !value.empty() && value.back() == '\n';
-        while (!value.empty() && value.back() == '\n') value.pop_back();
-        raw(level, name + (newline ? ": |" : ": |-"));
+        // Chomping keeps the trailing newlines: "|-" none, "|" one, "|+" all of them.
+        std::size_t newlines = 0;
+        while (!value.empty() && value.back() == '\n') {
+            value.pop_back();
+            ++newlines;
+        }
+        const char* chomp = newlines == 0 ? "-" : newlines == 1 ? "" : "+";
+        raw(level, name + ": |" + indentation_indicator(value) + chomp);
+        if (newlines > 1) value.append(newlines, '\n');  // the empty lines after the last one
         std::istringstream lines(value);
         std::string l;
         while (std::getline(lines, l)) {
@@ -222,6 +227,28 @@ private:
                 raw(level + 1, l);
             }
         }
+    }
+    // YAML takes a block's indentation from its first line holding more than
+    // spaces: when that line starts with a space, or a line of spaces only
+    // comes before it, the block names its indentation instead ("|2": the
+    // writer's two spaces per level).
+    static std::string indentation_indicator(const std::string& value) {
+        std::size_t begin = 0;
+        while (begin < value.size()) {
+            const std::size_t end = std::min(value.find('\n', begin), value.size());
+            const std::string_view line(value.data() + begin, end - begin);
+            if (line.find_first_not_of(' ') != std::string_view::npos) return line.front() == ' ' ? "2" : "";
+            if (!line.empty()) return "2";
+            begin = end + 1;
+        }
+        return "";
+    }
+    // A rules block as read while its set is unchanged, else the set written afresh.
+    static std::string rule_text(const rules::RuleSet& set, const RuleBlockText& as_read) {
+        std::string fresh = rules::write_rules(set);
+        const bool current = !as_read.source.empty() && fresh == as_read.canonical;
+        const bool blank = as_read.source.find_first_not_of(" \t\n") == std::string::npos;
+        return current && !blank ? as_read.source : fresh;
     }
     void facts(int level, const std::string& name, const std::vector<Fact>& list) {
         if (list.empty()) return;
