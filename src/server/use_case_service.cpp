@@ -342,8 +342,26 @@ std::size_t offset_of(const std::string& text, std::uint32_t line, std::uint32_t
     return std::min(text.size(), at + (column > 0 ? column - 1 : 0));
 }
 
+// Where the rule in text[start, end) ends: blank and comment lines before the
+// next rule (or the end) belong to neither rule, so that an edit or a removal
+// of this rule keeps them. Its own first line always stays.
+std::size_t content_end(const std::string& text, std::size_t start, std::size_t end) {
+    while (end > start) {
+        const std::size_t stop = text[end - 1] == '\n' ? end - 1 : end;  // the last line is [begin, stop)
+        const std::size_t newline = stop > start ? text.rfind('\n', stop - 1) : std::string::npos;
+        if (newline == std::string::npos || newline < start) break;
+        const std::size_t begin = newline + 1;
+        const std::string_view line(text.data() + begin, stop - begin);
+        const auto first = line.find_first_not_of(" \t\r");
+        if (first != std::string_view::npos && line[first] != '#') break;
+        end = begin;
+    }
+    return end;
+}
+
 // Gives every rule of `list` (in text order) the range of the text it was read
-// from: from its keyword to the next rule's keyword, or the end.
+// from: from its keyword to the end of its last line before the next rule's
+// keyword or the end of the text (content_end).
 template <class Rule>
 void add_ranges(json& out, const std::vector<Rule>& list, const std::vector<std::size_t>& starts,
                 const std::string& text) {
@@ -353,6 +371,7 @@ void add_ranges(json& out, const std::vector<Rule>& list, const std::vector<std:
         std::size_t end = text.size();
         for (std::size_t s : starts)
             if (s > start) end = std::min(end, s);
+        end = content_end(text, start, end);
         rule["start"] = start;
         rule["end"] = end;
         rule["text"] = text.substr(start, end - start);
