@@ -130,7 +130,7 @@ TEST(UseCaseRulesText, BlockOfCommentsOnlyIsKept) {
 // A first line more indented than the rest, or a first line of spaces only,
 // would set YAML's indentation: the block names it ("|2") and reads back.
 TEST(UseCaseRulesText, IndentedFirstLineReadsBack) {
-    for (const std::string source :
+    for (const std::string& source :
          {std::string("  # indented comment\nHigh: say_menu(point)\nLows: say(\"menu\")\n"),
           std::string("   \nHigh: say_menu(point)\nLows: say(\"menu\")\n")}) {
         UseCase use_case = read_ok(
