@@ -230,6 +230,15 @@ events:
 problems:
   - name: call
     description: A video call for patient01, who spends the day in hall_announce
+    parameters:
+      - name: patient
+        object: patient01
+        default: patient01
+        description: Who the call is for
+      - name: hall
+        object: hall_announce
+        default: hall_announce
+        description: The hall where they spend the day
     initial:
       - (robot_at charging_base)
       - (robot_free)

@@ -69,7 +69,7 @@ struct RunArgs {
     bool verbose = false;
     bool quiet = false;
     int max_replans = 25;
-    usecase::ProblemExtension extension;  // --object, --init, --goal
+    usecase::ProblemExtension extension;  // --param, --object, --init, --goal
 };
 
 struct RunsArgs {
@@ -404,6 +404,8 @@ void register_executor_commands(CLI::App& app, Context& context) {
     run->add_option("input", run_args->input, "Use case file (.yaml) or bundle folder from `optio compile`")
         ->required();
     run->add_option("--problem", run_args->problem, "Problem to run (default: the first)");
+    run->add_option("--param", run_args->extension.parameters,
+                    "NAME=VALUE: binds a parameter the problem declares, e.g. patient=ana (repeatable)");
     run->add_option("--object", run_args->extension.objects,
                     "NAME:TYPE: an object added to the problem for this run (repeatable)");
     run->add_option("--init", run_args->extension.init,

@@ -220,17 +220,18 @@ Result<LoadedMission> load_mission(const std::string& path, const std::string& p
     }
     if (fs::is_directory(path, error)) {
         if (!extension.empty()) {
-            return error_at(
-                "executor.extension-needs-use-case", path,
-                "objects, initial facts and goals can only be added to a use case file, not to the "
-                "compiled bundle '" +
-                    path + "': run the use case's .yaml file");
+            return error_at("executor.extension-needs-use-case", path,
+                            "parameters, objects, initial facts and goals can only be given to a use case "
+                            "file, not to the "
+                            "compiled bundle '" +
+                                path + "': run the use case's .yaml file");
         }
         return load_bundle_folder(path, problem, robot_dir);
     }
     compiler::Options options;
     options.extension = extension;
     options.extension.problem = problem;
+    options.extension.bind_parameters = true;  // a mission: declared parameters are bound or refused
     auto bundle = compiler::compile_file(path, robot_dir, options);
     if (!bundle.ok()) return bundle.diagnostics();
     // The profile the compiler used: given, else <dir of file>/../robots/<robot>.

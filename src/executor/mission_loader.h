@@ -23,9 +23,11 @@ struct LoadedMission {
     DiagnosticList warnings;
 };
 
-// `problem` = "" picks the first problem. `extension` adds objects, initial
-// facts and goals to that problem (usecase/problem_extension.h); it needs a
-// use case file: a compiled bundle refuses it (executor.extension-needs-use-case).
+// `problem` = "" picks the first problem. From a use case file, the
+// problem's declared parameters are bound (given in `extension`, else their
+// defaults; one with neither is refused) and `extension` adds objects,
+// initial facts and goals to it (usecase/problem_extension.h); a compiled
+// bundle refuses an extension (executor.extension-needs-use-case).
 [[nodiscard]] Result<LoadedMission> load_mission(const std::string& path, const std::string& problem = {},
                                                  const std::string& robot_dir = {},
                                                  const usecase::ProblemExtension& extension = {});

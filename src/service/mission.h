@@ -11,6 +11,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +26,9 @@ struct MissionRequest {
     std::vector<std::string> objects;  // "ana:patient" (usecase::ProblemExtension)
     std::vector<std::string> init;     // "(in_hall ana hall_tv)"
     std::vector<std::string> goals;    // "(attended ana)"
-    std::optional<int> priority;       // default: the use case's (service.yaml), else 0
+    // The problem's declared parameters: {"patient": "ana"} (usecase::ProblemParameter).
+    std::map<std::string, std::string> parameters;
+    std::optional<int> priority;  // default: the use case's (service.yaml), else 0
     std::optional<Time> earliest_start;
     std::optional<Time> deadline;
     std::string requester;  // "ana's family", "nurse station"

@@ -40,6 +40,24 @@ std::vector<std::string> list_field(const nlohmann::json& value, const std::stri
     return out;
 }
 
+// {"patient": "ana"}: names to values, each checked as a text.
+std::map<std::string, std::string> parameters_field(const nlohmann::json& value, const std::string& field) {
+    if (!value.is_object())
+        throw DiagnosticError(
+            bad_request(field, "expected an object of parameter values, e.g. {\"patient\": \"ana\"}"));
+    if (value.size() > MAX_REQUEST_ITEMS)
+        throw DiagnosticError(
+            bad_request(field, "more than " + std::to_string(MAX_REQUEST_ITEMS) + " parameters"));
+    std::map<std::string, std::string> out;
+    for (const auto& [name, item] : value.items()) {
+        if (name.size() > MAX_REQUEST_TEXT)
+            throw DiagnosticError(bad_request(field, "a parameter name is longer than " +
+                                                         std::to_string(MAX_REQUEST_TEXT) + " characters"));
+        out[name] = text_field(item, field + "." + name);
+    }
+    return out;
+}
+
 Time time_field(const nlohmann::json& value, const std::string& field) {
     const auto text = text_field(value, field);
     const auto at = parse_iso_time(text);
@@ -80,6 +98,8 @@ Result<MissionRequest> request_from_json(const nlohmann::json& json) {
                 request.use_case = text_field(value, key);
             } else if (key == "problem") {
                 request.problem = text_field(value, key);
+            } else if (key == "parameters") {
+                request.parameters = parameters_field(value, key);
             } else if (key == "objects") {
                 request.objects = list_field(value, key);
             } else if (key == "init") {
@@ -99,9 +119,10 @@ Result<MissionRequest> request_from_json(const nlohmann::json& json) {
             } else if (key == "label") {
                 request.label = text_field(value, key);
             } else {
-                return bad_request(key,
-                                   "unknown key (usecase, problem, objects, init, goals, priority, "
-                                   "earliest_start, deadline, requester, robot, label)");
+                return bad_request(
+                    key,
+                    "unknown key (usecase, problem, parameters, objects, init, goals, priority, "
+                    "earliest_start, deadline, requester, robot, label)");
             }
         }
     } catch (const DiagnosticError& error) {
@@ -114,6 +135,7 @@ Result<MissionRequest> request_from_json(const nlohmann::json& json) {
 nlohmann::json to_json(const MissionRequest& request) {
     nlohmann::json json = {{"usecase", request.use_case},
                            {"problem", request.problem},
+                           {"parameters", request.parameters},
                            {"objects", request.objects},
                            {"init", request.init},
                            {"goals", request.goals},

@@ -30,11 +30,17 @@ Diagnostic service_error(std::string code, std::string message, std::string elem
     return diagnostic;
 }
 
-// The extension's "--object:N:C" spans, named as the request's JSON fields: "$.objects[N-1]:1:C".
+// The extension's "--object:N:C" spans, named as the request's JSON fields: "$.objects[N-1]:1:C";
+// a parameter's "--param" is its key: "$.parameters.patient".
 void locate_in_request(DiagnosticList& diagnostics) {
     static const std::map<std::string, std::string> fields = {
         {"--object", "objects"}, {"--init", "init"}, {"--goal", "goals"}};
     for (auto& diagnostic : diagnostics.items()) {
+        if (diagnostic.span.file == "--param") {
+            diagnostic.span = SourceSpan{};
+            diagnostic.span.file = "$.parameters." + diagnostic.element;
+            continue;
+        }
         const auto it = fields.find(diagnostic.span.file);
         if (it == fields.end() || diagnostic.span.line == 0) continue;
         diagnostic.span.file = "$." + it->second + "[" + std::to_string(diagnostic.span.line - 1) + "]";
@@ -44,6 +50,7 @@ void locate_in_request(DiagnosticList& diagnostics) {
 
 std::string request_key(const MissionRequest& request, const std::string& profile_dir) {
     std::string key = request.use_case + "\n" + request.problem + "\n" + profile_dir;
+    for (const auto& [name, value] : request.parameters) key += "\n=" + name + "=" + value;
     for (const auto* list : {&request.objects, &request.init, &request.goals}) {
         key += "\n#";
         for (const auto& item : *list) key += "\n" + item;
@@ -315,7 +322,8 @@ Result<std::shared_ptr<const executor::LoadedMission>> Service::load(const Missi
         diagnostic.notes.push_back("use cases: " + all);
         return diagnostic;
     }
-    usecase::ProblemExtension extension{request.problem, request.objects, request.init, request.goals};
+    usecase::ProblemExtension extension{request.problem, {}, request.objects, request.init, request.goals};
+    for (const auto& [name, value] : request.parameters) extension.parameters.push_back(name + "=" + value);
     auto loaded = executor::load_mission(file.string(), request.problem, profile_dir, extension);
     if (!loaded.ok()) {
         auto diagnostics = loaded.diagnostics();

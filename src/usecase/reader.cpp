@@ -668,8 +668,9 @@ private:
         problem.span = span(node);
         problem.id = ProblemId(required_name(node, "name", "a problem", "", false));
         const std::string element = problem.id.str();
-        check_keys(node, {"name", "description", "initial", "goals", "metric"}, element);
+        check_keys(node, {"name", "description", "parameters", "initial", "goals", "metric"}, element);
         problem.description = optional_text(node, "description", element);
+        for_each_item(node, "parameters", [&](const YAML::Node& n) { read_parameter(n, problem); });
         for_each_scalar(node, "initial", element, [&](const YAML::Node& item) {
             // "(= (f) 3)" is a numeric value, anything else a fact.
             const std::string& text = item.Scalar();
@@ -713,6 +714,25 @@ private:
             }
         }
         if (!problem.id.empty()) use_case.problems.push_back(std::move(problem));
+    }
+
+    void read_parameter(const YAML::Node& node, Problem& problem) {
+        const std::string problem_name = problem.id.str();
+        if (!expect_map(node, "a parameter of problem '" + problem_name + "'", problem_name)) return;
+        ProblemParameter parameter;
+        parameter.span = span(node);
+        parameter.name = required_name(node, "name", "a parameter", problem_name);
+        const std::string element = parameter.name.empty() ? problem_name : parameter.name;
+        check_keys(node, {"name", "object", "default", "description"}, element);
+        parameter.object = required_name(node, "object", "parameter '" + parameter.name + "'", element);
+        if (auto n = get(node, "object")) parameter.object_span = content_span(*n);
+        if (auto n = get(node, "default"); n && !n->IsNull()) {
+            parameter.default_value = name_value(*n, "default", element);
+            parameter.default_span = content_span(*n);
+        }
+        parameter.description = optional_text(node, "description", element);
+        if (!parameter.name.empty() && !parameter.object.empty())
+            problem.parameters.push_back(std::move(parameter));
     }
 
     void read_fallback(const YAML::Node& node, UseCase& use_case) {

@@ -206,9 +206,24 @@ struct Metric {
     SourceSpan span;
 };
 
+// `parameters:` of a problem: an object of the problem that a mission may
+// replace ("patient" stands for patient01). The parameter's type is the
+// object's declared type. A mission (usecase/problem_extension.h) binds each
+// parameter to a value, else to its default; one with neither is refused.
+struct ProblemParameter {
+    std::string name;           // "patient"
+    std::string object;         // "patient01": the object it replaces in the problem
+    std::string default_value;  // "" = none: a mission must give it
+    std::string description;    // for people, e.g. the studio's booking form
+    SourceSpan span;
+    SourceSpan object_span;
+    SourceSpan default_span;
+};
+
 struct Problem {
     ProblemId id;
     std::string description;
+    std::vector<ProblemParameter> parameters;
     std::vector<Fact> init;
     std::vector<NumericValue> init_values;
     std::vector<Fact> goals;

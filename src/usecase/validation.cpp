@@ -65,6 +65,7 @@ public:
                 u_.name;
         }
         for (const auto& p : u_.problems) {
+            check_parameters(p);
             for (const auto& f : p.init) check_fact(f, p.id.str());
             for (const auto& v : p.init_values) check_term(v.target, v.span, p.id.str());
             for (const auto& f : p.goals) check_fact(f, p.id.str());
@@ -187,6 +188,49 @@ private:
                   "usecase.wrong-argument-type", span,
                   "'" + name + "' is a " + object->type + " but " + context + " expects a " + expected_type)
                 .element = element;
+        }
+    }
+
+    // A parameter names a problem object a mission may replace: declared, not
+    // fixed (a constant of the domain stays), each object and name once; an
+    // existing object as default must have the parameter's type.
+    void check_parameters(const Problem& problem) {
+        std::map<std::string, const ProblemParameter*> names;
+        std::map<std::string, const ProblemParameter*> objects;
+        for (const auto& parameter : problem.parameters) {
+            if (const auto [it, fresh] = names.emplace(parameter.name, &parameter); !fresh) {
+                Diagnostic& d = d_.error(
+                    "usecase.duplicate-id", parameter.span,
+                    "problem '" + problem.id.str() + "' declares parameter '" + parameter.name + "' twice");
+                d.element = parameter.name;
+                d.notes.push_back("first declared at " + it->second->span.to_string());
+            }
+            const SourceSpan& at = parameter.object_span.known() ? parameter.object_span : parameter.span;
+            check_object(parameter.object, "", at, "parameter '" + parameter.name + "'", parameter.name);
+            const ObjectDecl* object = u_.find_object(parameter.object);
+            if (object == nullptr) continue;
+            if (object->fixed) {
+                d_.error("usecase.bad-parameter", at,
+                         "parameter '" + parameter.name + "' names '" + parameter.object +
+                             "', a fixed object (a constant of the domain): only problem objects can be "
+                             "replaced")
+                    .element = parameter.name;
+            }
+            if (const auto [it, fresh] = objects.emplace(parameter.object, &parameter); !fresh) {
+                d_.error("usecase.bad-parameter", at,
+                         "parameters '" + it->second->name + "' and '" + parameter.name + "' both replace '" +
+                             parameter.object + "'")
+                    .element = parameter.name;
+            }
+            if (parameter.default_value.empty()) continue;
+            if (const ObjectDecl* value = u_.find_object(parameter.default_value);
+                value != nullptr && !u_.is_subtype(value->type, object->type)) {
+                d_.error("usecase.wrong-argument-type",
+                         parameter.default_span.known() ? parameter.default_span : parameter.span,
+                         "the default '" + value->name + "' of parameter '" + parameter.name + "' is a " +
+                             value->type + ", the parameter takes a " + object->type)
+                    .element = parameter.name;
+            }
         }
     }
 

@@ -157,6 +157,15 @@ public:
             for (const auto& p : u.problems) {
                 item(1, "name", p.id.str());
                 text(2, "description", p.description);
+                if (!p.parameters.empty()) {
+                    key(2, "parameters");
+                    for (const auto& parameter : p.parameters) {
+                        item(3, "name", parameter.name);
+                        line(4, "object", parameter.object);
+                        if (!parameter.default_value.empty()) line(4, "default", parameter.default_value);
+                        text(4, "description", parameter.description);
+                    }
+                }
                 if (!p.init.empty() || !p.init_values.empty()) {
                     key(2, "initial");
                     for (const auto& f : p.init) list_item(3, f.text());

@@ -3,41 +3,19 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include "home.h"
-#include "service/mission_json.h"
+#include "one_robot.h"
 
 namespace optio::service::testing {
 namespace {
 
-class RequestsChecked : public ::testing::Test {
+class RequestsChecked : public OneRobotService {
 protected:
-    void SetUp() override {
-        home_ = make_home("requests", "usecases:\n  announcer: {estimate: 10m}\n");
-        robot_ = std::make_unique<SimRobot>(clock_, "durations: {default: 1s}\n");
-        service_ = open_service(home_, clock_, nullptr);
-        ASSERT_TRUE(service_);
-        ASSERT_TRUE(add_robot(*service_, "clarc1", *robot_->link, home_));
-    }
-    void TearDown() override {
-        service_.reset();
-        std::filesystem::remove_all(home_);
-    }
-    Diagnostic refused(const MissionRequest& request) {
-        auto result = service_->request(request);
-        EXPECT_FALSE(result.ok());
-        if (result.ok()) return {};
-        return first_error(result.diagnostics());
-    }
+    RequestsChecked() : OneRobotService("requests", "usecases:\n  announcer: {estimate: 10m}\n") {}
     static MissionRequest videocall() {
         MissionRequest request;
         request.use_case = "videocall";
         return request;
     }
-
-    robot::VirtualClock clock_;
-    std::filesystem::path home_;
-    std::unique_ptr<SimRobot> robot_;
-    std::unique_ptr<Service> service_;
 };
 
 TEST_F(RequestsChecked, UnknownUseCaseSuggestsTheClosest) {
