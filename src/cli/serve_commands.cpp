@@ -1,9 +1,10 @@
 // `optio serve PROJECT --robot NAME=LINK [--robot NAME=LINK ...] [--port 8080] [--host H] [--token T]
-//               [--profile NAME=PROFILE] [--scenario NAME=FILE] [--mqtt URL]`:
+//               [--profile NAME=PROFILE] [--scenario NAME=FILE] [--mqtt URL] [--web-dir DIR]`:
 // the robot service (docs/service.md): missions on request (HTTP API,
 // docs/api.md "Service") for one or more robots, arbitrated by service.yaml,
-// kept in PROJECT/.optio/service.sqlite. A thin front-end over
-// service::Service and the studio's HTTP server.
+// kept in PROJECT/.optio/service.sqlite, with the studio (and its Agenda
+// page) on the same server. A thin front-end over service::Service and the
+// studio's HTTP server.
 #include <csignal>
 #include <filesystem>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <pthread.h>
 
+#include "cli/beside_binary.h"
 #include "cli/commands.h"
 #include "cli/sim_repertoire.h"
 #include "core/diagnostic.h"
@@ -43,7 +45,8 @@ struct ServeArguments {
     std::string host = "127.0.0.1";
     int port = 8080;
     std::string token;
-    std::string mqtt;  // the request topics' broker
+    std::string mqtt;     // the request topics' broker
+    std::string web_dir;  // the built web app; default web/dist beside the binary
 };
 
 // "a=b" -> {a, b}; nullopt without '=' or with an empty side.
@@ -170,6 +173,8 @@ int run_serve(const ServeArguments& args) {
     server_options.port = args.port;
     server_options.token = args.token;
     server_options.mounted = service::http_routes(robot_service);
+    server_options.web_dir =
+        args.web_dir.empty() ? find_beside(fs::path("web") / "dist", "index.html") : fs::path(args.web_dir);
     server::StudioServer http(server_options);
     auto bound = http.bind();
     if (!bound.ok()) {
@@ -242,6 +247,9 @@ void register_serve_commands(CLI::App& app, Context& context) {
     serve->add_option(
         "--mqtt", args->mqtt,
         "Also take requests over MQTT on this broker (mqtt://host[:port]): topics optio/service/*");
+    serve->add_option(
+        "--web-dir", args->web_dir,
+        "The built web app (the studio and its Agenda page); default web/dist beside the binary");
     serve->callback([args, &context] { context.set(static_cast<ExitCode>(run_serve(*args))); });
 }
 

@@ -8,6 +8,7 @@
 #include <pthread.h>
 #include <unistd.h>
 
+#include "cli/beside_binary.h"
 #include "cli/commands.h"
 #include "server/server.h"
 
@@ -26,29 +27,6 @@ struct StudioArguments {
     int threads = 32;
     std::vector<std::string> allowed_origins;
 };
-
-// The folders above the running binary (build/src/cli/optio -> the repository).
-std::vector<fs::path> search_roots() {
-    std::vector<fs::path> roots;
-    std::error_code error;
-    roots.push_back(fs::current_path(error));
-    fs::path exe = fs::read_symlink("/proc/self/exe", error);
-    if (!error) {
-        for (fs::path dir = exe.parent_path(); !dir.empty() && dir != dir.root_path();
-             dir = dir.parent_path()) {
-            roots.push_back(dir);
-        }
-    }
-    return roots;
-}
-
-fs::path find_beside(const fs::path& relative, const fs::path& marker) {
-    std::error_code error;
-    for (const auto& root : search_roots()) {
-        if (fs::exists(root / relative / marker, error)) return root / relative;
-    }
-    return {};
-}
 
 int run_studio(const StudioArguments& args) {
     server::ServerOptions options;

@@ -105,7 +105,8 @@ export async function planLines(page) {
 }
 
 // Debian's Chromium with a fresh profile; never a downloaded browser.
-export async function launchChromium() {
+// `contextOptions` go to Playwright's context (e.g. { timezoneId }).
+export async function launchChromium(contextOptions = {}) {
   const userDataDir = mkdtempSync(join(tmpdir(), 'optio-e2e-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: '/usr/bin/chromium',
@@ -113,6 +114,7 @@ export async function launchChromium() {
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
       '--disable-component-update', '--disable-sync'],
     viewport: { width: 1500, height: 950 },
+    ...contextOptions,
   });
   const close = async () => {
     await context.close().catch(() => {});

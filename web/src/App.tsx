@@ -18,6 +18,7 @@ import { UseCaseActions } from './UseCaseActions';
 // The heavy parts load on demand, so the first screen needs only React and the
 // studio's own code: the drawing (React Flow) when a use case opens, dagre on Arrange.
 const Canvas = lazy(() => import('./Canvas'));
+const AgendaPage = lazy(() => import('./agenda/AgendaPage'));
 const loadLayout = () => import('./layout');
 // Re-rendered only when its props change (not on every event of a run shown beside it).
 const SidebarPanel = memo(Sidebar);
@@ -296,6 +297,7 @@ export function App() {
           </>
         )}
         <a className="runs-link" data-testid="runs-link" href="#/runs">Runs</a>
+        <a className="runs-link" data-testid="agenda-link" href="#/agenda">Agenda</a>
       </header>
       {message && (
         <div className={`message ${message.kind}`} data-testid={`message-${message.kind}`} onClick={() => setMessage(null)}>{message.text}</div>
@@ -310,7 +312,8 @@ export function App() {
       {staleNotice && !conflict && (
         <div className="message info" data-testid="stale-notice">Someone saved this use case in another tab. Saving now will ask you which version to keep.</div>
       )}
-      {route.page === 'runs' ? <RunHistory run={route.run} /> : !open || !model ? (
+      {/^#\/agenda\/?$/.test(hash) ? <Suspense fallback={<p>Loading the agenda…</p>}><AgendaPage /></Suspense>
+        : route.page === 'runs' ? <RunHistory run={route.run} /> : !open || !model ? (
         <main className="home" data-testid="home">
           <h1>Design what your robot does</h1>
           {entries === null ? <p>Loading…</p> : entries.length === 0 ? (

@@ -29,7 +29,9 @@ export interface Edge {
 }
 export interface OptionGroup { name: string; colour?: string; description?: string; states?: string[]; actions?: string[] }
 export interface ExogenousEvent { predicate: string; recovery?: 'handlers' | 'checkpoint'; description?: string }
-export interface Problem { name: string; description?: string; initial?: string[]; goals?: string[]; metric?: string }
+// A problem object a mission may replace (docs/usecase-format.md, `parameters:` of a problem).
+export interface ProblemParameter { name: string; object: string; default?: string | null; description?: string }
+export interface Problem { name: string; description?: string; parameters?: ProblemParameter[]; initial?: string[]; goals?: string[]; metric?: string }
 export interface UseCase {
   name: string;
   robot?: string;

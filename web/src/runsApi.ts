@@ -1,6 +1,7 @@
 // The runs part of the studio's HTTP API (docs/api.md, "Runs"): simulations,
 // their control and injections, the history, live events over SSE.
 import { authedUrl, call } from './api';
+import { batchedEvents } from './sse';
 import type { RunSummary, TraceEvent } from './runs';
 
 export type Speed = 0 | 1 | 10;
@@ -37,23 +38,7 @@ export const runsApi = {
     onConnection?: (open: boolean) => void;
   }): () => void {
     const source = new EventSource(authedUrl(`${runPath(id)}/events?from=${fromSeq}`));
-    // Events that arrive within a frame are handed over together: one render per burst.
-    let pending: TraceEvent[] = [];
-    let scheduled = false;
-    const flush = () => {
-      scheduled = false;
-      const batch = pending;
-      pending = [];
-      if (batch.length) handlers.onEvents(batch);
-    };
-    source.addEventListener('run', (event) => {
-      try {
-        pending.push(JSON.parse((event as MessageEvent).data));
-      } catch {
-        return;  // not an event: the next one still comes
-      }
-      if (!scheduled) { scheduled = true; window.setTimeout(flush, 16); }
-    });
+    const flush = batchedEvents(source, 'run', (data) => data as TraceEvent, handlers.onEvents);
     source.addEventListener('control', (event) => {
       try { handlers.onControl?.(JSON.parse((event as MessageEvent).data)); } catch { /* ignored */ }
     });
