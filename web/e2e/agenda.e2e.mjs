@@ -5,6 +5,7 @@
 //   (click = 1, typed entry = 1, drop-down = 2): at most 5. The browser runs in a
 //   time zone where it is now between 16:00 and 17:00, so the call is due and
 //   the service starts it at once; watch it run to its end in the live view;
+// - pause a running call at its next safe point and resume it; the day's schedule;
 // - cancel another mission (a call for Bob at 23:59) and reprioritise a third;
 // - the plain `optio studio` says how to start the service instead.
 // Screenshots in web/test-output/agenda/. Exits non-zero on failure.
@@ -131,6 +132,38 @@ async function main() {
       assert((await missionLabelled(serve.base, 'videocall for ana')).state === 'done', 'the service says done');
       await waitFor('the service log to say it finished', async () => (await page.locator(`${tid('service-log')} li[data-event="finished"]`).count()) > 0);
       await screenshot(page, 'call-done-in-the-agenda');
+    });
+
+    await step('pause a running call at its next safe point, then resume it', async () => {
+      await open();
+      await page.click(tid('book-videocall'));
+      await page.waitForSelector(tid('book-param-patient'));
+      await page.keyboard.type('carla');
+      await page.click(tid('book-submit'));  // no time: as soon as possible
+      await waitFor('the call for Carla', async () => !!(await missionLabelled(serve.base, 'videocall for carla')));
+      const carla = await missionLabelled(serve.base, 'videocall for carla');
+      await page.waitForSelector(`${tid('running-clarc1')} ${tid(`pause-${carla.id}`)}`, { timeout: 20000 });
+      await page.click(tid(`pause-${carla.id}`));
+      await waitFor('Carla\'s call paused', async () => (await page.getAttribute(tid(`mission-${carla.id}`), 'data-state')) === 'paused', 20000);
+      await screenshot(page, 'carla-paused');
+      await page.click(tid(`resume-${carla.id}`));
+      await waitFor('the service log to say it goes on', async () => (await page.locator(`${tid('service-log')} li[data-event="resumed"]`).count()) > 0, 20000);
+      await waitFor('Carla\'s call done', async () => (await missionLabelled(serve.base, 'videocall for carla')).state === 'done', 60000);
+      await waitFor('and done on the page', async () => (await page.getAttribute(tid(`mission-${carla.id}`), 'data-state')) === 'done');
+    });
+
+    await step('the day\'s schedule is the service\'s', async () => {
+      await open();
+      const now = new Date();
+      const from = new Date(now.getTime() - 24 * 3600e3).toISOString();
+      const to = new Date(now.getTime() + 24 * 3600e3).toISOString();
+      const answer = await fetch(`${serve.base}api/service/schedule?from=${from}&to=${to}`);
+      if (answer.status === 404) {
+        await page.waitForSelector(tid('schedule-none'));
+      } else {
+        assert(answer.ok, `the schedule answers: ${answer.status}`);
+        await page.waitForSelector(`${tid('schedule')}, ${tid('schedule-empty')}`);
+      }
     });
 
     await step('cancel another mission: a call for Bob at 23:59', async () => {
