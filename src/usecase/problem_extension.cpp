@@ -144,15 +144,16 @@ void bind_parameters(UseCase& use_case, Problem& problem, const ProblemExtension
         if (object == nullptr) continue;  // the validator reports the declaration
         const std::string type = object->type;
         const auto it = given.find(parameter.name);
-        std::string value = it != given.end() ? it->second.first : parameter.default_value;
+        const std::string value = it != given.end() ? it->second.first : parameter.default_value;
         if (value.empty()) {
             SourceSpan at;
             at.file = "--param";
             Diagnostic& d = out.error("usecase.missing-parameter", at,
-                                      "problem '" + problem.id.str() + "' needs parameter '" +
-                                          parameter.name + "' (a " + type + "), which has no default: give " +
-                                          "--param " + parameter.name + "=NAME");
+                                      "problem '" + problem.id.str() + "' needs a value for parameter '" +
+                                          parameter.name + "' (a " + type + "), which has no default");
             d.element = parameter.name;
+            d.notes.push_back("give it as --param " + parameter.name + "=NAME, or in a mission request as " +
+                              "\"parameters\": {\"" + parameter.name + "\": \"NAME\"}");
             if (!parameter.description.empty())
                 d.notes.push_back(parameter.name + ": " + parameter.description);
             continue;

@@ -143,7 +143,10 @@ TEST(ProblemParameters, AMissingParameterWithoutDefaultIsRefused) {
     EXPECT_EQ(d.code, "usecase.missing-parameter");
     EXPECT_EQ(d.span.file, "--param");
     EXPECT_EQ(d.element, "patient");
-    EXPECT_NE(d.message.find("give --param patient=NAME"), std::string::npos) << d.message;
+    EXPECT_NE(d.message.find("needs a value for parameter 'patient' (a patient)"), std::string::npos)
+        << d.message;
+    ASSERT_FALSE(d.notes.empty());
+    EXPECT_EQ(d.notes.front().rfind("give it as --param patient=NAME", 0), 0u) << d.notes.front();
 }
 
 TEST(ProblemParameters, CompilingTheDrawingDoesNotNeedTheValues) {
