@@ -5,7 +5,8 @@
 //   (click = 1, typed entry = 1, drop-down = 2): at most 5. The browser runs in a
 //   time zone where it is now between 16:00 and 17:00, so the call is due and
 //   the service starts it at once; watch it run to its end in the live view;
-// - pause a running call at its next safe point and resume it; the day's schedule;
+// - pause a running call at its next safe point and resume it; a schedule entry added
+//   through the API listed in the day's schedule;
 // - cancel another mission (a call for Bob at 23:59) and reprioritise a third;
 // - the plain `optio studio` says how to start the service instead.
 // Screenshots in web/test-output/agenda/. Exits non-zero on failure.
@@ -152,18 +153,25 @@ async function main() {
       await waitFor('and done on the page', async () => (await page.getAttribute(tid(`mission-${carla.id}`), 'data-state')) === 'done');
     });
 
-    await step('the day\'s schedule is the service\'s', async () => {
-      await open();
-      const now = new Date();
-      const from = new Date(now.getTime() - 24 * 3600e3).toISOString();
-      const to = new Date(now.getTime() + 24 * 3600e3).toISOString();
-      const answer = await fetch(`${serve.base}api/service/schedule?from=${from}&to=${to}`);
-      if (answer.status === 404) {
+    await step('the day\'s schedule: an entry added through the API shows in the agenda', async () => {
+      const once = new Date(Date.now() + 2 * 3600e3).toISOString().replace(/\.\d+Z$/, 'Z');  // later today, in the browser's zone
+      const added = await fetch(`${serve.base}api/service/schedule/entries`, {
+        method: 'POST', headers: { 'Content-Type': 'application/json' },
+        body: JSON.stringify({ usecase: 'announcer', once, label: 'menu announcement, once' }),
+      });
+      if (added.status === 404) {  // a service without schedules
+        await open();
         await page.waitForSelector(tid('schedule-none'));
-      } else {
-        assert(answer.ok, `the schedule answers: ${answer.status}`);
-        await page.waitForSelector(`${tid('schedule')}, ${tid('schedule-empty')}`);
+        return;
       }
+      assert(added.ok, `the entry is added: ${added.status} ${await added.text()}`);
+      await open();
+      await page.reload();
+      await page.waitForSelector(tid('schedule'));
+      const rows = await page.$$eval(`${tid('schedule')} tbody tr`, (trs) => trs.map((tr) => ({ text: tr.textContent, state: tr.getAttribute('data-state') })));
+      const row = rows.find((r) => r.text.includes('menu announcement, once'));
+      assert(row && row.state === 'upcoming', `the occurrence is listed as upcoming: ${JSON.stringify(rows)}`);
+      await screenshot(page, 'schedule');
     });
 
     await step('cancel another mission: a call for Bob at 23:59', async () => {

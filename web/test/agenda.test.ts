@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { parse } from 'yaml';
 import type { UseCase } from '../src/model';
 import {
-  applyEvent, boards, bookingRequest, isoAt, mergeServiceEvents, parameterFields, runOfMission, scheduleRows, shownMissions, stateAfter, touched,
+  applyEvent, boards, bookingRequest, dayRange, isoAt, mergeServiceEvents, parameterFields, runOfMission, scheduleRows, shownMissions, stateAfter, touched,
   type Mission, type ServiceEvent, type ServiceStatus,
 } from '../src/agenda/agenda';
 
@@ -118,6 +118,12 @@ describe('schedule', () => {
     }, (iso) => iso.slice(11, 16));
     expect(rows.map((r) => [r.time, r.label, r.state])).toEqual([['11:45', 'announcer', 'created'], ['20:00', 'medication round', 'upcoming']]);
     expect(scheduleRows(null, (x) => x)).toEqual([]);
+  });
+  it('asks for the local day in whole seconds', () => {
+    const { from, to } = dayRange(new Date(2026, 11, 17, 16, 30, 12, 345));
+    expect(from).toMatch(/^\d{4}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}Z$/);
+    expect(Date.parse(to) - Date.parse(from)).toBe(24 * 3600e3);
+    expect(Date.parse(from)).toBe(new Date(2026, 11, 17).getTime());
   });
 });
 

@@ -231,7 +231,7 @@ export interface ScheduleOccurrence {
   at: string;
   usecase: string;
   label: string;
-  robot?: string;
+  robot?: string | null;
   mission?: number | null;
   state: 'upcoming' | 'created' | 'skipped' | 'excepted';
 }
@@ -247,11 +247,13 @@ export function scheduleRows(answer: ScheduleAnswer | null, clock: (iso: string)
     .map((o) => ({ ...o, label: o.label || o.usecase, time: clock(o.at) }));
 }
 
-// The local day [from, to) around `now`, as ISO times for the schedule's query.
+// The local day [from, to) around `now`, as ISO times for the schedule's query
+// (whole seconds: the service reads no fractions).
 export function dayRange(now: Date): { from: string; to: string } {
+  const iso = (d: Date) => d.toISOString().replace(/\.\d+Z$/, 'Z');
   const start = new Date(now.getFullYear(), now.getMonth(), now.getDate());
   const end = new Date(now.getFullYear(), now.getMonth(), now.getDate() + 1);
-  return { from: start.toISOString(), to: end.toISOString() };
+  return { from: iso(start), to: iso(end) };
 }
 
 // The mission each robot's live view shows, given missions that started on
