@@ -10,12 +10,11 @@
 // - cancel another mission (a call for Bob at 23:59) and reprioritise a third;
 // - the plain `optio studio` says how to start the service instead.
 // Screenshots in web/test-output/agenda/. Exits non-zero on failure.
-import { spawn } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import {
-  assert, finish, freePort, launchChromium, screenshot, screenshotsTo, startStudio, step, suiteOptions, tid, waitFor,
+  apiJson, assert, finish, freePort, launchChromium, screenshot, screenshotsTo, spawnLogged, startStudio, step, suiteOptions, tid, waitFor,
 } from './lib.mjs';
 
 const { webDir, repo, optio, keep } = suiteOptions();
@@ -30,28 +29,27 @@ function zoneAtFourPm(now = new Date()) {
 
 async function startServe(project, scenario) {
   const port = await freePort();
-  const child = spawn(optio, ['serve', project, '--robot', 'clarc1=sim', '--scenario', `clarc1=${scenario}`, '--port', String(port),
-    '--web-dir', join(webDir, 'dist')], { stdio: ['ignore', 'pipe', 'pipe'] });
-  const serve = { child, base: `http://127.0.0.1:${port}/`, log: '' };
-  child.stdout.on('data', (d) => { serve.log += d; });
-  child.stderr.on('data', (d) => { serve.log += d; });
-  child.exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
+  const child = spawnLogged(optio, ['serve', project, '--robot', 'clarc1=sim', '--scenario', `clarc1=${scenario}`, '--port', String(port),
+    '--web-dir', join(webDir, 'dist')]);
+  const serve = { child, base: `http://127.0.0.1:${port}/` };
   await waitFor('optio serve to answer', async () => {
-    if (child.exitCode !== null) throw new Error(`optio serve exited ${child.exitCode}:\n${serve.log}`);
+    if (child.exitCode !== null) throw new Error(`optio serve exited ${child.exitCode}:\n${child.log}`);
     return (await fetch(`${serve.base}api/service/status`)).ok;
   }, 30000);
   serve.stop = async () => { child.kill('SIGTERM'); await child.exited; };
   return serve;
 }
 
-const api = async (base, method, path, body) => {
-  const response = await fetch(`${base}${path.replace(/^\//, '')}`, {
-    method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined,
-  });
-  const text = await response.text();
-  if (!response.ok) throw new Error(`${method} ${path}: ${response.status} ${text}`);
-  return text ? JSON.parse(text) : null;
-};
+const api = apiJson;
+// The booking form of the videocall: its patient typed over the selected default, then a time (or none).
+async function bookCall(page, patient, time) {
+  await page.click(tid('book-videocall'));
+  await page.waitForSelector(tid('book-param-patient'));
+  await page.keyboard.type(patient);
+  if (time) await page.fill(tid('book-time'), time);
+  await page.click(tid('book-submit'));
+}
+
 const missionsOf = async (base) => (await api(base, 'GET', '/api/service/missions')).missions;
 const missionLabelled = async (base, label) => (await missionsOf(base)).find((m) => m.label === label);
 
@@ -137,10 +135,7 @@ async function main() {
 
     await step('pause a running call at its next safe point, then resume it', async () => {
       await open();
-      await page.click(tid('book-videocall'));
-      await page.waitForSelector(tid('book-param-patient'));
-      await page.keyboard.type('carla');
-      await page.click(tid('book-submit'));  // no time: as soon as possible
+      await bookCall(page, 'carla', '');  // no time: as soon as possible
       await waitFor('the call for Carla', async () => !!(await missionLabelled(serve.base, 'videocall for carla')));
       const carla = await missionLabelled(serve.base, 'videocall for carla');
       await page.waitForSelector(`${tid('running-clarc1')} ${tid(`pause-${carla.id}`)}`, { timeout: 20000 });
@@ -176,11 +171,7 @@ async function main() {
 
     await step('cancel another mission: a call for Bob at 23:59', async () => {
       await open();
-      await page.click(tid('book-videocall'));
-      await page.waitForSelector(tid('book-param-patient'));
-      await page.keyboard.type('bob');
-      await page.fill(tid('book-time'), '23:59');
-      await page.click(tid('book-submit'));
+      await bookCall(page, 'bob', '23:59');
       await waitFor('the call for Bob', async () => !!(await missionLabelled(serve.base, 'videocall for bob')));
       const bob = await missionLabelled(serve.base, 'videocall for bob');
       await page.waitForSelector(`${tid('queue-clarc1')} ${tid(`mission-${bob.id}`)}, ${tid('queue-any')} ${tid(`mission-${bob.id}`)}`);
@@ -206,10 +197,7 @@ async function main() {
 
     await step('a wrong parameter is refused at its field, with the service\'s words', async () => {
       await open();
-      await page.click(tid('book-videocall'));
-      await page.waitForSelector(tid('book-param-patient'));
-      await page.keyboard.type('hall_tv');  // a point, not a patient
-      await page.click(tid('book-submit'));
+      await bookCall(page, 'hall_tv', '');  // a point, not a patient
       await page.waitForSelector(tid('book-error'));
       const text = await page.textContent(tid('book-error'));
       assert(text.includes('takes a patient'), `the error says what was expected: ${text}`);

@@ -167,3 +167,23 @@ export function scratchProject(repo, prefix, useCases = []) {
   for (const f of useCases) cpSync(join(repo, 'examples', 'usecases', f), join(project, 'usecases', f));
   return { scratch, project };
 }
+
+// A child process whose output is kept (child.log) and whose end can be awaited (child.exited).
+export function spawnLogged(command, argv, options = {}) {
+  const child = spawn(command, argv, { stdio: ['ignore', 'pipe', 'pipe'], ...options });
+  child.log = '';
+  child.stdout.on('data', (d) => { child.log += d; });
+  child.stderr.on('data', (d) => { child.log += d; });
+  child.exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
+  return child;
+}
+
+// A JSON call to the API at `base`; a non-2xx answer throws with its text.
+export async function apiJson(base, method, path, body) {
+  const response = await fetch(`${base}${path.replace(/^\//, '')}`, {
+    method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined,
+  });
+  const text = await response.text();
+  if (!response.ok) throw new Error(`${method} ${path}: ${response.status} ${text}`);
+  return text ? JSON.parse(text) : null;
+}

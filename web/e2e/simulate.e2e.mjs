@@ -10,13 +10,13 @@
 //   sim --mqtt`): the CLI run shows live and the studio stops it;
 // - kill the studio during a run, restart it: the run is in the history up to the kill.
 // Screenshots in web/test-output/simulate/. Exits non-zero on failure.
-import { spawn, spawnSync } from 'node:child_process';
+import { spawnSync } from 'node:child_process';
 import { cpSync, existsSync, mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir, userInfo } from 'node:os';
 import { dirname, join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import {
-  assert, finish, freePort, launchChromium, results, screenshot, screenshotsTo, startStudio, step, tid, waitFor,
+  apiJson, assert, finish, freePort, launchChromium, results, screenshot, screenshotsTo, spawnLogged, startStudio, step, tid, waitFor,
 } from './lib.mjs';
 
 const here = dirname(fileURLToPath(import.meta.url));
@@ -29,14 +29,7 @@ const keep = args.includes('--keep');
 
 const REPLAN = ['(cancel_call patient01)', '(move hall_call charging_base)'];
 
-const api = async (studio, method, path, body) => {
-  const response = await fetch(`${studio.base}${path.replace(/^\//, '')}`, {
-    method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined,
-  });
-  const text = await response.text();
-  if (!response.ok) throw new Error(`${method} ${path}: ${response.status} ${text}`);
-  return text ? JSON.parse(text) : null;
-};
+const api = (studio, method, path, body) => apiJson(studio.base, method, path, body);
 const runOf = (studio, id) => api(studio, 'GET', `/api/runs/${id}`);
 const attr = (page, id, name) => page.getAttribute(tid(id), name);
 const runStatus = (page) => attr(page, 'run-status', 'data-status');
@@ -59,15 +52,6 @@ async function startSimulation(page, base, { scenario = '', speed = '0', paused 
   await page.click(tid('run-start'));
   await waitFor('the run opens', async () => !!runIdOf(page) && !!(await page.$(tid('run-status'))));
   return runIdOf(page);
-}
-
-function spawnLogged(command, argv, options = {}) {
-  const child = spawn(command, argv, { stdio: ['ignore', 'pipe', 'pipe'], ...options });
-  child.log = '';
-  child.stdout.on('data', (d) => { child.log += d; });
-  child.stderr.on('data', (d) => { child.log += d; });
-  child.exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
-  return child;
 }
 
 async function main() {
