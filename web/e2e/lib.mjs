@@ -127,7 +127,8 @@ export async function planLines(page) {
 }
 
 // Debian's Chromium with a fresh profile; never a downloaded browser.
-export async function launchChromium() {
+// `contextOptions` go to Playwright's context (e.g. { timezoneId }).
+export async function launchChromium(contextOptions = {}) {
   const userDataDir = mkdtempSync(join(tmpdir(), 'optio-e2e-chromium-'));
   const context = await chromium.launchPersistentContext(userDataDir, {
     executablePath: '/usr/bin/chromium',
@@ -135,6 +136,7 @@ export async function launchChromium() {
     args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
       '--disable-component-update', '--disable-sync'],
     viewport: { width: 1500, height: 950 },
+    ...contextOptions,
   });
   const close = async () => {
     await context.close().catch(() => {});
@@ -298,4 +300,24 @@ export async function withStudioPage({ repo, webDir, optio, keep, prefix, useCas
     await studio?.stop();
     if (!keep) rmSync(scratch, { recursive: true, force: true });
   }
+}
+
+// A child process whose output is kept (child.log) and whose end can be awaited (child.exited).
+export function spawnLogged(command, argv, options = {}) {
+  const child = spawn(command, argv, { stdio: ['ignore', 'pipe', 'pipe'], ...options });
+  child.log = '';
+  child.stdout.on('data', (d) => { child.log += d; });
+  child.stderr.on('data', (d) => { child.log += d; });
+  child.exited = new Promise((r) => child.once('exit', (code, signal) => r({ code, signal })));
+  return child;
+}
+
+// A JSON call to the API at `base`; a non-2xx answer throws with its text.
+export async function apiJson(base, method, path, body) {
+  const response = await fetch(`${base}${path.replace(/^\//, '')}`, {
+    method, headers: body ? { 'Content-Type': 'application/json' } : {}, body: body ? JSON.stringify(body) : undefined,
+  });
+  const text = await response.text();
+  if (!response.ok) throw new Error(`${method} ${path}: ${response.status} ${text}`);
+  return text ? JSON.parse(text) : null;
 }
