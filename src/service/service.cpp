@@ -405,12 +405,26 @@ Result<MissionRecord> Service::check(MissionRequest request) {
         any_capable = any_capable || capable(*slot, request.use_case);
     }
     if (!slots_.empty() && !any_capable) {
-        return service_error("service.no-capable-robot",
-                             request.robot.empty() ? "no robot can do " + request.use_case +
-                                                         ": none has every low action its rules send"
-                                                   : request.robot + " cannot do " + request.use_case +
-                                                         ": its LowActions lack a command the rules send",
-                             "robot");
+        if (request.robot.empty())
+            return service_error(
+                "service.no-capable-robot",
+                "no robot can do " + request.use_case + ": none has every low action its rules send",
+                "robot");
+        // Named robot: say which commands its LowActions.csv lacks, at the request's field.
+        std::string missing;
+        const auto needs = needs_.find(request.use_case);
+        for (const auto& slot : slots_) {
+            if (slot->spec.name != request.robot || needs == needs_.end()) continue;
+            for (const auto& command : needs->second)
+                if (slot->low_actions.count(command) == 0) missing += (missing.empty() ? "" : ", ") + command;
+        }
+        auto diagnostic =
+            service_error("service.no-capable-robot",
+                          request.robot + " cannot do " + request.use_case + ": its LowActions lack " +
+                              (missing.empty() ? "a command the rules send" : missing),
+                          "robot");
+        diagnostic.span.file = "$.robot";
+        return diagnostic;
     }
     if (request.deadline) {
         const Time start =

@@ -16,6 +16,14 @@ std::string source_dir() {
     return OPTIO_SOURCE_DIR;
 }
 
+void add_talker_profile(const fs::path& home) {
+    fs::copy(home / "robots" / "clarc", home / "robots" / "talker", fs::copy_options::recursive);
+    std::ofstream(home / "robots" / "talker" / "LowActions.csv")
+        << "name,parameters,description\nsay,speech,Say a text\nprint,text,Console\nplaySound,,Sound\n";
+    std::ofstream(home / "robots" / "talker" / "robot.yaml")
+        << "name: talker\nlink:\n  default_timeout: 30s\n";
+}
+
 fs::path make_home(const std::string& name, const std::string& service_yaml) {
     const auto root =
         fs::temp_directory_path() / ("optio-service-" + name + "-" + std::to_string(::getpid()));

@@ -51,6 +51,8 @@ events:
 // robots/clarc and the given service.yaml text.
 [[nodiscard]] std::filesystem::path make_home(const std::string& name, const std::string& service_yaml);
 [[nodiscard]] std::string source_dir();
+// A second profile in `home`: robots/talker, a copy of clarc that talks but cannot move.
+void add_talker_profile(const std::filesystem::path& home);
 
 // A simulated robot on the virtual clock, with a scenario text.
 struct SimRobot {

@@ -38,12 +38,7 @@ class SeveralRobots : public ::testing::Test {
 protected:
     void SetUp() override {
         home_ = make_home("robots", "usecases:\n  announcer: {estimate: 10m}\n");
-        // A robot that talks but cannot move.
-        fs::copy(home_ / "robots" / "clarc", home_ / "robots" / "talker", fs::copy_options::recursive);
-        std::ofstream(home_ / "robots" / "talker" / "LowActions.csv")
-            << "name,parameters,description\nsay,speech,Say a text\nprint,text,Console\nplaySound,,Sound\n";
-        std::ofstream(home_ / "robots" / "talker" / "robot.yaml")
-            << "name: talker\nlink:\n  default_timeout: 30s\n";
+        add_talker_profile(home_);  // a robot that talks but cannot move
         service_ = open_service(home_, clock_, &log_);
         ASSERT_TRUE(service_);
         for (const auto* name : {"clarc1", "talker1", "clarc2"}) {
