@@ -6,32 +6,48 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 quick=0
 [ "${1:-}" = "--quick" ] && quick=1
+# Each stage prints when it starts and the summary says how long each took, so a
+# slow CI run shows where its time went (the whole run must stay well under 30 min).
+timings=()
+stage_name=""
+stage_start=0
+stage() {
+  [ -n "$stage_name" ] && timings+=("$(printf '%5ds  %s' $((SECONDS - stage_start)) "$stage_name")")
+  stage_name="$1"
+  stage_start=$SECONDS
+  [ -n "$1" ] && echo "== $1 (at ${SECONDS}s)"
+  return 0
+}
+stage "set-up and build"
 bash "$root/scripts/setup.sh"  # every target: optio, the tests, the benchmark drivers
 
 status=0
-echo "== C++ tests (ctest)"
+stage "C++ tests (ctest)"
 (cd "$root/build" && ctest -j "$(nproc)" --output-on-failure --timeout 600) || status=1
 
 if [ -f "$root/web/package.json" ]; then
-  echo "== web unit tests (vitest)"
+  stage "web unit tests (vitest)"
   (cd "$root/web" && npm run --silent test) || status=1
   if [ -f "$root/web/e2e/run.mjs" ]; then
-    echo "== studio end-to-end (chromium)"
+    stage "studio end-to-end (chromium)"
     (cd "$root/web" && node e2e/run.mjs --optio "$root/build/src/cli/optio") || status=1
   fi
   # Further suites, one file per feature: web/e2e/<feature>.e2e.mjs, same flags.
   for suite in "$root"/web/e2e/*.e2e.mjs; do
     [ -e "$suite" ] || continue
-    echo "== studio end-to-end: $(basename "$suite" .e2e.mjs) (chromium)"
+    stage "studio end-to-end: $(basename "$suite" .e2e.mjs) (chromium)"
     (cd "$root/web" && node "e2e/$(basename "$suite")" --optio "$root/build/src/cli/optio") || status=1
   done
 fi
 
 if [ "$quick" -eq 0 ] && [ -x "$root/fuzz/run.sh" ]; then
-  echo "== fuzzing"
+  stage "fuzzing"
   bash "$root/fuzz/run.sh" || status=1
 fi
 
+stage ""
+echo "== time per stage (total ${SECONDS}s)"
+printf '%s\n' "${timings[@]}"
 if [ "$status" -ne 0 ]; then
   echo "test.sh: FAILED" >&2
 fi
