@@ -37,6 +37,7 @@ struct SimOptions {
     std::string log_file;
     int heartbeat_ms = 5000;
     bool quiet = false;
+    bool virtual_clock = false;  // follow the controller's virtual time (MQTT only)
 };
 
 struct RobotsOptions {
@@ -126,7 +127,13 @@ ExitCode run_sim(const SimOptions& options) {
         }
         scenario = std::move(read.value());
     }
-    if (!options.ice_endpoint.empty()) return run_sim_over_ice(options, profile.value(), std::move(scenario));
+    if (!options.ice_endpoint.empty()) {
+        if (options.virtual_clock) {
+            std::cerr << "optio robot sim: --virtual-clock works over MQTT only (docs/robot-protocol.md)\n";
+            return ExitCode::input_error;
+        }
+        return run_sim_over_ice(options, profile.value(), std::move(scenario));
+    }
     auto settings = robot::mqtt::load_mqtt_settings(options.profile_dir, options.mqtt_url);
     if (!settings) {
         print_diagnostics(settings.diagnostics());
@@ -137,13 +144,17 @@ ExitCode run_sim(const SimOptions& options) {
 
     sigset_t stop_signals = block_stop_signals();
 
-    robot::SystemClock clock;
+    // In virtual time the robot's clock moves only when the controller's clock requests say so.
+    robot::VirtualClock virtual_clock;
+    robot::SystemClock wall_clock;
+    robot::Clock& clock = options.virtual_clock ? static_cast<robot::Clock&>(virtual_clock) : wall_clock;
     robot::sim::SimulatedRobot simulated(clock, scenario, options.quiet ? nullptr : &std::cout);
     simulated.set_repertoire(sim_repertoire(profile->catalogue));
     robot::SimLink sim_link(simulated);
     robot::mqtt::EndpointOptions endpoint_options;
     endpoint_options.heartbeat = robot::mqtt::Millis(options.heartbeat_ms);
     endpoint_options.log_file = options.log_file;
+    if (options.virtual_clock) endpoint_options.virtual_clock = &virtual_clock;
     std::unique_ptr<robot::mqtt::RobotEndpoint> endpoint;
     try {
         endpoint = std::make_unique<robot::mqtt::RobotEndpoint>(settings.value(), sim_link, endpoint_options);
@@ -240,6 +251,8 @@ void register_robot_commands(CLI::App& app, Context& context) {
     sim->add_option("--heartbeat-ms", sim_options->heartbeat_ms, "Status heartbeat period")
         ->check(CLI::Range(100, 3600000));
     sim->add_flag("--quiet", sim_options->quiet, "Do not print what the robot does");
+    sim->add_flag("--virtual-clock", sim_options->virtual_clock,
+                  "Keep virtual time, led by the controller (optio serve --virtual-clock): a compressed day");
     sim->callback([sim_options, &context] { context.set(run_sim(*sim_options)); });
 
     auto robots_options = std::make_shared<RobotsOptions>();

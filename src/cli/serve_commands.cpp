@@ -1,5 +1,6 @@
 // `optio serve PROJECT --robot NAME=LINK [--robot NAME=LINK ...] [--port 8080] [--host H] [--token T]
-//               [--profile NAME=PROFILE] [--scenario NAME=FILE] [--mqtt URL] [--web-dir DIR]`:
+//               [--profile NAME=PROFILE] [--scenario NAME=FILE] [--mqtt URL] [--web-dir DIR]
+//               [--virtual-clock START]`:
 // the robot service (docs/service.md): missions on request (HTTP API,
 // docs/api.md "Service") for one or more robots, arbitrated by service.yaml,
 // kept in PROJECT/.optio/service.sqlite, with the studio (and its Agenda
@@ -10,6 +11,7 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
 
 #include <nlohmann/json.hpp>
 #include <pthread.h>
@@ -45,8 +47,9 @@ struct ServeArguments {
     std::string host = "127.0.0.1";
     int port = 8080;
     std::string token;
-    std::string mqtt;     // the request topics' broker
-    std::string web_dir;  // the built web app; default web/dist beside the binary
+    std::string mqtt;           // the request topics' broker
+    std::string web_dir;        // the built web app; default web/dist beside the binary
+    std::string virtual_clock;  // ISO 8601 start of a virtual day, driven by POST /api/service/clock
 };
 
 // "a=b" -> {a, b}; nullopt without '=' or with an empty side.
@@ -110,7 +113,20 @@ int run_serve(const ServeArguments& args) {
     sigaddset(&signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-    robot::SystemClock clock;
+    // Virtual time: a compressed day, led here, followed by sim robots in this
+    // process and by MQTT robots that keep virtual time (optio robot sim --virtual-clock).
+    std::optional<service::Time> virtual_start;
+    if (!args.virtual_clock.empty()) {
+        virtual_start = service::parse_iso_time(args.virtual_clock);
+        if (!virtual_start) {
+            std::cerr << "optio serve: --virtual-clock '" << args.virtual_clock
+                      << "': expected a time in ISO 8601, such as 2026-12-17T00:00:00Z\n";
+            return static_cast<int>(ExitCode::input_error);
+        }
+    }
+    robot::VirtualClock virtual_clock;
+    robot::SystemClock wall_clock;
+    robot::Clock& clock = virtual_start ? static_cast<robot::Clock&>(virtual_clock) : wall_clock;
     std::map<std::string, ServedRobot> robots;
     for (const auto& [name, link] : links) {
         ServedRobot served;
@@ -138,6 +154,15 @@ int run_serve(const ServeArguments& args) {
                 return static_cast<int>(ExitCode::input_error);
             }
             served.link = std::move(remote).value();
+            if (virtual_start) {
+                auto* follower = dynamic_cast<robot::ClockFollower*>(served.link.get());
+                if (!follower) {
+                    std::cerr << "optio serve: --robot " << name << "=" << link
+                              << ": this link cannot follow a virtual clock (use sim or mqtt://)\n";
+                    return static_cast<int>(ExitCode::input_error);
+                }
+                virtual_clock.add_follower(*follower);
+            }
         } else {
             std::cerr << "optio serve: --robot " << name << "=" << link
                       << ": unknown link (sim, mqtt://host[:port]/robot, mqtts://..., process:COMMAND, "
@@ -149,10 +174,11 @@ int run_serve(const ServeArguments& args) {
 
     service::ServiceOptions options;
     options.project = project;
-    options.epoch = std::chrono::duration_cast<std::chrono::milliseconds>(
-                        std::chrono::system_clock::now().time_since_epoch())
-                        .count() -
-                    clock.now().count();
+    options.epoch = virtual_start ? *virtual_start
+                                  : std::chrono::duration_cast<std::chrono::milliseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch())
+                                            .count() -
+                                        clock.now().count();
     auto opened = service::Service::open(options, clock);
     if (!opened.ok()) {
         std::cerr << format_diagnostics(opened.diagnostics());
@@ -173,6 +199,9 @@ int run_serve(const ServeArguments& args) {
     server_options.port = args.port;
     server_options.token = args.token;
     server_options.mounted = service::http_routes(robot_service);
+    if (virtual_start)
+        for (auto& route : service::virtual_clock_routes(robot_service))
+            server_options.mounted.push_back(std::move(route));
     server_options.web_dir =
         args.web_dir.empty() ? find_beside(fs::path("web") / "dist", "index.html") : fs::path(args.web_dir);
     server::StudioServer http(server_options);
@@ -201,12 +230,15 @@ int run_serve(const ServeArguments& args) {
         std::cerr << service::iso_text(event.at) << " " << event.kind << ": " << event.message << "\n";
     });
     http.start();
-    robot_service.start();
+    if (!virtual_start) robot_service.start();
     std::cout << "Optio service: " << http.url() << "api/service/status\n";
     for (const auto& [name, served] : robots)
         std::cout << "  robot " << name << ": " << served.link->describe()
                   << (served.profile.empty() ? "" : " (profile " + served.profile + ")") << "\n";
     if (!http.token().empty()) std::cout << "  access token: " << http.token() << "\n";
+    if (virtual_start)
+        std::cout << "  virtual clock at " << service::iso_text(*virtual_start)
+                  << ": it moves when asked (POST " << http.url() << "api/service/clock {\"until\": ...})\n";
     std::cout << "Press Ctrl+C to stop." << std::endl;
 
     int received = 0;
@@ -250,6 +282,9 @@ void register_serve_commands(CLI::App& app, Context& context) {
     serve->add_option(
         "--web-dir", args->web_dir,
         "The built web app (the studio and its Agenda page); default web/dist beside the binary");
+    serve->add_option("--virtual-clock", args->virtual_clock,
+                      "Run a compressed day: virtual time from this ISO 8601 instant, moved by POST "
+                      "/api/service/clock; robots: sim, or mqtt:// ones started with --virtual-clock");
     serve->callback([args, &context] { context.set(static_cast<ExitCode>(run_serve(*args))); });
 }
 

@@ -26,22 +26,60 @@ void VirtualClock::cancel(TimerId id) {
     }
 }
 
+bool VirtualClock::settle_followers(Millis now, std::optional<Millis>& next) {
+    bool published = false;
+    for (ClockFollower* follower : followers_) {
+        const auto settled = follower->follow(now);
+        published = published || settled.published;
+        // A time not after `now` would stall the clock: a follower fires what is due before answering.
+        if (settled.next && *settled.next > now && (!next || *settled.next < *next)) next = settled.next;
+    }
+    return published;
+}
+
 bool VirtualClock::advance(Millis deadline) {
+    // Followers first: whatever they sent at this instant is delivered before time moves on.
+    std::optional<Millis> remote_next;
+    if (!followers_.empty() && settle_followers(now(), remote_next)) return true;
     std::function<void()> callback;
     {
-        std::lock_guard lock(mutex_);
-        if (timers_.empty() || timers_.begin()->first.first > deadline) {
-            if (deadline > now_) now_ = deadline;
-            return false;
+        std::unique_lock lock(mutex_);
+        const bool local_due = !timers_.empty() && timers_.begin()->first.first <= deadline &&
+                               (!remote_next || timers_.begin()->first.first <= *remote_next);
+        if (!local_due) {
+            // A follower's timer may come first; else time goes to the deadline, and so do the followers.
+            const Millis to =
+                remote_next && *remote_next <= deadline ? std::max(now_, *remote_next) : deadline;
+            if (to > now_) now_ = to;
+            const Millis at = now_;
+            lock.unlock();
+            if (followers_.empty()) return false;
+            std::optional<Millis> ignored;
+            return settle_followers(at, ignored) || (remote_next && *remote_next <= deadline);
         }
         auto first = timers_.begin();
         now_ = std::max(now_, first->first.first);
         callback = std::move(first->second);
         timers_.erase(first);
     }
+    // Followers reach this instant before anything here happens at it.
+    if (!followers_.empty()) {
+        std::optional<Millis> ignored;
+        settle_followers(now(), ignored);
+    }
     // Outside the lock: the callback may schedule more timers.
     callback();
     return true;
+}
+
+std::optional<Millis> VirtualClock::next_due() const {
+    std::lock_guard lock(mutex_);
+    if (timers_.empty()) return std::nullopt;
+    return timers_.begin()->first.first;
+}
+
+void VirtualClock::add_follower(ClockFollower& follower) {
+    followers_.push_back(&follower);
 }
 
 void VirtualClock::run_until(Millis until) {

@@ -4,6 +4,8 @@
 //  - VirtualClock: time advances only when the waiting side asks for the next
 //    timer, so tests and benchmarks run instantly and deterministically.
 // Times are milliseconds since the clock was created.
+// A VirtualClock can also lead robots in other processes (ClockFollower):
+// docs/robot-protocol.md, "Virtual time".
 #pragma once
 
 #include <chrono>
@@ -12,7 +14,9 @@
 #include <functional>
 #include <map>
 #include <mutex>
+#include <optional>
 #include <thread>
+#include <vector>
 
 namespace optio::robot {
 
@@ -36,6 +40,23 @@ public:
     [[nodiscard]] virtual bool is_virtual() const = 0;
 };
 
+// A robot in another process that keeps its own virtual time and follows a
+// leading VirtualClock (an MQTT link to `optio robot sim --virtual-clock`).
+class ClockFollower {
+public:
+    struct Settled {
+        std::optional<Millis> next;  // the follower's earliest pending timer
+        bool published = false;      // it sent something since the previous call (now delivered)
+    };
+    virtual ~ClockFollower() = default;
+    // Brings the follower to `to`: it first handles everything sent to it
+    // before, fires its timers due by then, and answers after every message
+    // it sent on the way, so those are delivered when this returns. A
+    // follower that does not answer reports nothing (its commands then time
+    // out in virtual time, as a dead robot's would). Never throws.
+    virtual Settled follow(Millis to) = 0;
+};
+
 class VirtualClock final : public Clock {
 public:
     [[nodiscard]] Millis now() const override;
@@ -46,8 +67,17 @@ public:
     // Fires every timer up to `until`, then sets the time to `until`.
     void run_until(Millis until);
     [[nodiscard]] bool has_pending() const;
+    [[nodiscard]] std::optional<Millis> next_due() const;  // the earliest pending timer
+    // With followers, advance() first brings them to now (what they send is
+    // delivered before anything else happens), and the next time is the
+    // earliest timer here or at any follower. Add them before advancing.
+    void add_follower(ClockFollower& follower);
 
 private:
+    // Followers to `now`; true if any of them delivered something. `next` gets their earliest timer.
+    bool settle_followers(Millis now, std::optional<Millis>& next);
+
+    std::vector<ClockFollower*> followers_;
     mutable std::mutex mutex_;
     Millis now_{0};
     TimerId next_id_ = 1;

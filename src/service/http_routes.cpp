@@ -1,5 +1,8 @@
 #include "service/http_routes.h"
 
+#include <memory>
+#include <mutex>
+
 #include <nlohmann/json.hpp>
 
 #include "service/arbiter.h"
@@ -257,6 +260,53 @@ std::vector<MountedRoute> http_routes(Service& service) {
                               return error_response(status_of(first_error(removed.diagnostics()).code),
                                                     removed.diagnostics());
                           return json_response(200, {{"deleted", *removed}});
+                      }});
+    return routes;
+}
+
+std::vector<MountedRoute> virtual_clock_routes(Service& service) {
+    auto running = std::make_shared<std::mutex>();  // one run at a time
+    const auto clock_json = [&service] { return json{{"virtual", true}, {"now", iso_text(service.now())}}; };
+    std::vector<MountedRoute> routes;
+    routes.push_back({"GET",
+                      {"api", "service", "clock"},
+                      0,
+                      [clock_json](const HttpRequest&, const std::vector<std::string>&, const json&) {
+                          return json_response(200, clock_json());
+                      }});
+    routes.push_back({"POST",
+                      {"api", "service", "clock"},
+                      REQUEST_BODY_LIMIT,
+                      [&service, running, clock_json](const HttpRequest&, const std::vector<std::string>&,
+                                                      const json& body) {
+                          const auto it = body.is_object() ? body.find("until") : body.end();
+                          const auto parsed = it != body.end() && it->is_string()
+                                                  ? parse_iso_time(it->get<std::string>())
+                                                  : std::optional<Time>();
+                          Diagnostic diagnostic;
+                          diagnostic.span.file = "$.until";
+                          if (!parsed) {
+                              diagnostic.code = "service.bad-request";
+                              diagnostic.message =
+                                  "$.until: expected a time in ISO 8601, such as \"2026-12-17T16:00:00Z\"";
+                              return refused(400, diagnostic);
+                          }
+                          const Time until = parsed.value_or(0);
+                          if (until < service.now()) {
+                              diagnostic.code = "service.clock-past";
+                              diagnostic.message = "$.until: " + iso_text(until) +
+                                                   " is before the service's time " + iso_text(service.now());
+                              return refused(400, diagnostic);
+                          }
+                          std::unique_lock lock(*running, std::try_to_lock);
+                          if (!lock.owns_lock()) {
+                              diagnostic.code = "service.clock-busy";
+                              diagnostic.message =
+                                  "the virtual clock is already running; wait for its answer";
+                              return refused(409, diagnostic);
+                          }
+                          service.run_until(until);
+                          return json_response(200, clock_json());
                       }});
     return routes;
 }

@@ -27,6 +27,11 @@
 namespace optio::service {
 
 [[nodiscard]] std::vector<server::MountedRoute> http_routes(Service& service);
+// `optio serve --virtual-clock` only: GET /api/service/clock (the service's
+// time) and POST /api/service/clock {"until": ISO 8601} (runs every robot in
+// virtual time until then; answers when the time is reached). Errors:
+// service.bad-request (400), service.clock-past (400), service.clock-busy (409).
+[[nodiscard]] std::vector<server::MountedRoute> virtual_clock_routes(Service& service);
 // GET /api/service/status: robots, what runs, mission counts by state.
 [[nodiscard]] nlohmann::json status_json(Service& service);
 // The error body of a refused request: {"error": {"code", "message", "where", "notes"}}.

@@ -112,6 +112,9 @@ MqttRequests::MqttRequests(Service& service, robot::mqtt::MqttSettings settings)
         }
         client_->publish(ANSWER_TOPIC, reply, false);
     });
+    // Once subscribed (after each reconnection too): the retained status says the service
+    // takes requests, before any event has happened.
+    client_->on_ready([this](bool) { client_->publish(STATUS_TOPIC, status_json(service_).dump(), true); });
     client_->start();
 }
 

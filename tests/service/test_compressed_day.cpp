@@ -10,70 +10,11 @@
 
 #include <gtest/gtest.h>
 
-#include "home.h"
+#include "home_day.h"
 #include "service/arbiter.h"
 
 namespace optio::service::testing {
 namespace {
-
-constexpr Time HOUR = 3'600'000;
-
-constexpr const char* HOME_SCHEDULE = R"(# The home's day, in Madrid.
-timezone: Europe/Madrid
-entries:
-  - id: menu
-    usecase: announcer
-    label: announcer
-    requester: the kitchen
-    at: "12:45"
-  - id: medication-noon
-    usecase: reminder
-    label: medication round
-    at: "12:50"
-    deadline: 10m
-)";
-
-// The day's missions, their times `shift` after the UTC ones.
-MissionRequest announcer(Time shift) {
-    MissionRequest request;
-    request.use_case = "announcer";
-    request.earliest_start = at(12, 45) + shift;
-    request.requester = "the kitchen";
-    request.label = "announcer";
-    return request;
-}
-
-MissionRequest call_for_ana(Time shift) {
-    MissionRequest request;
-    request.use_case = "videocall";
-    request.objects = {"ana:patient"};
-    request.init = {"(in_hall ana hall_tv)", "(current_patient ana)"};
-    request.goals = {"(attended ana)"};
-    request.earliest_start = at(12, 50) + shift;
-    request.requester = "ana's family";
-    request.label = "videocall for ana";
-    return request;
-}
-
-MissionRequest urgent_call(Time shift) {
-    MissionRequest request;
-    request.use_case = "videocall";
-    request.priority = 9;
-    request.earliest_start = at(12, 47) + shift;
-    request.requester = "the doctor";
-    request.label = "urgent call";
-    return request;
-}
-
-MissionRequest medication(Time shift) {
-    MissionRequest request;
-    request.use_case = "reminder";
-    request.earliest_start = at(12, 50) + shift;
-    request.deadline = at(13, 0) + shift;
-    request.requester = "the nurse station";
-    request.label = "medication round";
-    return request;
-}
 
 class CompressedDay : public ::testing::Test {
 protected:
@@ -104,59 +45,6 @@ protected:
         return out;
     }
 
-    // Every start, preemption and resumption of the day, its times `shift` after the UTC ones.
-    void expect_the_day(Time shift) {
-        const auto trace = log_.text();
-        // Charging first: nothing is ready at midnight.
-        const int idle_charge = log_.find("started", "started charge on clarc1");
-        ASSERT_GE(idle_charge, 0) << trace;
-        EXPECT_LT(at_of(idle_charge), at(12, 45) + shift);
-
-        // The announcer at 12:45, preempted at a safe point for the urgent call, then resumed.
-        const int started = log_.find("started", "started announcer on clarc1");
-        ASSERT_GE(started, 0) << trace;
-        EXPECT_EQ(at_of(started), at(12, 45) + shift) << trace;
-        const int preempting = log_.find("preempting", "urgent call (priority 9) takes over from announcer");
-        const int preempted = log_.find("preempted", "announcer suspended");
-        const int urgent = log_.find("started", "started urgent call");
-        const int resumed =
-            log_.find("resumed", "resumed announcer on clarc1, replanning from the observed state");
-        ASSERT_GE(preempting, 0) << trace;
-        EXPECT_EQ(at_of(preempting), at(12, 47) + shift) << trace;
-        ASSERT_GT(preempted, preempting) << trace;
-        // The safe point: the running action (print 1 s, then move 2 min) ended first.
-        EXPECT_EQ(at_of(preempted), at(12, 47) + shift + 1'000) << trace;
-        ASSERT_GT(urgent, preempted) << trace;
-        ASSERT_GT(resumed, urgent) << trace;
-
-        // Ana's call waits for the announcer, and says why.
-        const int waits = log_.find("waits", "videocall for ana waits: announcer has priority until");
-        ASSERT_GE(waits, 0) << trace;
-        EXPECT_GT(waits, resumed) << trace;
-        const int ana = log_.find("started", "started videocall for ana");
-        ASSERT_GT(ana, waits) << trace;
-        EXPECT_GT(ana, log_.find("finished", "announcer done")) << trace;
-
-        // The medication round: reported at risk before its deadline, then missed.
-        const int risk = log_.find("deadline_at_risk", "medication round cannot meet its deadline");
-        const int missed = log_.find("missed", "medication round missed");
-        ASSERT_GE(risk, 0) << trace;
-        ASSERT_GT(missed, risk) << trace;
-        EXPECT_LT(at_of(risk), at(13, 0) + shift);
-        EXPECT_EQ(at_of(missed), at(13, 0) + shift) << trace;
-
-        // Low battery at 15:00 UTC: charging before anything else.
-        const int low = log_.find("idle", "charge first: battery_level < 20");
-        ASSERT_GE(low, 0) << trace;
-        EXPECT_EQ(at_of(low), at(15, 0)) << trace;
-
-        // The menu was said once: the resumed announcer did not start over.
-        int menus = 0;
-        for (const auto& line : log_.of("progress"))
-            menus += line.find("(say_menu hall_announce)") != std::string::npos;
-        EXPECT_EQ(menus, 1) << trace;
-    }
-
     robot::VirtualClock clock_;
     std::filesystem::path home_;
     std::unique_ptr<SimRobot> robot_;
@@ -172,7 +60,7 @@ TEST_F(CompressedDay, EveryStartPreemptionAndResumptionIsInTheEventStream) {
     const auto medication_id = accept(medication(0));
     service_->run_until(at(16, 0));
     const auto trace = log_.text();
-    expect_the_day(0);
+    expect_home_day(log_, 0);
     EXPECT_GE(log_.find("deadline_at_risk", "medication round cannot meet its deadline 13:00"), 0) << trace;
 
     EXPECT_EQ(service_->mission(announcer_id)->state, MissionState::done) << trace;
@@ -189,7 +77,7 @@ TEST_F(CompressedDay, ScheduledMenuAndMedicationRoundAmongRequestedCalls) {
     const auto urgent_id = accept(urgent_call(madrid));
     service_->run_until(at(16, 0));
     const auto trace = log_.text();
-    expect_the_day(madrid);
+    expect_home_day(log_, madrid);
 
     // The menu and the round come from the schedule, at their local times.
     const int menu = log_.find("scheduled", "scheduled announcer for 12:45 Europe/Madrid (entry menu");

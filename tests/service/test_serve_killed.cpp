@@ -5,11 +5,10 @@
 // nothing done is done again, and the interrupted mission is resumed by its
 // policy. Bad requests get a clear error and the service keeps serving.
 #include <gtest/gtest.h>
-#include <httplib.h>
-#include <nlohmann/json.hpp>
 
 #include "../robot/links/broker.h"
 #include "home.h"
+#include "served.h"
 #include "service/arbiter.h"
 
 namespace optio::service::testing {
@@ -21,8 +20,6 @@ using robot::testing::Child;
 using robot::testing::free_port;
 using robot::testing::wait_until;
 using json = nlohmann::json;
-
-const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
 
 constexpr const char* SCENARIO = "durations:\n  default: 200ms\n  print: 20ms\n  move: 1500ms\n";
 
@@ -50,16 +47,10 @@ protected:
             home_ / ("serve-" + std::to_string(port_) + ".out"));
         ASSERT_TRUE(wait_until([&] { return robot::testing::accepts_connections(port_); }))
             << serve_->output();
-        client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
+        api_ = std::make_unique<ServeApi>(port_);
     }
-    json get(const std::string& path) {
-        const auto response = client_->Get(path);
-        if (!response) return json();
-        return json::parse(response->body, nullptr, false);
-    }
-    httplib::Result post(const std::string& path, const std::string& body) {
-        return client_->Post(path, body, "application/json");
-    }
+    json get(const std::string& path) { return api_->get(path); }
+    httplib::Result post(const std::string& path, const std::string& body) { return api_->post(path, body); }
     json events() { return get("/api/service/events?after=0")["events"]; }
     int count(const json& list, const std::string& kind, const std::string& part) {
         int n = 0;
@@ -73,7 +64,7 @@ protected:
     fs::path home_;
     std::unique_ptr<Child> sim_;
     std::unique_ptr<Child> serve_;
-    std::unique_ptr<httplib::Client> client_;
+    std::unique_ptr<ServeApi> api_;
     int port_ = 0;
 };
 

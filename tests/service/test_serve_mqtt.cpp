@@ -10,6 +10,7 @@
 #include "home.h"
 #include "robot/mqtt/mqtt_client.h"
 #include "robot/mqtt/mqtt_settings.h"
+#include "served.h"
 
 namespace optio::service::testing {
 namespace {
@@ -19,8 +20,6 @@ using json = nlohmann::json;
 using robot::testing::Broker;
 using robot::testing::Child;
 using robot::testing::wait_until;
-
-const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
 
 // A client of the service's topics, keeping what it hears.
 class Listener {

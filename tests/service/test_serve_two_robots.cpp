@@ -5,11 +5,10 @@
 // announcer; every announcer goes to the robot that can, each runs once, and
 // naming the robot that cannot is refused with a located error.
 #include <gtest/gtest.h>
-#include <httplib.h>
-#include <nlohmann/json.hpp>
 
 #include "../robot/links/broker.h"
 #include "home.h"
+#include "served.h"
 
 namespace optio::service::testing {
 namespace {
@@ -20,8 +19,6 @@ using robot::testing::Child;
 using robot::testing::free_port;
 using robot::testing::wait_until;
 using json = nlohmann::json;
-
-const std::string OPTIO = std::string(OPTIO_BINARY_DIR) + "/src/cli/optio";
 
 class ServeTwoRobots : public ::testing::Test {
 protected:
@@ -44,30 +41,21 @@ protected:
             home_ / "serve.out");
         ASSERT_TRUE(wait_until([&] { return robot::testing::accepts_connections(port_); }))
             << serve_->output();
-        client_ = std::make_unique<httplib::Client>("127.0.0.1", port_);
+        api_ = std::make_unique<ServeApi>(port_);
     }
     void TearDown() override {
         serve_.reset();
         sims_.clear();
         fs::remove_all(home_);
     }
-    json get(const std::string& path) {
-        const auto response = client_->Get(path);
-        if (!response) {
-            ADD_FAILURE() << "GET " << path << ": " << httplib::to_string(response.error());
-            return json();
-        }
-        return json::parse(response->body, nullptr, false);
-    }
-    httplib::Result post(const std::string& body) {
-        return client_->Post("/api/service/missions", body, "application/json");
-    }
+    json get(const std::string& path) { return api_->get(path); }
+    httplib::Result post(const std::string& body) { return api_->post("/api/service/missions", body); }
 
     Broker broker_{false};
     fs::path home_;
     std::vector<std::unique_ptr<Child>> sims_;
     std::unique_ptr<Child> serve_;
-    std::unique_ptr<httplib::Client> client_;
+    std::unique_ptr<ServeApi> api_;
     int port_ = 0;
 };
 

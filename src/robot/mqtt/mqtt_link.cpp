@@ -38,7 +38,7 @@ void MqttLink::connect() {
     if (client_) return;
     client_ = std::make_unique<MqttClient>(
         settings_, unique_client_id("optio-ctl-" + settings_.robot),
-        std::vector<std::string>{topics_.result, topics_.vars, topics_.status}, std::nullopt);
+        std::vector<std::string>{topics_.result, topics_.vars, topics_.status, topics_.clock}, std::nullopt);
     client_->on_message(
         [this](const std::string& topic, std::string_view payload) { handle(topic, payload); });
     client_->on_ready([this](bool first) { handle_ready(first); });
@@ -84,6 +84,28 @@ void MqttLink::report_alert(const RunAlert& alert) {
 void MqttLink::disconnect() {
     if (client_) client_->stop();
     client_.reset();
+}
+
+ClockFollower::Settled MqttLink::follow(Millis to) {
+    if (!client_) return {};
+    std::int64_t seq = 0;
+    {
+        std::lock_guard lock(mutex_);
+        if (robot_offline_ || follows_ == false) return {};
+        seq = ++clock_seq_;
+    }
+    // On /cmd after every command sent before, so the robot has handled them when it answers.
+    client_->publish(topics_.cmd, wire::encode(wire::ClockRequest{seq, to.count()}), false);
+    std::unique_lock lock(mutex_);
+    const bool answered = clock_reply_.wait_for(
+        lock, follow_timeout_, [&] { return (last_reply_ && last_reply_->first == seq) || robot_offline_; });
+    if (!answered || !last_reply_ || last_reply_->first != seq) return {};
+    return last_reply_->second;
+}
+
+std::optional<bool> MqttLink::follows() const {
+    std::lock_guard lock(mutex_);
+    return follows_;
 }
 
 std::size_t MqttLink::pending() const {
@@ -145,9 +167,9 @@ void MqttLink::handle(const std::string& topic, std::string_view payload) {
     }
     wire::Message& message = decoded.value();
     const std::string type = wire::message_type(message);
-    const bool right_topic = (topic == topics_.result && type == "result") ||
-                             (topic == topics_.vars && type == "variable") ||
-                             (topic == topics_.status && type == "status");
+    const bool right_topic =
+        (topic == topics_.result && type == "result") || (topic == topics_.vars && type == "variable") ||
+        (topic == topics_.status && type == "status") || (topic == topics_.clock && type == "clock_reply");
     if (!right_topic) {
         emit(MalformedMessage{wire::clip_raw(payload),
                               "unexpected '" + type + "' message on " + topic + " [robot.wire.wrong-topic]"});
@@ -186,15 +208,29 @@ void MqttLink::handle(const std::string& topic, std::string_view payload) {
         emit(*update);
         return;
     }
+    if (const auto* reply = std::get_if<wire::ClockReply>(&message)) {
+        {
+            std::lock_guard lock(mutex_);
+            ClockFollower::Settled settled;
+            if (reply->next_ms) settled.next = Millis(*reply->next_ms);
+            settled.published = reply->published > 0;
+            last_reply_ = std::make_pair(reply->seq, settled);
+            follows_ = reply->follows;
+        }
+        clock_reply_.notify_all();
+        return;
+    }
     const auto& status = std::get<wire::StatusMessage>(message);
     bool robot_back = false;
     {
         std::lock_guard lock(mutex_);
+        robot_offline_ = status.state == RobotState::offline;
         if (status.state != RobotState::offline && status.session != robot_session_) {
             robot_back = robot_session_ != -1 || !pending_.empty();
             robot_session_ = status.session;
         }
     }
+    clock_reply_.notify_all();  // a robot gone offline answers no clock request
     // The robot (re)subscribed after a restart of its own or of the broker: resend.
     if (robot_back) resend_pending();
     emit(RobotStatus{status.state, status.detail});

@@ -112,7 +112,8 @@ std::string MqttSettings::describe() const {
 
 Topics topics_for(const std::string& robot) {
     const std::string base = "optio/" + robot + "/";
-    return Topics{base + "cmd", base + "result", base + "vars", base + "status", base + "alert"};
+    return Topics{base + "cmd",    base + "result", base + "vars",
+                  base + "status", base + "alert",  base + "clock"};
 }
 
 Result<MqttSettings> apply_mqtt_url(MqttSettings base, std::string_view url) {

@@ -45,6 +45,7 @@ struct MqttSettings {
 struct Topics {
     std::string cmd, result, vars, status;
     std::string alert;  // the controller's alerts for staff (not subscribed by the link)
+    std::string clock;  // robot -> controller: clock replies, in virtual time only
 };
 [[nodiscard]] Topics topics_for(const std::string& robot);
 inline constexpr const char* STATUS_WILDCARD = "optio/+/status";

@@ -131,19 +131,51 @@ void RobotEndpoint::heartbeat_loop() {
     while (running_) {
         if (heartbeat_wake_.wait_for(lock, options_.heartbeat, [this] { return !running_; })) break;
         lock.unlock();
-        publish_status();
+        publish_status(false);  // a heartbeat says nothing new: not counted for the virtual clock
         lock.lock();
     }
 }
 
-void RobotEndpoint::publish_status() {
+void RobotEndpoint::publish(const std::string& topic, const std::string& payload, bool retain) {
+    if (!client_) return;
+    {
+        std::lock_guard lock(mutex_);
+        ++published_;
+    }
+    client_->publish(topic, payload, retain);
+}
+
+void RobotEndpoint::publish_status(bool counted) {
     std::string payload;
     {
         std::lock_guard lock(mutex_);
         if (!client_) return;
         payload = status_payload(settings_.robot, state_, detail_, current_, session_);
     }
-    client_->publish(topics_.status, payload, true);
+    if (counted)
+        publish(topics_.status, payload, true);
+    else
+        client_->publish(topics_.status, payload, true);
+}
+
+void RobotEndpoint::follow_clock(const wire::ClockRequest& request) {
+    wire::ClockReply reply;
+    reply.seq = request.seq;
+    if (options_.virtual_clock == nullptr) {
+        reply.follows = false;
+    } else {
+        // Everything sent before this request was handled already (one MQTT thread, in order):
+        // fire what is due by then; its results go out before the reply.
+        options_.virtual_clock->run_until(Millis(request.to_ms));
+        reply.now_ms = options_.virtual_clock->now().count();
+        if (const auto next = options_.virtual_clock->next_due()) reply.next_ms = next->count();
+    }
+    {
+        std::lock_guard lock(mutex_);
+        reply.published = published_;
+        published_ = 0;
+    }
+    if (client_) client_->publish(topics_.clock, wire::encode(reply), false);
 }
 
 void RobotEndpoint::publish_variables() {
@@ -152,7 +184,7 @@ void RobotEndpoint::publish_variables() {
         std::lock_guard lock(mutex_);
         for (const auto& [name, update] : variables_) payloads.push_back(wire::encode(update));
     }
-    for (const std::string& payload : payloads) client_->publish(topics_.vars, payload, false);
+    for (const std::string& payload : payloads) publish(topics_.vars, payload, false);
 }
 
 std::vector<LowCommand> RobotEndpoint::executed() const {
@@ -179,16 +211,20 @@ void RobotEndpoint::handle(const std::string& topic, std::string_view payload) {
         const Diagnostic& first = decoded.diagnostics().items().front();
         if (!first.element.empty() && first.code != "robot.wire.unknown-type" &&
             payload.find("\"command\"") != std::string_view::npos)
-            client_->publish(topics_.result,
-                             wire::encode(CommandResult{first.element, CommandOutcome::failed,
-                                                        "malformed command: " + reason}),
-                             false);
+            publish(topics_.result,
+                    wire::encode(
+                        CommandResult{first.element, CommandOutcome::failed, "malformed command: " + reason}),
+                    false);
         return;
     }
     wire::Message& message = decoded.value();
     if (std::holds_alternative<wire::SyncRequest>(message)) {
         publish_status();
         publish_variables();
+        return;
+    }
+    if (const auto* clock = std::get_if<wire::ClockRequest>(&message)) {
+        follow_clock(*clock);
         return;
     }
     if (std::holds_alternative<wire::StopRequest>(message)) {
@@ -232,13 +268,13 @@ void RobotEndpoint::handle(const std::string& topic, std::string_view payload) {
     if (wait) return;  // start() sends it once the robot is connected
     if (again && !duplicate) {
         // Not run (and not remembered): a later endpoint for this robot may run it.
-        client_->publish(topics_.result, wire::encode(*again), false);
+        publish(topics_.result, wire::encode(*again), false);
         log("command '" + command->id + "' refused: " + again->reason);
         return;
     }
     if (duplicate) {
         // The controller missed the answer (or the broker redelivered): answer again, run nothing.
-        if (again) client_->publish(topics_.result, wire::encode(*again), false);
+        if (again) publish(topics_.result, wire::encode(*again), false);
         log("duplicate command '" + command->id + "' not run again (" +
             (again ? "result sent again" : "still running") + ")");
         return;
@@ -255,7 +291,7 @@ void RobotEndpoint::handle_robot(const RobotEvent& event) {
             if (auto it = seen_.find(result->id); it != seen_.end()) it->second = *result;
             if (current_ && current_->id == result->id) current_.reset();
         }
-        if (client_) client_->publish(topics_.result, wire::encode(*result), false);
+        publish(topics_.result, wire::encode(*result), false);
         if (final) publish_status();
         return;
     }
@@ -267,7 +303,7 @@ void RobotEndpoint::handle_robot(const RobotEvent& event) {
             std::lock_guard lock(mutex_);
             variables_[stamped.name] = stamped;
         }
-        if (client_) client_->publish(topics_.vars, wire::encode(stamped), false);
+        publish(topics_.vars, wire::encode(stamped), false);
         return;
     }
     if (const auto* status = std::get_if<RobotStatus>(&event)) {
@@ -281,7 +317,7 @@ void RobotEndpoint::handle_robot(const RobotEvent& event) {
     }
     const auto& malformed = std::get<MalformedMessage>(event);
     // The simulator's scenario can emit raw text the controller must reject: pass it on as is.
-    if (client_) client_->publish(topics_.vars, malformed.raw, false);
+    publish(topics_.vars, malformed.raw, false);
 }
 
 }  // namespace optio::robot::mqtt

@@ -20,6 +20,7 @@
 #include <thread>
 #include <vector>
 
+#include "robot/clock.h"
 #include "robot/mqtt/mqtt_settings.h"
 #include "robot/robot_link.h"
 #include "robot/wire/protocol.h"
@@ -32,6 +33,10 @@ struct EndpointOptions {
     Millis heartbeat{5000};               // status republished this often
     std::size_t remembered_ids = 100000;  // command ids kept for duplicate detection
     std::string log_file;                 // optional JSON lines log of executed commands
+    // The robot's own virtual clock, when it follows a controller's virtual
+    // time (clock requests on /cmd, docs/robot-protocol.md "Virtual time");
+    // null: wall time, and clock requests are answered "follows": false.
+    VirtualClock* virtual_clock = nullptr;
 };
 
 class RobotEndpoint {
@@ -58,8 +63,10 @@ public:
 private:
     void handle(const std::string& topic, std::string_view payload);
     void handle_robot(const RobotEvent& event);
-    void publish_status();
+    void publish_status(bool counted = true);
     void publish_variables();
+    void publish(const std::string& topic, const std::string& payload, bool retain);  // counted
+    void follow_clock(const wire::ClockRequest& request);
     void reject(const std::string& reason);
     void log(const std::string& line);
     void heartbeat_loop();
@@ -78,6 +85,7 @@ private:
     std::vector<LowCommand> executed_;
     std::vector<std::string> rejected_;
     std::size_t duplicates_ = 0;
+    std::int64_t published_ = 0;                       // since the last clock reply
     std::map<std::string, VariableUpdate> variables_;  // latest value of each, for sync requests
     std::optional<LowCommand> current_;
     RobotState state_ = RobotState::online;

@@ -54,6 +54,20 @@ public:
         const json* value = find(key);
         return value && !value->is_null() ? as_string(*value, key, false) : std::string();
     }
+    std::int64_t integer(const char* key) const {
+        if (!find(key))
+            fail("robot.wire.missing-field", context_ + ": missing field '" + key + "'", element_);
+        return optional_integer(key);
+    }
+    bool optional_bool(const char* key, bool otherwise) const {
+        const json* value = find(key);
+        if (!value || value->is_null()) return otherwise;
+        if (!value->is_boolean())
+            fail("robot.wire.wrong-type",
+                 context_ + ": field '" + key + "' must be true or false, got " + json_kind(*value),
+                 element_);
+        return value->get<bool>();
+    }
     std::int64_t optional_integer(const char* key) const {
         const json* value = find(key);
         if (!value || value->is_null()) return 0;
@@ -205,8 +219,26 @@ Message read_message(const json& object) {
         }
         return status;
     }
+    if (type == "clock") {
+        ClockRequest request;
+        request.seq = reader.integer("seq");
+        request.to_ms = reader.integer("to_ms");
+        if (request.to_ms < 0) fail("robot.wire.bad-value", "clock: 'to_ms' must not be negative");
+        return request;
+    }
+    if (type == "clock_reply") {
+        ClockReply reply;
+        reply.seq = reader.integer("seq");
+        reply.follows = reader.optional_bool("follows", true);
+        reply.now_ms = reader.optional_integer("now_ms");
+        if (const json* next = reader.find("next_ms"); next && !next->is_null())
+            reply.next_ms = reader.integer("next_ms");
+        reply.published = reader.optional_integer("published");
+        return reply;
+    }
     fail("robot.wire.unknown-type",
-         "unknown message type '" + type + "' (expected command, stop, sync, result, variable or status)",
+         "unknown message type '" + type +
+             "' (expected command, stop, sync, result, variable, status, clock or clock_reply)",
          reader.element());
 }
 
@@ -235,7 +267,8 @@ const char* to_string(RobotState state) {
 }
 
 std::string message_type(const Message& message) {
-    static const char* const NAMES[] = {"command", "stop", "sync", "result", "variable", "status"};
+    static const char* const NAMES[] = {"command",  "stop",   "sync",  "result",
+                                        "variable", "status", "clock", "clock_reply"};
     return NAMES[message.index()];
 }
 
@@ -270,7 +303,17 @@ std::string encode(const Message& message) {
                 out["name"] = m.name;
                 out["value"] = m.value;
                 out["timestamp_ms"] = m.timestamp_ms;
+            } else if constexpr (std::is_same_v<T, ClockRequest>) {
+                out["seq"] = m.seq;
+                out["to_ms"] = m.to_ms;
+            } else if constexpr (std::is_same_v<T, ClockReply>) {
+                out["seq"] = m.seq;
+                out["follows"] = m.follows;
+                out["now_ms"] = m.now_ms;
+                out["next_ms"] = m.next_ms ? json(*m.next_ms) : json(nullptr);
+                out["published"] = m.published;
             } else {
+                static_assert(std::is_same_v<T, StatusMessage>);
                 out["robot"] = m.robot;
                 out["state"] = to_string(m.state);
                 if (!m.detail.empty()) out["detail"] = m.detail;

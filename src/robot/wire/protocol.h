@@ -36,6 +36,24 @@ struct StopRequest {
 // robot's current view of the world).
 struct SyncRequest {};
 
+// Controller -> robot, in virtual time only (docs/robot-protocol.md "Virtual
+// time"): after handling everything sent before, bring your clock to `to_ms`
+// (firing what is due by then), then answer with a ClockReply of this `seq`.
+struct ClockRequest {
+    std::int64_t seq = 0;
+    std::int64_t to_ms = 0;  // the controller's virtual time, ms since its clock's 0
+};
+
+// Robot -> controller: the answer to a ClockRequest, published after every
+// message the robot sent on the way, so the controller has them all.
+struct ClockReply {
+    std::int64_t seq = 0;
+    bool follows = true;                  // false: this robot keeps wall time and cannot follow
+    std::int64_t now_ms = 0;              // the robot's virtual time now
+    std::optional<std::int64_t> next_ms;  // its earliest pending timer, if any
+    std::int64_t published = 0;           // messages it published since its previous reply
+};
+
 // Robot -> controller: presence, heartbeat and what the robot is doing.
 struct StatusMessage {
     std::string robot;
@@ -46,8 +64,8 @@ struct StatusMessage {
     std::int64_t timestamp_ms = 0;
 };
 
-using Message =
-    std::variant<LowCommand, StopRequest, SyncRequest, CommandResult, VariableUpdate, StatusMessage>;
+using Message = std::variant<LowCommand, StopRequest, SyncRequest, CommandResult, VariableUpdate,
+                             StatusMessage, ClockRequest, ClockReply>;
 
 [[nodiscard]] std::string encode(const Message& message);
 // Controller -> staff:

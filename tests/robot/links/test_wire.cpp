@@ -101,9 +101,11 @@ TEST(Wire, MalformedMessagesAreRejectedWithAStableCode) {
 }
 
 TEST(Wire, ReasonsNameTheProblem) {
-    EXPECT_EQ(reason_of(R"({"v":1,"type":"dance"})"),
-              "unknown message type 'dance' (expected command, stop, sync, result, variable or status) "
-              "[robot.wire.unknown-type]");
+    EXPECT_EQ(
+        reason_of(R"({"v":1,"type":"dance"})"),
+        "unknown message type 'dance' (expected command, stop, sync, result, variable, status, clock or "
+        "clock_reply) "
+        "[robot.wire.unknown-type]");
     EXPECT_EQ(reason_of(R"({"v":1,"type":"command","id":"c1","name":"move","args":["a",2]})"),
               "command: args[1] must be a string, got integer [robot.wire.wrong-type]");
     EXPECT_EQ(reason_of(R"({"v":3,"type":"command"})"),
