@@ -47,6 +47,9 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
   // What is typed in the name field, shown as typed ("Ring b") while the action is already named by it (ring_b).
   const [nameDraft, setNameDraft] = useState<{ id: string; text: string } | null>(null);
   const shownName = nameDraft?.id === edge.id ? nameDraft.text : edge.name;
+  // The changes shown, written down as the arrow's own with `change` applied: one click takes a compiled change out.
+  const written = (change: Partial<Edge>): Partial<Edge> =>
+    ({ add: changes.add, delete: changes.del, numeric: changes.numeric.length ? changes.numeric : undefined, ...change });
   const labelOf = (id: string) => states.find((s) => s.id === id)?.label || id;
   // The facts of the two boxes: what a fact picked for this arrow starts with.
   const around = [edge.source, edge.target].flatMap((id) => states.find((s) => s.id === id)?.facts ?? []);
@@ -93,7 +96,7 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
           </div>
         );
       })}
-      {info && !edge.bookkeeping && <HighToLowEditor model={model} action={edge.name} parameters={info.parameters} onChange={onChange} />}
+      {info && !edge.bookkeeping && <HighToLowEditor model={model} action={edge.name} parameters={info.parameters} added={info.add} onChange={onChange} />}
       <label className="check"><input type="checkbox" data-testid="edge-bookkeeping" checked={!!edge.bookkeeping}
         onChange={(e) => onChange(updateEdge(model, edge.id, { bookkeeping: e.target.checked || undefined }))} /> Nothing to send to the robot (bookkeeping: needs no robot commands)</label>
       <label className="check"><input type="checkbox" data-testid="edge-explicit" checked={explicit} disabled={!explicit && changes.pending}
@@ -112,8 +115,10 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
         </>
       ) : (
         <ul className="changes" data-testid="edge-derived-changes" aria-label={`What ${edge.name} changes`}>
-          {changes.add.map((f) => <li key={`a${f}`} className="add">+ {f}</li>)}
-          {changes.del.map((f) => <li key={`d${f}`} className="del">− {f}</li>)}
+          {changes.add.map((f, i) => <li key={`a${f}`} className="add">+ {f}<button className="icon drop" aria-label={`Not ${f}`} title="Not this: write the other changes down"
+            data-testid={`edge-derived-add-drop-${i}`} onClick={() => onChange(updateEdge(model, edge.id, written({ add: changes.add.filter((x) => x !== f) })))} /></li>)}
+          {changes.del.map((f, i) => <li key={`d${f}`} className="del">− {f}<button className="icon drop" aria-label={`Not − ${f}`} title="Not this: write the other changes down"
+            data-testid={`edge-derived-del-drop-${i}`} onClick={() => onChange(updateEdge(model, edge.id, written({ delete: changes.del.filter((x) => x !== f) })))} /></li>)}
           {changes.numeric.map((f) => <li key={`n${f}`} className="num">{f}</li>)}
           {changes.pending && <li className="pending">being checked…</li>}
           {!changes.pending && changes.add.length + changes.del.length + changes.numeric.length === 0 && <li className="empty">changes nothing</li>}
@@ -125,6 +130,9 @@ export function EdgeInspector({ model, edge, compiled, diagnostics, onChange, on
           {/* A fact added here writes the changes down: those shown, and this one. */}
           <FactInput model={model} testId="edge-add-input" around={around} present={changes.add} onAdd={(fact, m) => onChange(updateEdge(m, edge.id,
             { add: changes.add.includes(fact) ? changes.add : [...changes.add, fact], delete: changes.del, numeric: changes.numeric.length ? changes.numeric : undefined }))} />
+          <h4>It also stops being true</h4>
+          <FactInput model={model} testId="edge-del-input" around={around} present={changes.del} label="A fact that stops being true" onAdd={(fact, m) => onChange(updateEdge(m, edge.id,
+            written({ delete: changes.del.includes(fact) ? changes.del : [...changes.del, fact] })))} />
         </>
       )}
       <h4>Numbers it changes</h4>

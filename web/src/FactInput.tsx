@@ -1,7 +1,13 @@
 // A box to type a fact: autocompletes predicates and objects, and offers to
 // declare an unknown predicate on the spot with argument types inferred.
+// Typed in words ("robot at hall"), it lists the whole facts that match and
+// Enter adds the first; words naming a new predicate over known objects
+// ("door open hall") declare it on Enter.
 import { useState } from 'react';
-import { declarePredicate, factProblem, factSuggestions, factWords, formatFact, isSubtype, normaliseFact, pickerDefaults, reusableFacts, type UseCase } from './model';
+import {
+  closePredicate, declarePredicate, factProblem, factSuggestions, factsMatching, factWords, formatFact, isSubtype, newFactFromWords, normaliseFact,
+  pickerDefaults, reusableFacts, typedWords, type Suggestion, type UseCase,
+} from './model';
 
 interface Props {
   model: UseCase;
@@ -26,15 +32,26 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', around
   const [text, setText] = useState('');
   const [active, setActive] = useState(0);
   const [focused, setFocused] = useState(false);
-  const suggestions = text.trim().length > 0 ? factSuggestions(model, text).slice(0, 8) : [];
-  const problem = text.trim().length > 0 ? factProblem(model, text) : null;
+  const words = typedWords(text);
+  // In words: whole facts, each added as it is; else the PDDL completion of the word being typed.
+  const suggestions: (Suggestion & { fact?: string })[] = words
+    ? factsMatching(model, text, around, present).map((f) => ({ label: f, insert: f, detail: factWords(model, f), fact: f }))
+    : text.trim().length > 0 ? factSuggestions(model, text).slice(0, 8) : [];
+  const fresh = words && suggestions.length === 0 ? newFactFromWords(model, text) : null;
+  const typo = fresh ? closePredicate(model, fresh.signature) : null;
+  const problem = text.trim().length > 0 && !(words && suggestions.length > 0) && !fresh ? factProblem(model, text) : null;
   const complete = normaliseFact(text);
 
-  const add = (withModel: UseCase) => {
-    if (!complete) return;
-    onAdd(complete, withModel);
+  const addFact = (fact: string, withModel: UseCase) => {
+    onAdd(fact, withModel);
     setText('');
     setActive(0);
+  };
+  const add = (withModel: UseCase) => {
+    const picked = suggestions[active]?.fact;
+    if (picked) addFact(picked, withModel);
+    else if (fresh) addFact(fresh.fact, declarePredicate(withModel, fresh.signature));
+    else if (complete && !problem) addFact(complete, withModel);
   };
 
   const onKeyDown = (event: React.KeyboardEvent<HTMLInputElement>) => {
@@ -44,13 +61,23 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', around
     else if (event.key === 'Tab' && !event.shiftKey && suggestions.length > 0 && suggestions[active].insert !== text) { setText(suggestions[active].insert); setActive(0); event.preventDefault(); }
     else if (event.key === 'Enter') {
       event.preventDefault();
-      if (!problem) add(model);
+      // A new predicate close to a declared one is a typo until the person says otherwise (the button).
+      if (suggestions[active]?.fact || (fresh && !typo)) add(model);
+      else if (!problem && !fresh) add(model);
       else if (suggestions.length > 0 && text !== suggestions[active].insert) { setText(suggestions[active].insert); setActive(0); }
     } else if (event.key === 'Escape') setText('');
   };
 
   let hint: React.ReactNode = null;
-  if (problem?.kind === 'syntax') hint = <span>Write a fact as <code>(predicate object …)</code>, e.g. <code>(robot_at charging_base)</code>.</span>;
+  if (fresh) {
+    const declared = `${fresh.signature.name}(${fresh.signature.parameters.join(', ')})`;
+    hint = (
+      <span data-testid={`${testId}-new-predicate`}>
+        {typo ? <><b>{fresh.signature.name}</b> is new; did you mean <b>{typo}</b>?{' '}</> : <><b>{fresh.signature.name}</b> is new: Enter declares it.{' '}</>}
+        <button data-testid="declare-predicate" className="link" onClick={() => add(model)}>Declare {declared} and add {fresh.fact}</button>
+      </span>
+    );
+  } else if (problem?.kind === 'syntax') hint = <span>Write a fact as <code>(predicate object …)</code>, e.g. <code>(robot_at charging_base)</code>.</span>;
   else if (problem?.kind === 'unknown-object') hint = <span>There is no object called <b>{problem.object}</b> yet: add it under Objects first.</span>;
   else if (problem?.kind === 'wrong-type') hint = <span data-testid={`${testId}-wrong-type`}><b>{problem.object}</b> is a {problem.type}, and <b>{problem.predicate}</b> takes a {problem.expected} there.</span>;
   else if (problem?.kind === 'arity') hint = <span><b>{problem.predicate}</b> takes {problem.expected} argument(s), not {problem.got}.</span>;
@@ -63,7 +90,7 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', around
         <button
           data-testid="declare-predicate"
           className="link"
-          onClick={() => add(declarePredicate(model, inferred))}
+          onClick={() => { if (complete) addFact(complete, declarePredicate(model, inferred)); }}
         >
           Declare {inferred.name}({inferred.parameters.join(', ')}) and add the fact
         </button>
@@ -95,7 +122,7 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', around
           spellCheck={false}
           autoComplete="off"
         />
-        <button data-testid={`${testId}-add`} disabled={!complete || problem !== null} onClick={() => add(model)}>Add</button>
+        <button data-testid={`${testId}-add`} disabled={!suggestions[active]?.fact && !fresh && (!complete || problem !== null)} onClick={() => add(model)}>Add</button>
       </div>
       {open && (
         <ul className="suggestions" data-testid={listId} id={listId} role="listbox" aria-label="Suggestions">
@@ -107,7 +134,7 @@ export function FactInput({ model, testId, placeholder, label = 'A fact', around
               aria-selected={i === active}
               className={i === active ? 'active' : ''}
               data-testid={`${testId}-suggestion-${s.label}`}
-              onMouseDown={(e) => { e.preventDefault(); setText(s.insert); setActive(0); }}
+              onMouseDown={(e) => { e.preventDefault(); if (s.fact) addFact(s.fact, model); else { setText(s.insert); setActive(0); } }}
             >
               <span>{s.label}</span> <small>{s.detail}</small>
             </li>

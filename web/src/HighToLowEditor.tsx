@@ -8,7 +8,7 @@
 import { useState } from 'react';
 import { isSubtype, type CompiledParameter, type UseCase } from './model';
 import {
-  argumentProblem, expressionOf, move, newCall, newRule, newVariant, sameAction, suggestedLows, templateOf, type Context, type HighRule,
+  argumentProblem, commandNamed, expressionOf, move, newCall, newRule, newVariant, parametersChanged, sameAction, suggestedLows, templateOf, type Context, type HighRule,
 } from './rules';
 import { useCatalogues, useRuleBlock } from './useRules';
 
@@ -16,14 +16,15 @@ interface Props {
   model: UseCase;
   action: string;
   parameters: readonly CompiledParameter[];
+  added?: readonly string[];  // the facts the action's arrow makes true, as compiled: what a console line names
   onChange: (model: UseCase) => void;
 }
 
-export function HighToLowEditor({ model, action, parameters, onChange }: Props) {
+export function HighToLowEditor({ model, action, parameters, added = [], onChange }: Props) {
   const { block, setBlock, stale, current, shown, error, save } = useRuleBlock(model, 'high_to_low', onChange);
   const cats = useCatalogues(model.robot);
   const [asText, setAsText] = useState(false);
-  const context: Context = { catalogues: cats, parameters, objects: model.objects ?? [], isSubtype: (t, a) => isSubtype(model, t, a) };
+  const context: Context = { catalogues: cats, parameters, objects: model.objects ?? [], isSubtype: (t, a) => isSubtype(model, t, a), changed: parametersChanged(parameters, added) };
 
   const head = `${action}(${parameters.map((p) => p.name.replace(/^\?/, '')).join(', ')})`;
   if (asText || (current && !current.ok)) {
@@ -50,7 +51,9 @@ export function HighToLowEditor({ model, action, parameters, onChange }: Props) 
           onSave={(next) => void save(next, rule)} onDelete={() => void save(null, rule)} />
       ))}
       <div className="row">
-        <button data-testid="h2l-add-rule" onClick={() => void save(rules.length === 0 ? newRule(action, parameters, suggestedLows(action, context)) : newVariant(rules[0], context), null)}>
+        <button data-testid="h2l-add-rule" onClick={() => void (rules.length === 0
+          ? save(newRule(action, parameters, suggestedLows(action, context)), null)
+          : save(newVariant(rules[0], context), null, rules[rules.length - 1]))}>
           {rules.length === 0 ? 'Add a rule' : 'Add a variant'}
         </button>
         <button className="link" data-testid="h2l-as-text" onClick={() => setAsText(true)}>Edit as text</button>
@@ -130,10 +133,13 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
           );
         })}
       </ol>
-      <select data-testid={`${id}-add-low`} aria-label="Add a command" value="" onChange={(e) => { if (e.target.value) setLows([...rule.lows, newCall(e.target.value, action, context)]); }}>
-        <option value="">+ command…</option>
-        {cats.lowActions.map((l) => <option key={l.name} value={l.name}>{l.name}({l.parameters.join(', ')}) — {l.description}</option>)}
-      </select>
+      <div className="row">
+        <select data-testid={`${id}-add-low`} aria-label="Add a command" value="" onChange={(e) => { if (e.target.value) setLows([...rule.lows, newCall(e.target.value, action, context)]); }}>
+          <option value="">+ command…</option>
+          {cats.lowActions.map((l) => <option key={l.name} value={l.name}>{l.name}({l.parameters.join(', ')}) — {l.description}</option>)}
+        </select>
+        <CommandByName testId={`${id}-add-low-name`} names={cats.lowActions.map((l) => l.name)} onAdd={(name) => setLows([...rule.lows, newCall(name, action, context)])} />
+      </div>
       <pre className="rule-preview" data-testid={`${id}-preview`} role="figure" aria-label="The rule as text">{rule.text?.trimEnd()}</pre>
     </div>
   );
@@ -162,6 +168,22 @@ function ArgumentInput({ testId, label, type, value, problem, context, onCommit 
         onKeyDown={(e) => { if (e.key === 'Enter') commit(); if (e.key === 'Escape') setDraft(null); }} />
       <datalist id={listId}>{choices.map((c) => <option key={c} value={c} />)}</datalist>
       {problem && <small className="hint error" id={`${testId}-problem`} data-testid={`${testId}-problem`}>{problem}</small>}
+    </span>
+  );
+}
+
+// A command added by typing its name, or the start of it ("fin" for
+// finish_videocall when no other command starts so), and Enter.
+function CommandByName({ testId, names, onAdd }: { testId: string; names: readonly string[]; onAdd: (name: string) => void }) {
+  const [text, setText] = useState('');
+  const found = commandNamed(names, text);
+  const listId = `${testId}-names`;
+  return (
+    <span className="argument">
+      <input data-testid={testId} aria-label="Add a command by name" placeholder="or type its name" list={listId} value={text}
+        aria-invalid={text.trim() !== '' && !found} title={found ? `Enter adds ${found}` : 'a command of the robot'}
+        onChange={(e) => setText(e.target.value)} onKeyDown={(e) => { if (e.key === 'Enter' && found) { onAdd(found); setText(''); } if (e.key === 'Escape') setText(''); }} />
+      <datalist id={listId}>{names.map((n) => <option key={n} value={n} />)}</datalist>
     </span>
   );
 }

@@ -3,6 +3,7 @@
 import { useState } from 'react';
 import { BoxFacts } from './BoxFacts';
 import { FactInput, FactList } from './FactInput';
+import { MissingRules } from './MissingRules';
 import type { Diagnostic } from './api';
 import { EdgeInspector } from './EdgeInspector';
 import { NumberForm, NumberList } from './NumberForm';
@@ -86,6 +87,8 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
           </div>
         </section>
       )}
+
+      <MissingRules model={model} compiled={compiled} onChange={onChange} />
 
       {state && (
         <section className="selected" data-testid="state-inspector">

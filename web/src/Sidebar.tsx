@@ -5,7 +5,7 @@ import { api, CATALOGUE_NAMES, parseCsv, type CatalogueName, type RobotDocument,
 import { CatalogueEditor } from './CatalogueEditor';
 import { sidebarKey, type DiagnosticTarget, type SidebarKind } from './diagnosticTarget';
 import { LowToHighEditor, EventLink } from './LowToHighEditor';
-import { typeTree, type UseCase } from './model';
+import { interruptionCandidates, readObject, readSignature, typeTree, type UseCase } from './model';
 import { useRobotRevision } from './robotRevision';
 
 // What a diagnostic asked the sidebar to show: an entry, or a catalogue row (diagnosticTarget.ts).
@@ -70,20 +70,36 @@ export function Sidebar({ model, robots, onChange, focus }: Props) {
     onChange({ ...model, types: [...types, typeParent ? { name, parent: typeParent } : { name }] });
     setTypeName('');
   };
+  // "charging_base", "hall call", "patient01 patient", "charging_base: point" (declaring the type point).
+  const objectRead = readObject(objectName, typeNames, objectType || typeNames[0]);
   const addObject = () => {
-    const name = objectName.trim().toLowerCase();
-    const type = objectType || typeNames[0];
-    if (!NAME.test(name) || !type || (model.objects ?? []).some((o) => o.name === name)) return;
-    onChange({ ...model, objects: [...(model.objects ?? []), { name, type }] });
+    if (!objectRead || (model.objects ?? []).some((o) => o.name === objectRead.name)) return;
+    const { name, type, newType } = objectRead;
+    onChange({ ...model, types: newType ? [...types, { name: type }] : types, objects: [...(model.objects ?? []), { name, type }] });
     setObjectName('');
   };
   const parseParams = (text: string) => text.split(/[\s,]+/).map((p) => p.trim().toLowerCase()).filter((p) => p.length > 0);
+  // With its argument types in their own field, the name is taken as typed; else the name field
+  // holds the whole declaration: "robot_at(point)" or "robot at point" (readSignature).
+  const readDeclaration = (name: string, params: string) => (params.trim()
+    ? { signature: { name: name.trim().toLowerCase(), parameters: parseParams(params) }, types: [] }
+    : readSignature(name, typeNames));
   const addSignature = (kind: 'predicates' | 'functions', name: string, params: string) => {
-    const n = name.trim().toLowerCase();
-    if (!NAME.test(n) || (model[kind] ?? []).some((p) => p.name === n)) return false;
-    onChange({ ...model, [kind]: [...(model[kind] ?? []), { name: n, parameters: parseParams(params) }] });
+    const read = readDeclaration(name, params);
+    if (!read || !NAME.test(read.signature.name) || (model[kind] ?? []).some((p) => p.name === read.signature.name)) return false;
+    onChange({ ...model, types: read.types.length ? [...types, ...read.types.map((t) => ({ name: t }))] : types, [kind]: [...(model[kind] ?? []), read.signature] });
     return true;
   };
+  // What the entry declares, shown before Enter when it reads as more than a name.
+  const declares = (name: string, params: string) => {
+    const read = params.trim() ? null : readDeclaration(name, params);
+    if (!read || (read.signature.parameters.length === 0 && !/[\s(]/.test(name.trim()))) return null;
+    return `declares ${read.signature.name}(${read.signature.parameters.join(', ')})${read.types.length ? ` and the type${read.types.length > 1 ? 's' : ''} ${read.types.join(', ')}` : ''}`;
+  };
+  const addEvent = (predicate: string) => onChange({ ...model, events: [...(model.events ?? []), { predicate, recovery: 'handlers' }] });
+  const suggestedEvents = interruptionCandidates(model);
+  const predicateDeclares = declares(predicateName, predicateParams);
+  const functionDeclares = declares(functionName, functionParams);
 
   const addPredicate = () => { if (addSignature('predicates', predicateName, predicateParams)) { setPredicateName(''); setPredicateParams(''); } };
   const addFunction = () => { if (addSignature('functions', functionName, functionParams)) { setFunctionName(''); setFunctionParams(''); } };
@@ -149,14 +165,19 @@ export function Sidebar({ model, robots, onChange, focus }: Props) {
             </li>
           ))}
         </ul>
-        {typeNames.length === 0 ? <p className="empty">Add a type first.</p> : (
-          <div className="row">
-            <input data-testid="object-name" placeholder="e.g. charging_base" value={objectName} onChange={(e) => setObjectName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addObject()} />
-            <select data-testid="object-type" value={objectType || typeNames[0]} onChange={(e) => setObjectType(e.target.value)}>
+        {typeNames.length === 0 && <p className="empty">Add a type first, or give it after a colon: <code>charging_base: point</code>.</p>}
+        <div className="row">
+          <input data-testid="object-name" aria-label="New object" placeholder={typeNames.length ? 'e.g. charging_base' : 'e.g. charging_base: point'} value={objectName}
+            onChange={(e) => setObjectName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addObject()} />
+          {typeNames.length > 0 && (
+            <select data-testid="object-type" aria-label="Its type" value={objectType || typeNames[0]} onChange={(e) => setObjectType(e.target.value)}>
               {typeNames.map((t) => <option key={t} value={t}>{t}</option>)}
             </select>
-            <button data-testid="object-add" onClick={addObject}>Add</button>
-          </div>
+          )}
+          <button data-testid="object-add" onClick={addObject}>Add</button>
+        </div>
+        {objectRead && objectName.trim() && (objectRead.newType || objectRead.type !== (objectType || typeNames[0]) || objectRead.name !== objectName.trim().toLowerCase()) && (
+          <small className="help" data-testid="object-preview">declares {objectRead.name}, a {objectRead.type}{objectRead.newType ? ' (a new type)' : ''}</small>
         )}
       </Section>
 
@@ -171,10 +192,11 @@ export function Sidebar({ model, robots, onChange, focus }: Props) {
           ))}
         </ul>
         <div className="row">
-          <input data-testid="predicate-name" aria-label="New predicate name" placeholder="name" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
+          <input data-testid="predicate-name" aria-label="New predicate name" placeholder="name, or robot_at(point)" value={predicateName} onChange={(e) => setPredicateName(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
           <input data-testid="predicate-params" aria-label="Its argument types" placeholder="argument types" value={predicateParams} onChange={(e) => setPredicateParams(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addPredicate()} />
           <button data-testid="predicate-add" onClick={addPredicate}>Add</button>
         </div>
+        {predicateDeclares && <small className="help" data-testid="predicate-preview">{predicateDeclares}</small>}
       </Section>
 
       <Section title={`Functions (${(model.functions ?? []).length})`} testId="section-functions" open={false}>
@@ -192,6 +214,7 @@ export function Sidebar({ model, robots, onChange, focus }: Props) {
           <input data-testid="function-params" aria-label="Its argument types" placeholder="argument types" value={functionParams} onChange={(e) => setFunctionParams(e.target.value)} onKeyDown={(e) => e.key === 'Enter' && addFunction()} />
           <button data-testid="function-add" onClick={addFunction}>Add</button>
         </div>
+        {functionDeclares && <small className="help" data-testid="function-preview">{functionDeclares}</small>}
       </Section>
 
       <Section title={`Interruptions (${(model.events ?? []).length})`} testId="section-events" open={(model.events ?? []).length > 0}>
@@ -213,12 +236,18 @@ export function Sidebar({ model, robots, onChange, focus }: Props) {
             </li>
           ))}
         </ul>
+        {suggestedEvents.length > 0 && (
+          <div className="row fact-reuse" role="group" aria-label="Suggested interruptions">
+            <small>nothing drawn makes these true:</small>
+            {suggestedEvents.map((p) => <button key={p} className="chip" data-testid={`event-suggest-${p}`} title={`Make ${p} an interruption`} onClick={() => addEvent(p)}>{p}</button>)}
+          </div>
+        )}
         <div className="row">
           <select data-testid="event-predicate" value={eventPredicate} onChange={(e) => setEventPredicate(e.target.value)}>
             <option value="">Choose a predicate…</option>
             {(model.predicates ?? []).filter((p) => !(model.events ?? []).some((e) => e.predicate === p.name)).map((p) => <option key={p.name} value={p.name}>{p.name}</option>)}
           </select>
-          <button data-testid="event-add" disabled={!eventPredicate} onClick={() => { onChange({ ...model, events: [...(model.events ?? []), { predicate: eventPredicate, recovery: 'handlers' }] }); setEventPredicate(''); }}>Add</button>
+          <button data-testid="event-add" disabled={!eventPredicate} onClick={() => { addEvent(eventPredicate); setEventPredicate(''); }}>Add</button>
         </div>
       </Section>
       <Section title="When the robot reports (low-to-high rules)" testId="section-low-to-high" open={!!model.rules?.low_to_high}>

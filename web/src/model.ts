@@ -573,3 +573,166 @@ export function factWords(model: UseCase, text: string): string {
   }
   return fact.negated ? `not: ${out}` : out;
 }
+
+// --- facts typed in words ---
+
+// The words of a name: robot_at -> robot, at.
+function nameWords(name: string): string[] {
+  return name.split(/[_\s-]+/).filter((w) => w.length > 0);
+}
+
+// What was typed, as words: "Robot at hall_c" -> robot, at, hall, c. Null when it is PDDL ("(robot_at …"):
+// that keeps the completion of factSuggestions.
+export function typedWords(text: string): string[] | null {
+  if (/^\s*\(/.test(text)) return null;
+  const words = text.toLowerCase().split(/[\s_,]+/).filter((w) => w.length > 0);
+  return words.length > 0 && words.every((w) => /^[a-z0-9-]+$/.test(w)) ? words : null;
+}
+
+// Each typed word starts a word of the fact, in order, the first one a word of the predicate.
+function wordsMatch(typed: readonly string[], predicate: string, args: readonly string[]): boolean {
+  const own = nameWords(predicate);
+  const words = [...own, ...args.flatMap(nameWords)];
+  if (!typed[0] || !own.some((w) => w.startsWith(typed[0]))) return false;
+  let at = 0;
+  for (const t of typed) {
+    while (at < words.length && !words[at].startsWith(t)) at++;
+    if (at === words.length) return false;
+    at++;
+  }
+  return true;
+}
+
+// Every fact of a predicate over the objects that fit, at most `limit`.
+function groundFacts(model: UseCase, signature: Signature, limit: number): string[][] {
+  const fitting = signature.parameters.map((t) => (model.objects ?? []).filter((o) => isSubtype(model, o.type, t)).map((o) => o.name));
+  let out: string[][] = [[]];
+  for (const choices of fitting) {
+    out = out.flatMap((prefix) => choices.map((c) => [...prefix, c])).slice(0, limit);
+  }
+  return out;
+}
+
+// The facts that match words typed ("robot at hall" -> (robot_at hall_announce), (robot_at hall_call)),
+// best first: the one a picker would start with (the objects around), then facts written elsewhere,
+// then the rest; none that `present` holds already. At most `limit`.
+export function factsMatching(model: UseCase, text: string, around: readonly string[] = [], present: readonly string[] = [], limit = 8): string[] {
+  const typed = typedWords(text);
+  if (!typed) return [];
+  const have = new Set(present.map((f) => normaliseFact(f) ?? f));
+  const first: string[] = [];
+  const rest: string[] = [];
+  for (const p of model.predicates ?? []) {
+    const defaults = pickerDefaults(model, p.name, around).join(' ');
+    for (const args of groundFacts(model, p, 500)) {
+      if (!wordsMatch(typed, p.name, args)) continue;
+      const fact = formatFact({ predicate: p.name, args, negated: false });
+      if (have.has(fact)) continue;
+      (args.join(' ') === defaults ? first : rest).push(fact);
+    }
+  }
+  const written = new Set(reusableFacts(model, present, around, 1000));
+  return [...first, ...rest.filter((f) => written.has(f)), ...rest.filter((f) => !written.has(f))].slice(0, limit);
+}
+
+// A fact typed in words over a predicate not declared yet: the objects are read
+// from the end ("in hall patient01 hall announce" -> in_hall, patient01, hall_announce,
+// the longest object name first), the words before them name the predicate.
+// Null when the words hold no new predicate name.
+export function newFactFromWords(model: UseCase, text: string): { fact: string; signature: Signature } | null {
+  const typed = typedWords(text);
+  if (!typed) return null;
+  const objects = new Map((model.objects ?? []).map((o) => [o.name, o.type]));
+  const args: string[] = [];
+  let end = typed.length;
+  while (end > 1) {
+    let found = 0;
+    for (let start = 1; start < end; start++) {
+      if (objects.has(typed.slice(start, end).join('_'))) { found = start; break; }
+    }
+    if (!found) break;
+    args.unshift(typed.slice(found, end).join('_'));
+    end = found;
+  }
+  const name = typed.slice(0, end).join('_');
+  if (!/^[a-z][a-z0-9_-]*$/.test(name) || (model.predicates ?? []).some((p) => p.name === name)) return null;
+  return { fact: formatFact({ predicate: name, args, negated: false }), signature: { name, parameters: args.map((a) => objects.get(a)!) } };
+}
+
+// A declared predicate that `signature` looks like a typo of, or null: the same
+// argument types and a name it starts or within two edits of it (in_call(patient)
+// is not a typo of in_hall(patient, point)).
+export function closePredicate(model: UseCase, signature: Signature): string | null {
+  const name = signature.name;
+  const same = (p: Signature) => p.parameters.length === signature.parameters.length && p.parameters.every((t, i) => t === signature.parameters[i]);
+  const distance = (a: string, b: string) => {
+    let row = Array.from({ length: b.length + 1 }, (_, i) => i);
+    for (let i = 1; i <= a.length; i++) {
+      const next = [i];
+      for (let j = 1; j <= b.length; j++) next.push(Math.min(row[j] + 1, next[j - 1] + 1, row[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1)));
+      row = next;
+    }
+    return row[b.length];
+  };
+  return (model.predicates ?? []).find((p) => same(p) && (p.name.startsWith(name) || distance(p.name, name) <= 2))?.name ?? null;
+}
+
+// --- declarations in one typed entry ---
+
+const DECLARED_NAME = /^[a-z][a-z0-9_-]*$/;
+
+// A predicate (or function) declared in one entry: "robot_at(point, point)", or in words,
+// "robot at point": the last words that are types are its argument types, the words
+// before them its name. Types written in parentheses that do not exist yet are new
+// (`types`), to be declared with it. Null when no name can be read.
+export function readSignature(text: string, types: readonly string[]): { signature: Signature; types: string[] } | null {
+  const t = text.trim().toLowerCase();
+  const call = /^([^()]+)\(([^()]*)\)$/.exec(t);
+  if (call) {
+    const name = call[1].trim().split(/\s+/).join('_');
+    const parameters = call[2].split(/[\s,]+/).filter((p) => p.length > 0);
+    if (!DECLARED_NAME.test(name) || !parameters.every((p) => DECLARED_NAME.test(p))) return null;
+    return { signature: { name, parameters }, types: [...new Set(parameters.filter((p) => !types.includes(p) && p !== 'object'))] };
+  }
+  const words = t.split(/[\s,]+/).filter((w) => w.length > 0);
+  let end = words.length;
+  while (end > 1 && types.includes(words[end - 1])) end--;
+  const name = words.slice(0, end).join('_');
+  return DECLARED_NAME.test(name) ? { signature: { name, parameters: words.slice(end) }, types: [] } : null;
+}
+
+// An object declared in one entry: "patient01: patient" (a type that does not exist yet is new),
+// or in words, "hall call" or "patient01 patient" (a last word that is a type is the object's
+// type, else `fallback`). Null when no name or no type can be read.
+export function readObject(text: string, types: readonly string[], fallback: string | undefined): { name: string; type: string; newType: boolean } | null {
+  const t = text.trim().toLowerCase();
+  const typed = /^(.+?)\s*:\s*([a-z][a-z0-9_-]*)$/.exec(t);
+  const words = (typed ? typed[1] : t).split(/\s+/).filter((w) => w.length > 0);
+  let type = typed?.[2];
+  if (!type && words.length > 1 && types.includes(words[words.length - 1])) type = words.pop();
+  type = type ?? fallback;
+  const name = words.join('_');
+  if (!type || !DECLARED_NAME.test(name)) return null;
+  return { name, type, newType: !types.includes(type) };
+}
+
+// Predicates that something from outside must make true: held in a box that no
+// arrow enters, and made true by no arrow (a target's fact or an explicit
+// addition) nor by the start of a problem. The studio offers them as
+// interruptions (a cancelled call); those that are events already are left out.
+export function interruptionCandidates(model: UseCase): string[] {
+  const states = model.states ?? [];
+  const entered = new Set((model.actions ?? []).map((e) => e.target));
+  const predicateOf = (f: string) => { const fact = parseFact(f); return fact && !fact.negated ? fact.predicate : null; };
+  const made = new Set([
+    ...(model.actions ?? []).flatMap((e) => [...(e.add ?? []), ...(states.find((s) => s.id === e.target)?.facts ?? [])]),
+    ...(model.problems ?? []).flatMap((p) => p.initial ?? []),
+  ].map(predicateOf));
+  const events = new Set((model.events ?? []).map((e) => e.predicate));
+  const out: string[] = [];
+  for (const s of states) {
+    if (entered.has(s.id)) continue;
+    for (const p of (s.facts ?? []).map(predicateOf)) if (p && !made.has(p) && !events.has(p) && !out.includes(p)) out.push(p);
+  }
+  return out;
+}

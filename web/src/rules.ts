@@ -76,6 +76,15 @@ export interface Context {
   parameters: readonly CompiledParameter[];  // the compiled action's, in order
   objects: readonly { name: string; type: string }[];
   isSubtype: (type: string, ancestor: string) => boolean;
+  // The parameters the facts the action makes true are about (parametersChanged); a console line names them.
+  changed?: readonly string[];
+}
+
+// The parameters whose objects the facts an arrow adds mention ("(robot_at hall_announce)" -> point2 of move):
+// what the action is about.
+export function parametersChanged(parameters: readonly CompiledParameter[], added: readonly string[]): string[] {
+  const objects = new Set(added.flatMap((f) => f.replace(/[()]/g, ' ').trim().split(/\s+/).slice(1)));
+  return parameters.filter((p) => objects.has(p.object)).map((p) => p.name.replace(/^\?/, ''));
 }
 
 // What is wrong with an argument for a low-level parameter of type `type`, or null.
@@ -118,12 +127,24 @@ export function defaultArgument(type: string, action: string, context: Context):
   }
   if (type === 'animation' && context.catalogues.animations.length) return [{ kind: 'literal', text: context.catalogues.animations[0], quoted: true }];
   if (type === 'text') {
-    // As Figure 11 prints: the action in capitals, then its last argument.
-    const last = params[params.length - 1];
-    return last ? [{ kind: 'literal', text: `${action.toUpperCase()} `, quoted: true }, { kind: 'parameter', name: last.name, sigil: '$' }]
-      : [{ kind: 'literal', text: action.toUpperCase(), quoted: true }];
+    // As Figure 11 prints: the action in capitals, then what it is about (the parameters of
+    // the facts it makes true), else its last argument.
+    const about = params.filter((p) => context.changed?.includes(p.name));
+    const named = about.length > 0 ? about : params.slice(-1);
+    if (named.length === 0) return [{ kind: 'literal', text: action.toUpperCase(), quoted: true }];
+    return named.flatMap((p, i): Expression => [{ kind: 'literal', text: i === 0 ? `${action.toUpperCase()} ` : ' ', quoted: true }, { kind: 'parameter', name: p.name, sigil: '$' }]);
   }
   return [{ kind: 'literal', text: '', quoted: true }];
+}
+
+// The command a typed name means: the one of that name (any case), else the only one it starts. Null if none or several.
+export function commandNamed(names: readonly string[], text: string): string | null {
+  const t = text.trim().toLowerCase();
+  if (!t) return null;
+  const exact = names.find((n) => n.toLowerCase() === t);
+  if (exact) return exact;
+  const starting = names.filter((n) => n.toLowerCase().startsWith(t));
+  return starting.length === 1 ? starting[0] : null;
 }
 
 export function newCall(name: string, action: string, context: Context): LowCall {
@@ -191,6 +212,20 @@ export function splice(block: string, range: { start?: number; end?: number } | 
   return block.slice(0, range.start) + text + block.slice(range.end);
 }
 
+// Puts a new rule's text on the lines after a rule of the block (a variant beside
+// the rule it varies, where a person reading the block looks for it),
+// every other byte as it was; appended when `after` has no place.
+export function insertAfter(block: string, after: { end?: number } | null, text: string): string {
+  if (!after || after.end === undefined || after.end > block.length) return splice(block, null, text);
+  let at = after.end;
+  if (at > 0 && block[at - 1] !== '\n') {
+    const eol = block.indexOf('\n', at);
+    if (eol < 0) return splice(block, null, text);
+    at = eol + 1;
+  }
+  return block.slice(0, at) + (text.endsWith('\n') ? text : `${text}\n`) + block.slice(at);
+}
+
 // The low-to-high rule that raises an event from a robot variable (Figure 8):
 // If: $call_cancelled is true  add(call_cancelled $patient, state_pddl).
 // Each argument of the event's predicate is the executor's binding of its type.
@@ -209,4 +244,15 @@ export function rulesRaising(rules: readonly LowRule[], predicate: string): LowR
 // The comparisons a variable of this type allows (docs/rules.md, low to high).
 export function comparisonsFor(type: string): string[] {
   return type === 'int' || type === 'float' ? ['is', 'is not', '<', '<=', '>', '>=', '==', '!='] : ['is', 'is not'];
+}
+
+// The rules another use case of the same robot has for an action of this name
+// and number of parameters: the first of `elsewhere` that has some, without
+// their places in that block. Null when none has.
+export function reusedRules(action: string, arity: number, elsewhere: readonly { from: string; rules: readonly HighRule[] }[]): { from: string; rules: HighRule[] } | null {
+  for (const e of elsewhere) {
+    const rules = e.rules.filter((r) => sameAction(r.action, action) && r.parameters.length === arity);
+    if (rules.length > 0) return { from: e.from, rules: rules.map(({ action: a, parameters, conditions, lows }) => ({ action: a, parameters, conditions, lows })) };
+  }
+  return null;
 }

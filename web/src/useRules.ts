@@ -4,7 +4,7 @@ import { useEffect, useState } from 'react';
 import { api, ApiError, parseCsv } from './api';
 import type { UseCase } from './model';
 import { useRobotRevision } from './robotRevision';
-import { catalogues, splice, type Catalogues, type HighRule, type LowRule, type ReadRules } from './rules';
+import { catalogues, insertAfter, splice, type Catalogues, type HighRule, type LowRule, type ReadRules } from './rules';
 
 const EMPTY: Catalogues = { lowActions: [], speechTypes: [], speechIds: [], animations: [], variables: [] };
 
@@ -43,13 +43,14 @@ export function useRuleBlock(model: UseCase, key: 'high_to_low' | 'low_to_high',
   const [saving, setSaving] = useState(false);
   const [error, setError] = useState('');
   const setBlock = (text: string) => onChange({ ...model, rules: { ...model.rules, [key]: text } });
-  const save = async (rule: HighRule | LowRule | null, at: { start?: number; end?: number } | null) => {
+  // `after`: a new rule goes on the lines after this one rather than at the end of the block.
+  const save = async (rule: HighRule | LowRule | null, at: { start?: number; end?: number } | null, after: { end?: number } | null = null) => {
     setSaving(true);
     try {
       let text = '';
       if (rule) text = (await api.writeRules({ [key]: [rule] }))[key][0];
       setError('');
-      setBlock(splice(block, at, text));
+      setBlock(after && !at ? insertAfter(block, after, text) : splice(block, at, text));
     } catch (e) {
       setError(e instanceof ApiError ? e.message : 'the rule could not be written');
     } finally {

@@ -101,6 +101,21 @@ describe('edge inspector', () => {
     expect(latest()!.actions!.find((a) => a.id === 'go_to_hall')!.add).toEqual(['(robot_at hall_announce)']);
   });
 
+  it('× on a compiled change writes the others down without it, in one click', async () => {
+    const user = userEvent.setup();
+    const { latest, first } = await inspect(example('announcer'), 'go_to_hall');
+    const compiled = first.compiled.get('go_to_hall')!;
+    expect(compiled.delete).toEqual(['(robot_at charging_base)']);
+    const shown = screen.getByRole('list', { name: 'What move changes' });
+    await user.click(within(shown).getByRole('button', { name: 'Not − (robot_at charging_base)' }));
+    const edge = latest()!.actions!.find((a) => a.id === 'go_to_hall')!;
+    expect({ add: edge.add, delete: edge.delete, numeric: edge.numeric }).toEqual({ add: compiled.add, delete: [], numeric: undefined });
+    // What the arrow now compiles to: the change taken out is gone, the rest as before.
+    const recompiled = (await compile('announcer', latest()!)).compiled.get('go_to_hall')!;
+    expect({ add: recompiled.add, delete: recompiled.delete }).toEqual({ add: compiled.add, delete: [] });
+    expect(items(await screen.findByRole('list', { name: 'Becomes true' }))).toEqual(['(robot_at hall_announce)×']);
+  });
+
   it('a numeric change on the reminder writes the shown facts down with it', async () => {
     const user = userEvent.setup();
     const base = example('reminder');

@@ -93,6 +93,50 @@ describe('typed fact', () => {
   });
 });
 
+describe('fact typed in words', () => {
+  it('lists the whole facts the words start, the objects of the box first, and Enter adds the first', async () => {
+    const user = userEvent.setup();
+    const onAdd = vi.fn();
+    render(<FactInput model={videocall} testId="fact" label="A fact of the box" around={['(robot_at hall_call)']} onAdd={onAdd} />);
+    const input = screen.getByRole('combobox', { name: 'A fact of the box' });
+    await user.type(input, 'robot at');
+    expect(options().map((o) => o.querySelector('span')?.textContent)).toEqual(
+      ['(robot_at hall_call)', '(robot_at charging_base)', '(robot_at hall_announce)', '(robot_at hall_tv)']);
+    expect(within(selected()!).getByText('robot at hall call')).toBeTruthy();
+    await user.type(input, ' hall t');
+    expect(options().map((o) => o.querySelector('span')?.textContent)).toEqual(['(robot_at hall_tv)']);
+    await user.keyboard('{Enter}');
+    expect(onAdd).toHaveBeenCalledWith('(robot_at hall_tv)', videocall);
+    expect(input).toHaveProperty('value', '');
+    // A click on a listed fact adds it too.
+    await user.type(input, 'patient det');
+    await user.click(screen.getByRole('option', { name: /patient_detected patient01/ }));
+    expect(onAdd).toHaveBeenLastCalledWith('(patient_detected patient01)', videocall);
+  });
+
+  it('words naming a new predicate over known objects declare it on Enter, with the types of the objects', async () => {
+    const user = userEvent.setup();
+    const { input, onAdd } = renderInput();
+    await user.type(input, 'tv on hall tv');
+    expect(screen.getByText(/is new: Enter declares it/)).toBeTruthy();
+    expect(screen.getByRole('button', { name: 'Declare tv_on(point) and add (tv_on hall_tv)' })).toBeTruthy();
+    await user.keyboard('{Enter}');
+    const [fact, model] = onAdd.mock.calls[0];
+    expect(fact).toBe('(tv_on hall_tv)');
+    expect(model.predicates.find((p: { name: string }) => p.name === 'tv_on')).toEqual({ name: 'tv_on', parameters: ['point'] });
+  });
+
+  it('a new name close to a declared predicate is a typo: Enter does not declare it, the button still can', async () => {
+    const user = userEvent.setup();
+    const { input, onAdd } = renderInput();
+    await user.type(input, 'robot af hall tv{Enter}');
+    expect(onAdd).not.toHaveBeenCalled();
+    expect(screen.getByText(/did you mean/).textContent).toContain('robot_at');
+    await user.click(screen.getByRole('button', { name: 'Declare robot_af(point) and add (robot_af hall_tv)' }));
+    expect(onAdd).toHaveBeenCalledTimes(1);
+  });
+});
+
 describe('fact picker', () => {
   it('offers only objects of the right type, reads the fact in words, and adds it on Enter', async () => {
     const user = userEvent.setup();

@@ -155,6 +155,29 @@ describe('high-to-low editor', () => {
     expect(await rule('Rule 2: when point1 is charging_base')).toBeTruthy();
   });
 
+  it('a variant goes right after the rule it varies, before the next action\'s rules', async () => {
+    const user = userEvent.setup();
+    const { rule, block } = await editAction(example('announcer'), 'announce_menu');
+    await rule('Rule 1: always');
+    await user.click(screen.getByRole('button', { name: 'Add a variant' }));
+    expect(await rule('Rule 2: when point is charging_base')).toBeTruthy();
+    const text = block();
+    expect(text.indexOf('High: say_menu(point), $point is charging_base')).toBeGreaterThan(text.indexOf('High: say_menu(point)\n'));
+    expect(text.indexOf('High: say_menu(point), $point is charging_base')).toBeLessThan(text.indexOf('High: play_sound(point1)'));
+  });
+
+  it('a command is added by typing its name, or the only one its start names, and Enter', async () => {
+    const user = userEvent.setup();
+    const { rule } = await editAction(example('announcer'), 'notify_arrival');
+    const card = await rule('Rule 1: always');
+    const byName = within(card).getByRole('combobox', { name: 'Add a command by name' });
+    await user.type(byName, 'play');  // playSound and play_sound: not yet one
+    expect(byName.getAttribute('aria-invalid')).toBe('true');
+    await user.type(byName, 's{Enter}');
+    await previewShows(await rule('Rule 1: always'), 'playSound()\n        playSound()');
+    expect(byName).toHaveProperty('value', '');
+  });
+
   it('rules that do not read are shown and edited as text, byte for byte', async () => {
     const broken = 'High: move(point1, point2\nLows: print("MOVE")\n';
     const model = { ...example('announcer'), rules: { high_to_low: broken } };
