@@ -4,14 +4,17 @@
 //   node e2e/build.e2e.mjs --optio ../build/src/cli/optio [--keep]
 // - the announcer, drawn with the canvas gestures (a drag to an empty place
 //   makes the next box, a drag onto a box connects it, titles typed in place),
-//   facts picked from lists, its Figure 11 rules written with the rule editor:
+//   facts typed in words ("robot at charging base": the first one of a
+//   predicate declares it) or offered again in one click, its Figure 11 rules
+//   suggested for every action at once, then edited with the rule editor:
 //   Figure 10's plan, rules equivalent to the example's, Figure 11's commands
 //   sent by `optio run --robot sim`;
 // - the videocall with its rules, the call-cancelled event linked to the
 //   robot's variable and its handler: Figure 12's plan, rules equivalent to
 //   the example's, and the paper's cancellation scenario replans and ends at the base.
-// No PDDL is typed. The counts are printed; screenshots go to web/test-output/build/.
-import { cpSync, existsSync, readFileSync, rmSync } from 'node:fs';
+// No PDDL is typed: names, words of facts and the rules' texts. The counts are
+// printed; screenshots go to web/test-output/build/.
+import { cpSync, existsSync, readFileSync, rmSync, unlinkSync } from 'node:fs';
 import { join } from 'node:path';
 import {
   actionCounter, assert, assertCancellationEndsAtBase, commandsSent, lowToHighRules, finish, launchChromium, refreshed, rulesByPlace, sameLines, scratchProject, screenshot, screenshotsTo,
@@ -43,13 +46,18 @@ async function main() {
     browser = await launchChromium();
     const { page, pageErrors, post } = await studioPage(browser, base);
     page.on('dialog', (dialog) => void dialog.accept());
+    // High-to-low rules compared by place, grouped by action: an action's rules keep their order
+    // (it breaks ties between equally specific rules, docs/rules.md), the order between actions means nothing.
+    const rulesOf = async (text) => (await rulesByPlace(post, text)).map((r, i) => ({ r, i, action: JSON.parse(r).action.toLowerCase() }))
+      .sort((x, y) => x.action.localeCompare(y.action) || x.i - y.i).map((x) => x.r);
     const saved = async (id) => (await (await fetch(`${base}api/usecases/${id}`)).json()).model;
     // The paper's example, beside the one built, to compare with: its rules block and the commands it sends.
     const paper = (id) => {
       cpSync(join(repo, 'examples', 'usecases', `${id}.yaml`), join(project, 'usecases', `paper_${id}.yaml`));
       const text = readFileSync(join(repo, 'examples', 'usecases', `${id}.yaml`), 'utf8');
       const block = (key) => (text.match(new RegExp(`\\n {2}${key}: \\|\\n((?: {4}.*\\n)*)`))?.[1] ?? '').replace(/^ {4}/gm, '');
-      return { file: `usecases/paper_${id}.yaml`, highToLow: block('high_to_low'), lowToHigh: block('low_to_high') };
+      // Taken out again once compared: the use cases built next must not find the paper's rules in the project.
+      return { file: `usecases/paper_${id}.yaml`, highToLow: block('high_to_low'), lowToHigh: block('low_to_high'), remove: () => unlinkSync(join(project, 'usecases', `paper_${id}.yaml`)) };
     };
 
     // Where a box is on the screen, once the canvas stops moving (it refits after each new box).
@@ -100,18 +108,35 @@ async function main() {
           await ui.keys(action);
           return (await edgeIds()).find((e) => !edgesBefore.has(e));
         },
-        // A fact added through the fact input `input` without typing: with one click when it is
-        // offered again (written elsewhere already), else picked from the lists, each object
-        // chosen only where the picker does not start with it.
+        // A fact added through the fact input `input`: with one click when it is offered again
+        // (written elsewhere already), else typed in words ("robot at charging base", no PDDL)
+        // and Enter, once the input shows that Enter adds this fact (the first listed, or the
+        // fact of a predicate it declares). One typed entry.
         async fact(input, text) {
           const [predicate, ...args] = text.replace(/[()]/g, '').trim().split(/\s+/);
           const again = tid(`${input}-reuse-${[predicate, ...args].join('-')}`);
           if (await page.$(again)) { count.actions += 1; await page.click(again); return; }
-          await ui.select(`${input}-pick-predicate`, predicate);
-          for (let i = 0; i < args.length; i++) {
-            if ((await page.inputValue(tid(`${input}-pick-arg-${i}`))) !== args[i]) await ui.select(`${input}-pick-arg-${i}`, args[i]);
-          }
-          await ui.click(`${input}-pick-add`);
+          const words = [predicate, ...args].join(' ').replace(/_/g, ' ');
+          count.actions += 1;
+          count.typed.push(words);
+          await page.fill(tid(input), words);
+          await waitFor(`"${words}" to add ${text}`, async () => {
+            const first = await page.$(`${tid(`${input}-suggestions`)} li[aria-selected="true"] span`);
+            if (first) return (await first.textContent()) === text;
+            const declares = await page.$(tid(`${input}-new-predicate`));
+            return declares !== null && (await declares.textContent()).includes(`Enter declares it. Declare ${predicate}(`) && (await declares.textContent()).endsWith(`add ${text}`);
+          });
+          await page.press(tid(input), 'Enter');
+          await waitFor(`${input} emptied`, async () => (await page.inputValue(tid(input))) === '');
+        },
+        // The × of a change the arrow shows as compiled: the others are written down without it.
+        async dropDerived(kind, fact) {
+          const shown = () => page.$$eval(`${tid('edge-derived-changes')} li.${kind}`, (lis) => lis.map((li) => li.textContent.replace(/^[+−] /, '').trim()));
+          // A new arrow's changes show once the studio has compiled it.
+          await waitFor(`${fact} shown as a change`, async () => (await shown()).includes(fact));
+          const i = (await shown()).indexOf(fact);
+          await ui.click(`edge-derived-${kind}-drop-${i}`);
+          await page.waitForSelector(tid('edge-add-facts'));
         },
         async selectBox(id) { count.actions += 1; await page.click(`${tid(`state-box-${id}`)} .state-title`); await page.waitForSelector(tid('state-inspector')); },
         async selectArrow(id) { await ui.click(`edge-label-${id}`); await page.waitForSelector(tid('edge-inspector')); },
@@ -130,16 +155,15 @@ async function main() {
       return page.$$eval(`${tid('plan-list')} li code`, (items) => items.map((i) => i.textContent.trim()));
     };
 
-    // Figure 11's move: the plain rule with its print retyped, and the variant for the way back to the base.
+    // Figure 11's move, from its suggested rule: the print retyped, and the variant for the way back to the base.
     const moveRules = async (b, edge) => {
       await b.selectArrow(edge);
-      await b.ui.click('h2l-add-rule');
       await waitPreview(0, 'move($point2)');
       await b.ui.type('h2l-rule-0-low-0-arg-0', 'MOVE TO $point2');
       await waitPreview(0, 'print("MOVE TO " + $point2)');
       await b.ui.click('h2l-add-rule');
       await waitPreview(1, '$point2 is charging_base');
-      await b.ui.select('h2l-rule-1-add-low', 'say');
+      await b.ui.type('h2l-rule-1-add-low-name', 'say');
       await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
       await b.ui.type('h2l-rule-1-low-2-arg-0', 'rest');
       await waitPreview(1, 'say("rest")');
@@ -156,13 +180,11 @@ async function main() {
       await a.ui.type('new-usecase-name', 'announcer');
       await page.waitForSelector(tid('canvas-empty'));
       assert((await page.inputValue(tid('robot-select'))) === 'clarc', 'the only robot is picked');
-      await a.ui.type('type-name', 'point');
-      for (const o of ['charging_base', 'hall_announce']) await a.ui.type('object-name', o);
-      for (const p of ['robot_at', 'sound_played', 'menu_said']) {
-        await a.ui.fill('predicate-name', p);
-        await a.ui.type('predicate-params', 'point');
-      }
-      await waitFor('three predicates', async () => (await page.$$(`${tid('predicate-list')} li`)).length === 3);
+      // The type comes with the first object; each predicate comes with the first fact that uses it.
+      await a.ui.type('object-name', 'charging_base: point');
+      await a.ui.type('object-name', 'hall_announce');
+      await waitFor('two objects', async () => (await page.$$(`${tid('object-list')} li`)).length === 2);
+      assert((await page.textContent(tid('type-list'))).includes('point'), 'the type point declared with charging_base');
       await refreshed(page);
       await screenshot(page, 'announcer-vocabulary');
       a.report('vocabulary');
@@ -188,6 +210,7 @@ async function main() {
       await waitFor('say_menu adds menu_said', async () => (await page.textContent(tid('edge-add-facts'))).includes('(menu_said hall_announce)'));
       ids.goBack = await a.connect(ids.menu, ids.base, 'move');
       await waitFor('four arrows', async () => (await page.$$('.react-flow__edge')).length === 4);
+      sameLines(await page.$$eval(`${tid('predicate-list')} li code`, (cs) => cs.map((c) => c.textContent)), ['robot_at(point)', 'sound_played(point)', 'menu_said(point)'], 'the predicates declared by the facts typed');
       // No start yet: no warning that the actions can never apply (they would, once a start is set).
       await refreshed(page);
       await page.waitForSelector(`${tid('diagnostics')} [data-code="compiler.missing-rule"]`);
@@ -209,18 +232,17 @@ async function main() {
     });
 
     await step('announcer: Figure 11 with the rule editor', async () => {
+      // One rule for each action, suggested; say_menu's is Figure 11's as it is.
+      await a.ui.click('missing-rules-write');
+      await waitFor('every arrow with a rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);
       await moveRules(a, ids.goHall);
-      await a.selectArrow(ids.sayMenu);
-      await a.ui.click('h2l-add-rule');
-      await waitPreview(0, 'say("menu")');
       await a.selectArrow(ids.notify);
-      await a.ui.click('h2l-add-rule');
       await waitPreview(0, 'play_sound()');
       await a.ui.type('h2l-rule-0-low-0-arg-0', 'PLAY_SOUND');
       await waitPreview(0, 'print("PLAY_SOUND")');
       await a.ui.click('h2l-rule-0-low-1-remove');
       await waitFor('play_sound removed', async () => !(await preview(0)).includes('play_sound()'));
-      await a.ui.select('h2l-rule-0-add-low', 'playSound');
+      await a.ui.type('h2l-rule-0-add-low-name', 'playSound');
       await waitPreview(0, 'playSound()');
       await waitFor('no arrow left without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);
       await a.ui.shortcut('Control+s');
@@ -236,10 +258,11 @@ async function main() {
       const allIds = [...ours.states.map((x) => x.id), ...ours.actions.map((x) => x.id)];
       sameLines(allIds, ['at_the_charging_base', 'in_the_hall', 'arrival_announced', 'menu_announced_ready_to_leave',
         'move_at_the_charging_base', 'play_sound_in_the_hall', 'say_menu_arrival_announced', 'move_menu_announced_ready_to_leave'], 'the ids saved');
-      sameLines(await rulesByPlace(post, ours.rules.high_to_low), await rulesByPlace(post, theirs.highToLow), 'the announcer rules, parameters by place');
+      sameLines(await rulesOf(ours.rules.high_to_low), await rulesOf(theirs.highToLow), 'the announcer rules, parameters by place');
       const sent = commandsSent(optio, project, 'usecases/announcer.yaml');
       assert(sent.length === 9, `Figure 11's nine commands, got ${JSON.stringify(sent)}`);
       sameLines(sent, commandsSent(optio, project, theirs.file), 'the commands of the paper\'s announcer');
+      theirs.remove();
     });
 
     // ------------------------------------------------------------------ videocall
@@ -253,12 +276,6 @@ async function main() {
       await v.ui.click(`${list}-remove-${i}`);
       await waitFor(`${fact} taken out`, async () => !(await page.$$eval(`${tid(list)} li code`, (codes) => codes.map((c) => c.textContent.trim()))).includes(fact));
     };
-    // "Set the changes myself" on the selected arrow, once its compiled changes are in.
-    const explicit = async () => {
-      await waitFor('the compiled changes', async () => !(await page.isDisabled(tid('edge-explicit'))));
-      await v.ui.click('edge-explicit');
-      await page.waitForSelector(tid('edge-add-input'));
-    };
     const newBox = async (label, facts) => {
       const before = new Set(await boxIds());
       await v.ui.type('state-label', label);
@@ -268,24 +285,17 @@ async function main() {
       await waitFor(`the facts of ${label}`, async () => (await factsOf(id)).length === facts.length);
       return id;
     };
+    const sameSet = (actual, expected) => actual.length === expected.length && expected.every((x) => actual.includes(x));
+    const listed = (list) => page.$$eval(`${tid(list)} li code`, (codes) => codes.map((c) => c.textContent.trim()));
 
     await step('videocall: vocabulary', async () => {
       await v.ui.clickAt('a.brand');
       await page.waitForSelector(tid('home'));
       await v.ui.type('new-usecase-name', 'videocall');
       await page.waitForSelector(tid('canvas-empty'));
-      for (const t of ['point', 'patient']) await v.ui.type('type-name', t);
-      for (const o of ['charging_base', 'hall_announce', 'hall_call']) await v.ui.type('object-name', o);
-      await v.ui.select('object-type', 'patient');
-      await v.ui.type('object-name', 'patient01');
-      await v.ui.type('predicate-name', 'robot_free');
-      const signatures = [['robot_at', 'point'], ['current_patient', 'patient'], ['in_hall', 'patient point'], ['call_room', 'point'],
-        ...['patient_called', 'patient_detected', 'patient_identified', 'in_call', 'call_finished', 'attended', 'call_cancelled'].map((p) => [p, 'patient'])];
-      for (const [p, params] of signatures) {
-        await v.ui.fill('predicate-name', p);
-        await v.ui.type('predicate-params', params);
-      }
-      await waitFor('twelve predicates', async () => (await page.$$(`${tid('predicate-list')} li`)).length === 12);
+      // Each type comes with its first object, each predicate with its first fact.
+      for (const o of ['charging_base: point', 'hall_announce', 'hall_call', 'patient01: patient']) await v.ui.type('object-name', o);
+      await waitFor('four objects', async () => (await page.$$(`${tid('object-list')} li`)).length === 4);
       await screenshot(page, 'videocall-vocabulary');
       v.report('vocabulary');
     });
@@ -299,24 +309,21 @@ async function main() {
       await hasFact(vc.searching, '(in_hall patient01 hall_announce)');
       // The move changes where the robot is, nothing else: the patient's facts hold already.
       await v.selectArrow(vc.goHall);
-      await explicit();
-      await removeListed('edge-add-facts', '(current_patient patient01)');
+      await v.dropDerived('add', '(current_patient patient01)');
       await removeListed('edge-add-facts', '(in_hall patient01 hall_announce)');
-      ({ id: vc.called, edge: vc.call } = await v.next(vc.searching, 160, 0, 'Patient called, leaving the hall', 'call_patient'));
-      await v.ui.click('state-facts-remove-3');
-      await v.ui.click('state-facts-remove-2');
-      await waitFor('the patient\'s facts left out', async () => (await factsOf(vc.called)).length === 2);
-      await v.selectArrow(vc.call);
+      vc.called = await newBox('Patient called, leaving the hall', ['(robot_at hall_announce)', '(robot_free)']);
+      vc.call = await v.connect(vc.searching, vc.called, 'call_patient');
       await v.fact('edge-add-input', '(patient_called patient01)');
+      await waitFor('call_patient adds patient_called', async () => (await listed('edge-add-facts')).includes('(patient_called patient01)'));
       vc.room = await newBox('In the call room with the patient', ['(patient_called patient01)', '(robot_at hall_call)', '(call_room hall_call)']);
       await hasFact(vc.room, '(call_room hall_call)');
       vc.goRoom = await v.connect(vc.called, vc.room, 'move');
-      await explicit();
-      await removeListed('edge-add-facts', '(patient_called patient01)');
-      await removeListed('edge-add-facts', '(call_room hall_call)');
+      // Two moves that do different things: the offered fix makes this one change what the first does.
+      await page.waitForSelector(tid('conflict-match'));
+      await v.ui.click('conflict-match');
+      await waitFor('the second move changes only where the robot is', async () => sameSet(await listed('edge-add-facts'), ['(robot_at hall_call)']));
       vc.detected = await newBox('Patient detected', ['(patient_detected patient01)']);
       vc.detect = await v.connect(vc.room, vc.detected, 'detect_patient');
-      await explicit();
       await v.fact('edge-del-input', '(robot_free)');
       vc.identified = await newBox('Patient identified', ['(patient_identified patient01)']);
       vc.identify = await v.connect(vc.detected, vc.identified, 'identify_patient');
@@ -324,12 +331,10 @@ async function main() {
       vc.start = await v.connect(vc.identified, vc.inCall, 'start_videocall');
       vc.finished = await newBox('Call finished', ['(call_finished patient01)']);
       vc.finish = await v.connect(vc.inCall, vc.finished, 'finish_videocall');
-      await explicit();
       await v.fact('edge-del-input', '(in_call patient01)');
       vc.ready = await newBox('Ready to go back', ['(robot_at hall_call)', '(robot_free)']);
       vc.bye = await v.connect(vc.finished, vc.ready, 'say_bye');
-      await explicit();
-      await removeListed('edge-add-facts', '(robot_at hall_call)');
+      await v.dropDerived('add', '(robot_at hall_call)');
       await v.fact('edge-add-input', '(attended patient01)');
       vc.goBack = await v.connect(vc.ready, vc.base, 'move');
       await screenshot(page, 'videocall-call-drawn');
@@ -338,20 +343,21 @@ async function main() {
 
     await step('videocall: the cancellation, its event linked to the robot\'s variable', async () => {
       vc.cancelled = await newBox('Call cancelled', ['(call_cancelled patient01)']);
-      ({ id: vc.abandoned, edge: vc.cancel } = await v.next(vc.cancelled, 160, 0, 'Call abandoned, robot free', 'cancel_call'));
-      await v.ui.click('state-facts-remove-0');
-      await v.fact('fact-input', '(attended patient01)');
-      await v.fact('fact-input', '(robot_free)');
-      await hasFact(vc.abandoned, '(robot_free)');
-      await v.selectArrow(vc.cancel);
-      await explicit();
+      vc.abandoned = await newBox('Call abandoned, robot free', ['(attended patient01)', '(robot_free)']);
+      vc.cancel = await v.connect(vc.cancelled, vc.abandoned, 'cancel_call');
       await v.fact('edge-del-input', '(call_cancelled patient01)');
       await v.fact('edge-del-input', '(in_call patient01)');
+      await waitFor('cancel_call deletes both', async () => sameSet(await listed('edge-del-facts'), ['(call_cancelled patient01)', '(in_call patient01)']));
+      // Nothing drawn makes call_cancelled true: the studio offers it as an interruption.
       await v.ui.clickAt(`${tid('section-events')} summary`);
-      await v.ui.select('event-predicate', 'call_cancelled');
-      await v.ui.click('event-add');
+      await v.ui.click('event-suggest-call_cancelled');
       await v.ui.click('event-link-add-call_cancelled');
       await waitFor('the link shown', async () => (await page.textContent(tid('event-link-call_cancelled'))).includes('$call_cancelled is true'));
+      await waitFor('twelve predicates', async () => (await page.$$(`${tid('predicate-list')} li`)).length === 12);
+      sameLines(await page.$$eval(`${tid('predicate-list')} li code`, (cs) => cs.map((c) => c.textContent)), [
+        'robot_at(point)', 'robot_free()', 'current_patient(patient)', 'in_hall(patient, point)', 'patient_called(patient)', 'call_room(point)',
+        'patient_detected(patient)', 'patient_identified(patient)', 'in_call(patient)', 'call_finished(patient)', 'attended(patient)', 'call_cancelled(patient)',
+      ], 'the predicates declared by the facts typed');
       await screenshot(page, 'videocall-cancellation');
       v.report('cancellation and event');
     });
@@ -369,34 +375,26 @@ async function main() {
     });
 
     await step('videocall: its rules with the rule editor', async () => {
-      await moveRules(v, vc.goHall);
+      // One rule for each action: move's are the announcer's (same robot, same action), the others suggested.
+      await v.ui.click('missing-rules-write');
+      await waitFor('every arrow with a rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);
+      assert((await page.textContent(tid('missing-rules-note'))).includes('move (from announcer)'), 'move\'s rules taken from the announcer');
       await v.selectArrow(vc.call);
-      await v.ui.click('h2l-add-rule');
       await waitPreview(0, 'say("call_patient")');
       await v.ui.type('h2l-rule-0-low-0-arg-0', 'CALL_PATIENT $patient1 IN $point1');
       await waitPreview(0, '" IN " + $point1');
-      await v.ui.select('h2l-rule-0-add-low', 'say');
+      await v.ui.type('h2l-rule-0-add-low-name', 'say');
       await waitFor('say added', async () => (await page.$(tid('h2l-rule-0-low-2-arg-0'))) !== null);
       await v.ui.type('h2l-rule-0-low-2-arg-0', 'follow_me');
       await waitPreview(0, 'say("follow_me")');
-      await v.selectArrow(vc.detect);
-      await v.ui.click('h2l-add-rule');
-      await waitPreview(0, 'detect_person()');
-      await v.ui.type('h2l-rule-0-low-0-arg-0', 'DETECT_PATIENT $patient1');
-      await waitPreview(0, 'print("DETECT_PATIENT " + $patient1)');
-      for (const [edge, low] of [[vc.identify, 'identify_person($patient1)'], [vc.start, 'start_videocall($patient1)'], [vc.finish, 'finish_videocall()'], [vc.bye, 'say("bye")']]) {
-        await v.selectArrow(edge);
-        await v.ui.click('h2l-add-rule');
-        await waitPreview(0, low);
-      }
+      // detect_patient, identify_patient, start_videocall, finish_videocall and say_bye: as suggested.
       await v.selectArrow(vc.cancel);
-      await v.ui.click('h2l-add-rule');
       await waitPreview(0, 'print(');
       await v.ui.type('h2l-rule-0-low-0-arg-0', 'CALL CANCELLED $patient1');
       await waitPreview(0, 'print("CALL CANCELLED " + $patient1)');
-      await v.ui.select('h2l-rule-0-add-low', 'finish_videocall');
+      await v.ui.type('h2l-rule-0-add-low-name', 'finish_videocall');
       await waitPreview(0, 'finish_videocall()');
-      await v.ui.select('h2l-rule-0-add-low', 'say');
+      await v.ui.type('h2l-rule-0-add-low-name', 'say');
       await waitFor('say added', async () => (await page.$(tid('h2l-rule-0-low-2-arg-0'))) !== null);
       await v.ui.type('h2l-rule-0-low-2-arg-0', 'call_cancelled');
       await waitPreview(0, 'say("call_cancelled")');
@@ -410,9 +408,10 @@ async function main() {
     await step('videocall: the saved rules are the example\'s; the cancellation replans and ends at the base', async () => {
       const ours = await saved('videocall');
       const theirs = paper('videocall');
-      sameLines(await rulesByPlace(post, ours.rules.high_to_low), await rulesByPlace(post, theirs.highToLow), 'the videocall rules, parameters by place');
+      sameLines(await rulesOf(ours.rules.high_to_low), await rulesOf(theirs.highToLow), 'the videocall rules, parameters by place');
       sameLines(await lowToHighRules(post, ours.rules.low_to_high), await lowToHighRules(post, theirs.lowToHigh), 'the low-to-high rule is Figure 8');
       assertCancellationEndsAtBase(optio, repo, project, 'usecases/videocall.yaml');
+      theirs.remove();
     });
 
     // Not counted: the rest of the canvas frictions of issue 14, on the videocall just built.
