@@ -163,9 +163,7 @@ async function main() {
       await waitPreview(0, 'print("MOVE TO " + $point2)');
       await b.ui.click('h2l-add-rule');
       await waitPreview(1, '$point2 is charging_base');
-      await b.ui.type('h2l-rule-1-add-low-name', 'say');
-      await waitFor('say added', async () => (await page.$(tid('h2l-rule-1-low-2-arg-0'))) !== null);
-      await b.ui.type('h2l-rule-1-low-2-arg-0', 'rest');
+      await b.ui.type('h2l-rule-1-add-low-name', 'say rest');
       await waitPreview(1, 'say("rest")');
       await b.ui.click('h2l-rule-1-low-2-up');
       await waitPreview(1, 'say("rest")\n        move($point2)');
@@ -383,9 +381,7 @@ async function main() {
       await waitPreview(0, 'say("call_patient")');
       await v.ui.type('h2l-rule-0-low-0-arg-0', 'CALL_PATIENT $patient1 IN $point1');
       await waitPreview(0, '" IN " + $point1');
-      await v.ui.type('h2l-rule-0-add-low-name', 'say');
-      await waitFor('say added', async () => (await page.$(tid('h2l-rule-0-low-2-arg-0'))) !== null);
-      await v.ui.type('h2l-rule-0-low-2-arg-0', 'follow_me');
+      await v.ui.type('h2l-rule-0-add-low-name', 'say follow_me');
       await waitPreview(0, 'say("follow_me")');
       // detect_patient, identify_patient, start_videocall, finish_videocall and say_bye: as suggested.
       await v.selectArrow(vc.cancel);
@@ -394,9 +390,7 @@ async function main() {
       await waitPreview(0, 'print("CALL CANCELLED " + $patient1)');
       await v.ui.type('h2l-rule-0-add-low-name', 'finish_videocall');
       await waitPreview(0, 'finish_videocall()');
-      await v.ui.type('h2l-rule-0-add-low-name', 'say');
-      await waitFor('say added', async () => (await page.$(tid('h2l-rule-0-low-2-arg-0'))) !== null);
-      await v.ui.type('h2l-rule-0-low-2-arg-0', 'call_cancelled');
+      await v.ui.type('h2l-rule-0-add-low-name', 'say call_cancelled');
       await waitPreview(0, 'say("call_cancelled")');
       await waitFor('no arrow left without rule', async () => (await page.$$('[data-testid^="edge-no-rule-"]')).length === 0);
       await v.ui.shortcut('Control+s');

@@ -8,7 +8,7 @@
 import { useState } from 'react';
 import { isSubtype, type CompiledParameter, type UseCase } from './model';
 import {
-  argumentProblem, commandNamed, expressionOf, move, newCall, newRule, newVariant, parametersChanged, sameAction, suggestedLows, templateOf, type Context, type HighRule,
+  argumentProblem, commandNamed, expressionOf, move, newCall, newRule, newVariant, parametersChanged, sameAction, suggestedLows, templateOf, type Catalogues, type Context, type HighRule,
 } from './rules';
 import { useCatalogues, useRuleBlock } from './useRules';
 
@@ -138,7 +138,10 @@ function RuleCard({ index, rule, action, context, fits, onSave, onDelete }: Card
           <option value="">+ command…</option>
           {cats.lowActions.map((l) => <option key={l.name} value={l.name}>{l.name}({l.parameters.join(', ')}) — {l.description}</option>)}
         </select>
-        <CommandByName testId={`${id}-add-low-name`} names={cats.lowActions.map((l) => l.name)} onAdd={(name) => setLows([...rule.lows, newCall(name, action, context)])} />
+        <CommandByName testId={`${id}-add-low-name`} commands={cats.lowActions} onAdd={(name, argument) => {
+          const call = newCall(name, action, context);
+          setLows([...rule.lows, argument === null ? call : { ...call, args: call.args.map((a, i) => (i === 0 ? expressionOf(argument, rule.parameters) : a)) }]);
+        }} />
       </div>
       <pre className="rule-preview" data-testid={`${id}-preview`} role="figure" aria-label="The rule as text">{rule.text?.trimEnd()}</pre>
     </div>
@@ -173,17 +176,24 @@ function ArgumentInput({ testId, label, type, value, problem, context, onCommit 
 }
 
 // A command added by typing its name, or the start of it ("fin" for
-// finish_videocall when no other command starts so), and Enter.
-function CommandByName({ testId, names, onAdd }: { testId: string; names: readonly string[]; onAdd: (name: string) => void }) {
+// finish_videocall when no other command starts so), then, for a command that
+// takes arguments, its first one as in its field ("say rest", "print MOVE TO
+// $point2"), and Enter.
+function CommandByName({ testId, commands, onAdd }: { testId: string; commands: Catalogues['lowActions']; onAdd: (name: string, argument: string | null) => void }) {
   const [text, setText] = useState('');
-  const found = commandNamed(names, text);
+  const word = text.trim().split(/\s+/)[0] ?? '';
+  const argument = text.trim().slice(word.length).trim();
+  const found = commandNamed(commands.map((c) => c.name), word);
+  const takes = commands.find((c) => c.name === found)?.parameters.length ?? 0;
+  const fits = !!found && (argument === '' || takes > 0);
   const listId = `${testId}-names`;
   return (
     <span className="argument">
       <input data-testid={testId} aria-label="Add a command by name" placeholder="or type its name" list={listId} value={text}
-        aria-invalid={text.trim() !== '' && !found} title={found ? `Enter adds ${found}` : 'a command of the robot'}
-        onChange={(e) => setText(e.target.value)} onKeyDown={(e) => { if (e.key === 'Enter' && found) { onAdd(found); setText(''); } if (e.key === 'Escape') setText(''); }} />
-      <datalist id={listId}>{names.map((n) => <option key={n} value={n} />)}</datalist>
+        aria-invalid={text.trim() !== '' && !fits} title={fits ? `Enter adds ${found}${argument ? ` with ${argument}` : ''}` : 'a command of the robot, then its first argument'}
+        onChange={(e) => setText(e.target.value)}
+        onKeyDown={(e) => { if (e.key === 'Enter' && fits && found) { onAdd(found, argument === '' ? null : argument); setText(''); } if (e.key === 'Escape') setText(''); }} />
+      <datalist id={listId}>{commands.map((c) => <option key={c.name} value={c.name} />)}</datalist>
     </span>
   );
 }

@@ -176,6 +176,12 @@ describe('high-to-low editor', () => {
     await user.type(byName, 's{Enter}');
     await previewShows(await rule('Rule 1: always'), 'playSound()\n        playSound()');
     expect(byName).toHaveProperty('value', '');
+    // Its first argument typed after it, as in its field; a command without arguments takes none.
+    await user.type(byName, 'playSound now');
+    expect(byName.getAttribute('aria-invalid')).toBe('true');
+    await user.clear(byName);
+    await user.type(byName, 'say rest{Enter}');
+    await previewShows(await rule('Rule 1: always'), 'playSound()\n        say("rest")');
   });
 
   it('rules that do not read are shown and edited as text, byte for byte', async () => {
