@@ -28,16 +28,32 @@ stage "C++ tests (ctest)"
 if [ -f "$root/web/package.json" ]; then
   stage "web unit tests (vitest)"
   (cd "$root/web" && npm run --silent test) || status=1
-  if [ -f "$root/web/e2e/run.mjs" ]; then
-    stage "studio end-to-end (chromium)"
-    (cd "$root/web" && node e2e/run.mjs --optio "$root/build/src/cli/optio") || status=1
-  fi
-  # Further suites, one file per feature: web/e2e/<feature>.e2e.mjs, same flags.
-  for suite in "$root"/web/e2e/*.e2e.mjs; do
-    [ -e "$suite" ] || continue
-    stage "studio end-to-end: $(basename "$suite" .e2e.mjs) (chromium)"
-    (cd "$root/web" && node "e2e/$(basename "$suite")" --optio "$root/build/src/cli/optio") || status=1
+  # The browser suites, as many at a time as there are cores: each starts its own
+  # studio on a free port and its own browser profile. Each suite's output is
+  # printed whole once it ends, with its time.
+  suites=()
+  [ -f "$root/web/e2e/run.mjs" ] && suites+=("e2e/run.mjs")
+  for suite in "$root"/web/e2e/*.e2e.mjs; do  # one file per feature: web/e2e/<feature>.e2e.mjs
+    [ -e "$suite" ] && suites+=("e2e/$(basename "$suite")")
   done
+  if [ ${#suites[@]} -gt 0 ]; then
+    stage "studio end-to-end (chromium): ${#suites[@]} suites, $(nproc) at a time"
+    e2e_logs="$(mktemp -d)"
+    printf '%s\n' "${suites[@]}" | (cd "$root/web" && xargs -P "$(nproc)" -I{} sh -c \
+      'name=$(basename "$1"); start=$(date +%s); node "$1" --optio "$2" >"$3/$name.log" 2>&1; echo "$? $(( $(date +%s) - start ))" >"$3/$name.rc"' \
+      _ {} "$root/build/src/cli/optio" "$e2e_logs")
+    for suite in "${suites[@]}"; do
+      name="$(basename "$suite")"
+      read -r rc seconds <"$e2e_logs/$name.rc" || { rc=1; seconds=0; }
+      echo "== studio end-to-end: $name (chromium, ${seconds}s)"
+      cat "$e2e_logs/$name.log"
+      if [ "$rc" -ne 0 ]; then
+        echo "studio end-to-end: $name FAILED (exit $rc)"
+        status=1
+      fi
+    done
+    rm -rf "$e2e_logs"
+  fi
 fi
 
 if [ "$quick" -eq 0 ] && [ -x "$root/fuzz/run.sh" ]; then

@@ -13,6 +13,9 @@ function(optio_test name)
     OPTIO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     OPTIO_BENCHMARKS_DIR="${OPTIO_BENCHMARKS_DIR}"
     OPTIO_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  # The suites' own code at -O1 (the libraries they test stay at the build type's
+  # level): their files compile a fifth faster, and a clean build is mostly them.
+  target_compile_options(test_${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${name})
 endfunction()
 
