@@ -21,6 +21,11 @@ several runs' rows together.
 Within a domain, problems run in increasing order; a planner's series stops
 after --stop-after consecutive unsolved problems (the rest count as unsolved),
 as in the set's baseline/ folder.
+
+--cpu-limit S holds each planner's whole process tree to S CPU seconds (fair on
+a loaded machine, where wall time is mostly waiting for a core); the wall limit
+is then only a backstop (--wall-limit, default 5 S + 30). Without it,
+--time-limit is a wall-clock limit, as in the earlier runs.
 """
 import argparse
 import concurrent.futures
@@ -28,9 +33,13 @@ import csv
 import json
 import os
 import re
+import resource
+import select
+import signal
 import statistics
 import subprocess
 import sys
+import tempfile
 import threading
 import time
 
@@ -43,27 +52,99 @@ def instance_number(name):
     return int(m.group(1)) if m else 0
 
 
+CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+
+
+def domain_of(folder, problem):
+    """The problem's own instance-N-domain.pddl where the domain has one per
+    problem (parc-printer, pathways in the wild set), else domain.pddl."""
+    own = os.path.join(folder, problem[:-len(".pddl")] + "-domain.pddl")
+    return own if os.path.isfile(own) else os.path.join(folder, "domain.pddl")
+
+
+def problems_of(folder):
+    """instance-N.pddl in increasing N, where a domain file goes with them."""
+    problems = sorted((p for p in os.listdir(folder) if re.fullmatch(r"instance-\d+\.pddl", p)), key=instance_number)
+    return [p for p in problems if os.path.isfile(domain_of(folder, p))]
+
+
+def session_processes(sid):
+    """(pid, CPU seconds) of every live process of session sid: its own time
+    and that of the children it has reaped, so the tree's total is the sum."""
+    out = []
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:  # gone meanwhile
+            continue
+        # after the command name: state ppid pgrp session ... utime(12) stime cutime cstime
+        if int(fields[3]) == sid:
+            out.append((int(entry), sum(int(t) for t in fields[11:15]) / CLOCK_TICKS))
+    return out
+
+
 def run_one(optio, domain, problem, args, peer=None):
-    cmd = [optio, "plan", domain, problem, "--json", "--time-limit", str(args.time_limit)]
+    # With --cpu-limit the planner's whole process tree (optio, and for a peer
+    # its shell, driver and subprocesses) is held to that much CPU time; the
+    # wall limit, given to optio as its own --time-limit, is only a backstop
+    # so that a loaded machine does not count as the planner's slowness.
+    wall_limit = args.wall_limit if args.cpu_limit else args.time_limit
+    cmd = [optio, "plan", domain, problem, "--json", "--time-limit", f"{wall_limit:g}"]
     if args.memory_limit:
         cmd += ["--memory-limit", str(args.memory_limit)]
     if peer:
         cmd += ["--planner", "external", "--command", peer]
     elif args.search:
         cmd += ["--search", args.search]
+
+    def limit_cpu():
+        # RLIMIT_CPU bounds optio's own process (SIGXCPU, then SIGKILL one second
+        # later); the poll below bounds the tree, which per-process limits cannot.
+        seconds = int(args.cpu_limit) + 1
+        resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
+
     start = time.monotonic()
+    with tempfile.TemporaryFile("w+") as out_file:
+        # A session of its own, so every descendant can be found and killed
+        # (optio puts an external planner in a process group of its own).
+        proc = subprocess.Popen(cmd, stdout=out_file, stderr=subprocess.DEVNULL, text=True,
+                                start_new_session=True, preexec_fn=limit_cpu if args.cpu_limit else None)
+        killed, tree_cpu = "", 0.0
+        exited = os.pidfd_open(proc.pid)  # readable once optio ends: the wall time is not a poll late
+        while True:
+            select.select([exited], [], [], 0.1)  # ends at exit, else polls the process table
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid == proc.pid:
+                break
+            members = session_processes(proc.pid) if args.cpu_limit else [(proc.pid, 0.0)]
+            tree_cpu = max(tree_cpu, sum(c for _, c in members))
+            over_cpu = args.cpu_limit and tree_cpu > args.cpu_limit
+            if over_cpu or time.monotonic() - start > wall_limit + 10:
+                killed = "cpu_limit" if over_cpu else "time_limit"
+                for member, _ in members:
+                    try:
+                        os.kill(member, signal.SIGKILL)
+                    except ProcessLookupError:
+                        pass
+                _, status, usage = os.wait4(proc.pid, 0)
+                break
+        seconds = time.monotonic() - start
+        for member, _ in session_processes(proc.pid):  # strays whose parent is gone
+            try:
+                os.kill(member, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+        os.close(exited)
+        proc.returncode = 0
+        out_file.seek(0)
+        out = out_file.read()
     # wait4 gives this child's own CPU time (its waited-for descendants
-    # included), so it stays right when several domains run at once.
-    proc = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    timer = threading.Timer(args.time_limit + 10, proc.kill)
-    timer.start()
-    out = proc.stdout.read()
-    timer.cancel()
-    _, _, usage = os.wait4(proc.pid, 0)
-    proc.returncode = 0
-    proc.stdout.close()
-    seconds = time.monotonic() - start
-    cpu = usage.ru_utime + usage.ru_stime
+    # included), so it stays right when several domains run at once; a killed
+    # tree's descendants are never waited for, so take the polled total too.
+    cpu = max(usage.ru_utime + usage.ru_stime, tree_cpu)
     row = {"status": "crashed", "seconds": seconds, "cpu_seconds": cpu, "plan_length": "", "expansions": "", "peak_memory_mb": ""}
     try:
         j = json.loads(out)
@@ -73,6 +154,12 @@ def run_one(optio, domain, problem, args, peer=None):
         row["peak_memory_mb"] = j["statistics"].get("peak_memory_mb", "")
     except (ValueError, KeyError):
         pass
+    rlimit_hit = args.cpu_limit and os.WIFSIGNALED(status) and (
+        os.WTERMSIG(status) == signal.SIGXCPU or (os.WTERMSIG(status) == signal.SIGKILL and cpu > args.cpu_limit))
+    if killed or rlimit_hit:
+        row["status"] = killed or "cpu_limit"
+    if args.cpu_limit and row["status"] == "solved" and cpu > args.cpu_limit:
+        row["status"] = "cpu_limit"  # ended between two polls, but over the limit
     row["solved"] = 1 if row["status"] == "solved" else 0
     return row
 
@@ -102,7 +189,9 @@ def print_summary(rows, domains, names, args):
 
     limits = sorted(set(r.get("time_limit", "") for r in rows) - {""})
     limit = ", ".join(limits) if limits else f"{args.time_limit:g}"
-    print(f"\nper-problem time limit {limit} s (wall), memory {args.memory_limit} MB; "
+    cpu_limits = sorted(set(r.get("cpu_limit") or "" for r in rows) - {""})
+    cpu_limit = f"{', '.join(cpu_limits)} s CPU (wall backstop {limit} s)" if cpu_limits else f"{limit} s (wall)"
+    print(f"\nper-problem time limit {cpu_limit}, memory {args.memory_limit} MB; "
           "cell = solved/problems, median wall s (median cpu s)\n")
     print("| domain |" + "".join(f" {n} |" for n in names) +
           "".join(f" optio/{p} (wall, cpu) |" for p in peers))
@@ -126,7 +215,13 @@ def main():
     ap.add_argument("--benchmarks", default=os.environ.get("OPTIO_BENCHMARKS_DIR")
                     or os.path.join(os.path.dirname(ROOT), "shared", "benchmarks"),
                     help="the full benchmark set (default: $OPTIO_BENCHMARKS_DIR, else ../shared/benchmarks)")
-    ap.add_argument("--time-limit", type=float, default=10.0)
+    ap.add_argument("--time-limit", type=float, default=10.0,
+                    help="wall seconds per problem (without --cpu-limit, the only limit)")
+    ap.add_argument("--cpu-limit", type=float, default=0.0,
+                    help="CPU seconds per problem for the planner's whole process tree (RLIMIT_CPU on optio, "
+                         "and the tree's total polled); the wall limit is then --wall-limit")
+    ap.add_argument("--wall-limit", type=float, default=None,
+                    help="with --cpu-limit: wall seconds as a backstop (default: 5 x the CPU limit + 30)")
     ap.add_argument("--memory-limit", type=int, default=4096)
     ap.add_argument("--search", default="")
     ap.add_argument("--domains", nargs="*", default=None)
@@ -140,6 +235,8 @@ def main():
     ap.add_argument("--csv", default="planner-benchmarks.csv")
     ap.add_argument("--summarize", nargs="*", default=None, help="only print the table from these CSV files")
     args = ap.parse_args()
+    if args.cpu_limit and args.wall_limit is None:
+        args.wall_limit = 5 * args.cpu_limit + 30
 
     if args.summarize:
         rows = []
@@ -158,7 +255,7 @@ def main():
                  "pass --benchmarks DIR or set OPTIO_BENCHMARKS_DIR (docs/benchmarks.md)")
     domains = args.domains or sorted(
         d for d in os.listdir(args.benchmarks)
-        if os.path.isfile(os.path.join(args.benchmarks, d, "domain.pddl")))
+        if os.path.isdir(os.path.join(args.benchmarks, d)) and problems_of(os.path.join(args.benchmarks, d)))
     names = args.peer_name + [f"peer{i + 1}" for i in range(len(args.peer_name), len(args.peer))]
     planners = ([] if args.no_optio else [("optio", None)]) + list(zip(names, args.peer))
     rows = []
@@ -166,12 +263,11 @@ def main():
     with open(args.csv, "w", newline="") as f:
         writer = csv.writer(f)
         writer.writerow(["planner", "domain", "problem", "solved", "status", "seconds", "plan_length",
-                         "expansions", "peak_memory_mb", "cpu_seconds", "time_limit"])
+                         "expansions", "peak_memory_mb", "cpu_seconds", "time_limit", "cpu_limit"])
 
         def run_domain(d):
             folder = os.path.join(args.benchmarks, d)
-            problems = sorted((p for p in os.listdir(folder) if p.startswith("instance-") and p.endswith(".pddl")),
-                              key=instance_number)
+            problems = problems_of(folder)
             misses = {name: 0 for name, _ in planners}
             for p in problems:
                 for name, peer in planners:
@@ -179,17 +275,18 @@ def main():
                         row = {"status": "skipped", "solved": 0, "seconds": "", "cpu_seconds": "", "plan_length": "",
                                "expansions": "", "peak_memory_mb": ""}
                     else:
-                        row = run_one(args.optio, os.path.join(folder, "domain.pddl"), os.path.join(folder, p),
-                                      args, peer)
+                        row = run_one(args.optio, domain_of(folder, p), os.path.join(folder, p), args, peer)
                         misses[name] = 0 if row["solved"] else misses[name] + 1
-                    row.update(planner=name, domain=d, problem=p, time_limit=f"{args.time_limit:g}")
+                    row.update(planner=name, domain=d, problem=p,
+                               time_limit=f"{args.wall_limit if args.cpu_limit else args.time_limit:g}",
+                               cpu_limit=f"{args.cpu_limit:g}" if args.cpu_limit else "")
                     with lock:
                         rows.append(row)
                         writer.writerow([name, d, p, row["solved"], row["status"],
                                          f"{row['seconds']:.3f}" if row["seconds"] != "" else "",
                                          row["plan_length"], row["expansions"], row["peak_memory_mb"],
                                          f"{row['cpu_seconds']:.3f}" if row["cpu_seconds"] != "" else "",
-                                         row["time_limit"]])
+                                         row["time_limit"], row["cpu_limit"]])
                         f.flush()
                         print(f"{name:10} {d:20} {p:18} {row['status']:14} "
                               f"{row['seconds'] if row['seconds'] == '' else round(row['seconds'], 3)} "

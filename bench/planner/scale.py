@@ -18,7 +18,9 @@ PEERS_DIR is wherever the peer planners were built (outside the repository).
 import argparse
 import os
 import re
+import resource
 import shlex
+import signal
 import subprocess
 import sys
 import tempfile
@@ -26,16 +28,31 @@ import tempfile
 TIME_FORMAT = "%e %U %S %M"  # wall s, user s, sys s, max RSS KB
 
 
-def timed(cmd, limit, cwd):
+def timed(cmd, limit, cwd, cpu_limit=0.0, memory_mb=0):
+    def limit_cpu():
+        # Inherited by every process of the planner (each of Fast Downward's
+        # translator and search gets the limits on its own).
+        if cpu_limit:
+            seconds = max(1, int(cpu_limit))
+            resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
+        if memory_mb:
+            resource.setrlimit(resource.RLIMIT_AS, (memory_mb << 20, memory_mb << 20))
+
     with tempfile.NamedTemporaryFile("r", suffix=".time") as times:
         try:
             proc = subprocess.run(["/usr/bin/time", "-o", times.name, "-f", TIME_FORMAT] + cmd,
-                                  capture_output=True, text=True, timeout=limit, cwd=cwd)
+                                  capture_output=True, text=True, timeout=limit, cwd=cwd,
+                                  preexec_fn=limit_cpu if cpu_limit or memory_mb else None)
         except subprocess.TimeoutExpired:
             return None, "", "time_limit"
-        fields = times.read().split()[-4:]
+        text = times.read()
+    fields = text.split()[-4:]
     wall, user, system, rss = (float(fields[0]), float(fields[1]), float(fields[2]), int(fields[3]))
-    return {"wall": wall, "cpu": user + system, "rss_mb": rss / 1024.0, "rc": proc.returncode}, proc.stdout, ""
+    signalled = re.search(r"terminated by signal (\d+)", text)
+    failure = ""
+    if signalled and int(signalled.group(1)) in (signal.SIGXCPU, signal.SIGKILL) and cpu_limit:
+        failure = "cpu_limit"
+    return {"wall": wall, "cpu": user + system, "rss_mb": rss / 1024.0, "rc": proc.returncode}, proc.stdout, failure
 
 
 def plan_length(stdout, plan_file):
@@ -58,7 +75,10 @@ def main():
     ap.add_argument("--generator", required=True, help="bench_planner_scale_videocall")
     ap.add_argument("--sizes", default="10x5,200x100,1000x300", help="HALLSxPATIENTS,...")
     ap.add_argument("--sought", type=int, default=1, help="patients to attend (1: the videocall's one)")
-    ap.add_argument("--time-limit", type=float, default=120.0)
+    ap.add_argument("--time-limit", type=float, default=120.0, help="wall seconds per planner and task")
+    ap.add_argument("--cpu-limit", type=float, default=0.0,
+                    help="CPU seconds per process (RLIMIT_CPU); fairer than wall time on a loaded machine")
+    ap.add_argument("--memory-limit", type=int, default=0, help="MB of address space per process (RLIMIT_AS)")
     ap.add_argument("--peer", action="append", default=[])
     ap.add_argument("--peer-name", action="append", default=[])
     args = ap.parse_args()
@@ -83,12 +103,12 @@ def main():
                 plan = os.path.join(run_dir, "plan")
                 cmd = [t.replace("{domain}", domain).replace("{problem}", problem).replace("{plan}", plan)
                        for t in template]
-                result, stdout, failure = timed(cmd, args.time_limit, run_dir)
+                result, stdout, failure = timed(cmd, args.time_limit, run_dir, args.cpu_limit, args.memory_limit)
                 if result is None:
                     print(f"| {size} | {name} | {failure} | >{args.time_limit:g} | | | |")
                     continue
                 length = plan_length(stdout, plan)
-                status = "solved" if result["rc"] == 0 and length > 0 else f"exit {result['rc']}"
+                status = "solved" if result["rc"] == 0 and length > 0 else failure or f"exit {result['rc']}"
                 print(f"| {size} | {name} | {status} | {result['wall']:.2f} | {result['cpu']:.2f} | "
                       f"{result['rss_mb']:.0f} | {length} ({shortest}) |", flush=True)
     print(f"# load after the run: {os.getloadavg()[0]:.2f}")
