@@ -250,6 +250,8 @@ def main():
         print_summary(rows, domains, names, args)
         return
 
+    # Absolute: a peer runs in a directory of its own (optio plan --planner external).
+    args.benchmarks = os.path.abspath(args.benchmarks)
     if not os.path.isdir(args.benchmarks):
         sys.exit(f"run_benchmarks.py: no benchmark set at {args.benchmarks}: "
                  "pass --benchmarks DIR or set OPTIO_BENCHMARKS_DIR (docs/benchmarks.md)")
