@@ -101,9 +101,11 @@ def run_one(optio, domain, problem, args, peer=None):
         cmd += ["--search", args.search]
 
     def limit_cpu():
-        # RLIMIT_CPU bounds optio's own process (SIGXCPU, then SIGKILL one second
-        # later); the poll below bounds the tree, which per-process limits cannot.
-        seconds = int(args.cpu_limit) + 1
+        # Only a backstop: the poll below holds the tree (optio and a peer alike)
+        # to the limit. On this VM the kernel's RLIMIT_CPU clock runs 5-12 % ahead
+        # of the rusage and /proc times, so a limit of N + 1 s stopped optio at
+        # 9.3-9.9 s of a 10 s budget while the polled peers got their full 10 s.
+        seconds = int(2 * args.cpu_limit) + 5
         resource.setrlimit(resource.RLIMIT_CPU, (seconds, seconds + 1))
 
     start = time.monotonic()
