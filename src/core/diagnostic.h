@@ -7,6 +7,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace optio {
@@ -81,6 +82,22 @@ private:
 
 // A span from a parser's 0-based position (yaml-cpp's Mark); only the file when `line` < 0.
 [[nodiscard]] SourceSpan span_at(std::string file, int line, int column);
+
+// An error located at a yaml-cpp YAML::Mark (a node's Mark(), a YAML::Exception's mark): any
+// 0-based `line` and `column` will do, so core needs no yaml-cpp.
+template <class Mark>
+requires requires(const Mark& mark) {
+    mark.line;
+    mark.column;
+}
+[[nodiscard]] Diagnostic yaml_error(std::string code, std::string file, const Mark& mark,
+                                    std::string message) {
+    Diagnostic diagnostic;
+    diagnostic.code = std::move(code);
+    diagnostic.span = span_at(std::move(file), mark.line, mark.column);
+    diagnostic.message = std::move(message);
+    return diagnostic;
+}
 
 // Returns the 1-based line `line` of `text` (without newline), or "" if out of range.
 [[nodiscard]] std::string line_of(std::string_view text, std::uint32_t line);

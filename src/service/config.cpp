@@ -7,7 +7,6 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/file.h"
-#include "service/yaml_error.h"
 #include "usecase/robot_profile.h"
 
 namespace optio::service {

@@ -15,7 +15,6 @@
 #include "core/text.h"
 #include "service/arbiter.h"
 #include "service/mission_json.h"
-#include "service/yaml_error.h"
 #include "usecase/robot_profile.h"
 
 namespace optio::service {

@@ -23,15 +23,6 @@ Diagnostic url_error(std::string_view url, std::string message) {
     return diagnostic;
 }
 
-Diagnostic yaml_error(const std::string& file, const YAML::Mark& mark, std::string code,
-                      std::string message) {
-    Diagnostic diagnostic;
-    diagnostic.code = std::move(code);
-    diagnostic.span = span_at(file, mark.line, mark.column);
-    diagnostic.message = std::move(message);
-    return diagnostic;
-}
-
 class SectionReader {
 public:
     SectionReader(std::string file, DiagnosticList& diagnostics)
@@ -41,7 +32,7 @@ public:
         const YAML::Node node = map[key];
         if (!node || node.IsNull()) return std::nullopt;
         if (!node.IsScalar()) {
-            diagnostics_.add(yaml_error(file_, node.Mark(), "robot.mqtt.wrong-type",
+            diagnostics_.add(yaml_error("robot.mqtt.wrong-type", file_, node.Mark(),
                                         std::string("link.") + key + " must be a single value"));
             return std::nullopt;
         }
@@ -56,7 +47,7 @@ public:
             if (value >= min && value <= max) return value;
         } catch (const YAML::Exception&) {
         }
-        diagnostics_.add(yaml_error(file_, node.Mark(), "robot.mqtt.wrong-type",
+        diagnostics_.add(yaml_error("robot.mqtt.wrong-type", file_, node.Mark(),
                                     std::string("link.") + key + " must be a number between " +
                                         std::to_string(min) + " and " + std::to_string(max)));
         return std::nullopt;
@@ -67,7 +58,7 @@ public:
         try {
             return node.as<bool>();
         } catch (const YAML::Exception&) {
-            diagnostics_.add(yaml_error(file_, node.Mark(), "robot.mqtt.wrong-type",
+            diagnostics_.add(yaml_error("robot.mqtt.wrong-type", file_, node.Mark(),
                                         std::string("link.") + key + " must be true or false"));
             return std::nullopt;
         }
@@ -79,7 +70,7 @@ public:
             bool found = false;
             for (const char* k : known) found = found || key == k;
             if (!found) {
-                Diagnostic diagnostic = yaml_error(file_, entry.first.Mark(), "robot.mqtt.unknown-key",
+                Diagnostic diagnostic = yaml_error("robot.mqtt.unknown-key", file_, entry.first.Mark(),
                                                    "unknown key '" + key + "' in " + where);
                 std::string expected;
                 for (const char* k : known) expected += (expected.empty() ? "" : ", ") + std::string(k);
@@ -147,10 +138,10 @@ Result<MqttSettings> load_mqtt_settings(const std::string& profile_dir, std::str
         diagnostic.message = "cannot read robot profile '" + file + "'";
         return diagnostic;
     } catch (const YAML::Exception& error) {
-        return yaml_error(file, error.mark, "robot.mqtt.bad-yaml", "malformed YAML: " + error.msg);
+        return yaml_error("robot.mqtt.bad-yaml", file, error.mark, "malformed YAML: " + error.msg);
     }
     if (!root.IsMap())
-        return yaml_error(file, root.Mark(), "robot.mqtt.bad-yaml", "robot.yaml must be a mapping");
+        return yaml_error("robot.mqtt.bad-yaml", file, root.Mark(), "robot.yaml must be a mapping");
     if (const YAML::Node name = root["name"]; name && name.IsScalar()) settings.robot = name.Scalar();
 
     SectionReader read(file, diagnostics);
@@ -182,7 +173,8 @@ Result<MqttSettings> load_mqtt_settings(const std::string& profile_dir, std::str
             auto parsed = apply_mqtt_url(settings, *section_url);
             if (!parsed) {
                 for (Diagnostic diagnostic : parsed.diagnostics()) {
-                    diagnostic.span = yaml_error(file, link["mqtt_url"].Mark(), "", "").span;
+                    const YAML::Mark mark = link["mqtt_url"].Mark();
+                    diagnostic.span = span_at(file, mark.line, mark.column);
                     diagnostics.add(std::move(diagnostic));
                 }
             } else {
@@ -197,7 +189,7 @@ Result<MqttSettings> load_mqtt_settings(const std::string& profile_dir, std::str
                 settings.password = value;
             } else {
                 diagnostics.add(yaml_error(
-                    file, link["mqtt_password_env"].Mark(), "robot.mqtt.missing-env",
+                    "robot.mqtt.missing-env", file, link["mqtt_password_env"].Mark(),
                     "environment variable '" + *variable + "' named by link.mqtt_password_env is not set"));
             }
         }
@@ -217,10 +209,10 @@ Result<MqttSettings> load_mqtt_settings(const std::string& profile_dir, std::str
         tls.insecure = read.flag(link, "mqtt_tls_insecure").value_or(false);
         if (!tls.cafile.empty() || !tls.capath.empty() || !tls.certfile.empty()) tls.enabled = true;
         if (tls.certfile.empty() != tls.keyfile.empty())
-            diagnostics.add(yaml_error(file, link.Mark(), "robot.mqtt.bad-tls",
+            diagnostics.add(yaml_error("robot.mqtt.bad-tls", file, link.Mark(),
                                        "link needs both mqtt_tls_certfile and mqtt_tls_keyfile, or neither"));
         if (settings.reconnect_max < settings.reconnect_min)
-            diagnostics.add(yaml_error(file, link.Mark(), "robot.mqtt.bad-backoff",
+            diagnostics.add(yaml_error("robot.mqtt.bad-backoff", file, link.Mark(),
                                        "link.mqtt_reconnect_max_ms is smaller than mqtt_reconnect_min_ms"));
     }
     if (diagnostics.has_errors()) return diagnostics;
