@@ -8,50 +8,20 @@
 #include <gtest/gtest.h>
 
 #include "rules/writer.h"
+#include "rules_texts.h"
 #include "usecase/reader.h"
 #include "usecase/writer.h"
 
 namespace optio::usecase {
 namespace {
 
-// Indented by six in the file (the writer indents by four), with comments,
-// blank lines and continuation lines at odd columns.
-constexpr const char* kCommentedRules = R"(name: announcer
-robot: clarc
-rules:
-  high_to_low: |
-      # Figure 11: every move says where it goes
-      High: move(point1, point2)
-      Lows: print("MOVE TO " + $point2)   # the trace line
-         move($point2)
+using optio::testing::COMMENTED_HIGH_TO_LOW;
+using optio::testing::COMMENTED_LOW_TO_HIGH;
+using optio::testing::indented;
 
-      # at the base the robot rests first
-      High: move(point1, point2), $point2 is charging_base
-      Lows: print("MOVE TO " + $point2)
-                say("rest")
-        move($point2)
-  low_to_high: |
-      # Figure 8
-      If: $call_cancelled is true
-          add(call_cancelled $patient, state_pddl)
-)";
-
-constexpr const char* kHighToLowText = R"(# Figure 11: every move says where it goes
-High: move(point1, point2)
-Lows: print("MOVE TO " + $point2)   # the trace line
-   move($point2)
-
-# at the base the robot rests first
-High: move(point1, point2), $point2 is charging_base
-Lows: print("MOVE TO " + $point2)
-          say("rest")
-  move($point2)
-)";
-
-constexpr const char* kLowToHighText = R"(# Figure 8
-If: $call_cancelled is true
-    add(call_cancelled $patient, state_pddl)
-)";
+// Indented by six in the file (the writer indents by four).
+const std::string kCommentedRules =
+    optio::testing::use_case_with_rules(COMMENTED_HIGH_TO_LOW, COMMENTED_LOW_TO_HIGH);
 
 UseCase read_ok(const std::string& text) {
     auto read = read_use_case(text, "rules.yaml");
@@ -59,32 +29,19 @@ UseCase read_ok(const std::string& text) {
     return read.ok() ? read.value() : UseCase{};
 }
 
-// The lines of `text`, each indented by `spaces` (empty lines stay empty).
-std::string indented(const std::string& text, std::size_t spaces) {
-    std::string out;
-    std::size_t begin = 0;
-    while (begin < text.size()) {
-        const std::size_t end = text.find('\n', begin);
-        const std::string line = text.substr(begin, end - begin);
-        out += (line.empty() ? "" : std::string(spaces, ' ') + line) + "\n";
-        begin = end + 1;
-    }
-    return out;
-}
-
 TEST(UseCaseRulesText, UnchangedRulesKeepTheBytesOfTheirBlock) {
     const UseCase read = read_ok(kCommentedRules);
-    EXPECT_EQ(read.rules.high_to_low.high_to_low.size(), 2u);
-    EXPECT_EQ(read.rules.high_to_low_text.source, kHighToLowText);
+    EXPECT_EQ(read.rules.high_to_low.high_to_low.size(), 3u);
+    EXPECT_EQ(read.rules.high_to_low_text.source, COMMENTED_HIGH_TO_LOW);
     const std::string written = write_use_case(read);
-    EXPECT_NE(written.find("rules:\n  high_to_low: |\n" + indented(kHighToLowText, 4) + "  low_to_high: |\n" +
-                           indented(kLowToHighText, 4)),
+    EXPECT_NE(written.find("rules:\n  high_to_low: |\n" + indented(COMMENTED_HIGH_TO_LOW, 4) +
+                           "  low_to_high: |\n" + indented(COMMENTED_LOW_TO_HIGH, 4)),
               std::string::npos)
         << written;
     // It reads back to the same text and the same rules, and writes the same bytes again.
     const UseCase again = read_ok(written);
-    EXPECT_EQ(again.rules.high_to_low_text.source, kHighToLowText);
-    EXPECT_EQ(again.rules.low_to_high_text.source, kLowToHighText);
+    EXPECT_EQ(again.rules.high_to_low_text.source, COMMENTED_HIGH_TO_LOW);
+    EXPECT_EQ(again.rules.low_to_high_text.source, COMMENTED_LOW_TO_HIGH);
     EXPECT_EQ(again.rules.high_to_low, read.rules.high_to_low);
     EXPECT_EQ(again.rules.low_to_high, read.rules.low_to_high);
     EXPECT_EQ(write_use_case(again), written);
@@ -98,7 +55,7 @@ TEST(UseCaseRulesText, ChangedRuleSetIsWrittenAfresh) {
     EXPECT_NE(written.find(indented(rules::write_rules(use_case.rules.high_to_low), 4)), std::string::npos)
         << written;
     // The unchanged block keeps its text.
-    EXPECT_NE(written.find(indented(kLowToHighText, 4)), std::string::npos) << written;
+    EXPECT_NE(written.find(indented(COMMENTED_LOW_TO_HIGH, 4)), std::string::npos) << written;
     const UseCase again = read_ok(written);
     EXPECT_EQ(again.rules.high_to_low, use_case.rules.high_to_low);
 }
