@@ -20,7 +20,6 @@
 #include "cli/commands.h"
 #include "cli/sim_repertoire.h"
 #include "core/diagnostic.h"
-#include "core/version.h"
 #include "executor/executor.h"
 #include "executor/mission_loader.h"
 #include "executor/planner_source.h"
@@ -236,13 +235,8 @@ ExitCode run_command(const RunArgs& args) {
     options.max_replans = args.max_replans;
     std::int64_t run_id = 0;
     if (history) {
-        executor::RunRecord record;
-        record.use_case = mission.use_case;
-        record.problem = mission.problem_name;
-        record.robot = link->describe();
-        record.planner = planner->describe();
+        auto record = executor::run_record(mission, *link, *planner, "cli");
         record.trace_file = args.trace;
-        record.optio_version = std::string(optio::version()) + " (" + optio::git_revision() + ")";
         run_id = history->begin(record);
         options.run_id = "run" + std::to_string(run_id);
     }

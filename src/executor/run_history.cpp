@@ -9,6 +9,7 @@
 #include <sqlite3.h>
 #include <unistd.h>
 
+#include "core/version.h"
 #include "executor/sqlite_statement.h"
 #include "executor/trace_jsonl.h"
 
@@ -125,6 +126,18 @@ void RunHistory::exec(const char* sql) const {
         sqlite3_free(message);
         throw std::runtime_error(text);
     }
+}
+
+RunRecord run_record(const Mission& mission, const robot::RobotLink& link, const PlanSource& planner,
+                     std::string origin) {
+    RunRecord record;
+    record.use_case = mission.use_case;
+    record.problem = mission.problem_name;
+    record.robot = link.describe();
+    record.planner = planner.describe();
+    record.optio_version = std::string(optio::version()) + " (" + optio::git_revision() + ")";
+    record.origin = std::move(origin);
+    return record;
 }
 
 std::int64_t RunHistory::begin(const RunRecord& run) {

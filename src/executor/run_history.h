@@ -56,6 +56,12 @@ struct RunRecord {
     int alerts = 0;  // `alert` events
 };
 
+// The record a run of `mission` begins with (RunHistory::begin): its use case and problem, the
+// robot and the planner as they describe themselves, this optio's version and git revision, and who
+// started it (`origin`: cli, studio, service). The caller adds what only it knows (a trace file).
+[[nodiscard]] RunRecord run_record(const Mission& mission, const robot::RobotLink& link,
+                                   const PlanSource& planner, std::string origin);
+
 struct StoredEvent {
     std::int64_t sequence = 0;
     std::int64_t at_ms = 0;

@@ -3,7 +3,6 @@
 #include <algorithm>
 
 #include "core/text.h"
-#include "core/version.h"
 #include "executor/executor.h"
 #include "executor/mission_loader.h"
 #include "executor/planner_source.h"
@@ -974,12 +973,8 @@ void Service::run_mission(Slot& slot, std::int64_t id) {
     run_options.start_on_fallback = record.abandon_pending;
     std::int64_t history_id = 0;
     if (history_) {
-        executor::RunRecord run;
-        run.use_case = mission.use_case;
-        run.problem = mission.problem_name;
-        run.robot = slot.spec.name + " (" + slot.spec.link->describe() + ")";
-        run.planner = (*planner)->describe();
-        run.optio_version = std::string(optio::version()) + " (service)";
+        auto run = executor::run_record(mission, *slot.spec.link, **planner, "service");
+        run.robot = slot.spec.name + " (" + run.robot + ")";
         history_id = history_->begin(run);
     }
     executor::Execution execution(mission, **planner, *slot.spec.link, clock_, run_options);
