@@ -14,6 +14,12 @@ foreach(source ${fuzzer_sources})
   target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined -fno-omit-frame-pointer)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${target} PRIVATE optio_pddl optio_rules optio_usecase optio_robot)
+  # The service's YAML readers (schedule.yaml, service.yaml): their properties are
+  # in service_yaml_properties.cpp, which tests/fuzz replays in CTest.
+  if(target MATCHES "^(schedule_reader|service_config)_fuzzer$")
+    target_sources(${target} PRIVATE service_yaml_properties.cpp)
+    target_link_libraries(${target} PRIVATE optio_service nlohmann_json::nlohmann_json)
+  endif()
   list(APPEND OPTIO_FUZZ_TARGETS ${target})
 endforeach()
 # `cmake --build build-fuzz --target fuzz_all` builds every fuzzer and nothing else.

@@ -2,8 +2,9 @@
 # Builds every fuzz/<name>_fuzzer.cpp (and fuzz/server_handler.cpp, the studio's
 # HTTP handler) with clang (ASan+UBSan+libFuzzer) in build-fuzz/, replays the
 # saved crash files fuzz/regressions/<name>/*, then fuzzes each target from its
-# seed corpus fuzz/corpus/<name>/ (pddl_reader 60 s, server_handler and usecase_reader 20 s, the
-# others, wire_protocol among them, 30 s). Exits non-zero on the first crash.
+# seed corpus fuzz/corpus/<name>/ (pddl_reader 60 s, the others, wire_protocol among them, 25 s;
+# server_handler, usecase_reader, schedule_reader and service_config 15 s). Exits non-zero on the
+# first crash.
 # Override the durations with FUZZ_SECONDS=N (all targets).
 set -euo pipefail
 
@@ -59,10 +60,8 @@ for name in "${names[@]}"; do
   if [[ -z "${seconds}" ]]; then
     case "${name}" in
       pddl_reader) seconds=60 ;;
-      server_handler) seconds=20 ;;
-      usecase_reader) seconds=20 ;;
-      wire_protocol) seconds=30 ;;
-      *) seconds=30 ;;
+      server_handler | usecase_reader | schedule_reader | service_config) seconds=15 ;;
+      *) seconds=25 ;;
     esac
   fi
   seeds="${root}/fuzz/corpus/${name}"

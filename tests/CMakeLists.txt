@@ -17,7 +17,7 @@ function(optio_test name)
 endfunction()
 
 add_subdirectory(core)
-foreach(module pddl planner rules usecase compiler robot executor service server cli)
+foreach(module pddl planner rules usecase compiler robot executor service server cli fuzz)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt")
     add_subdirectory(${module})
   endif()

@@ -135,10 +135,15 @@ private:
             } else if (key == "problem") {
                 idle.problem = value;
             } else if (key == "when") {
-                const auto mark = field.second.Mark();
-                auto condition = parse_condition(value, file_ + ":" + std::to_string(mark.line + 1) + ":" +
-                                                            std::to_string(mark.column + 1));
-                if (!condition.ok()) throw DiagnosticError(condition.diagnostics().items().front());
+                auto condition = parse_condition(value, file_);
+                if (!condition.ok()) {
+                    // Located at the condition's node, as every other error of the file (its span
+                    // held "FILE:LINE:COL" as a file name, with no line).
+                    auto diagnostic = condition.diagnostics().items().front();
+                    const auto mark = field.second.Mark();
+                    diagnostic.span = span_at(file_, mark.line, mark.column);
+                    throw DiagnosticError(diagnostic);
+                }
                 idle.when = std::move(condition).value();
             } else {
                 fail("service.config-key", field.first, "unknown key '" + key + "' (usecase, problem, when)");

@@ -2,14 +2,12 @@
 // in range, JSON bodies parse, errors carry {code, message}, no 5xx, no header
 // injection, nothing served from outside the project) on its seed corpus (real
 // requests) and on every saved crash input, in CTest and without clang.
-#include <algorithm>
-#include <filesystem>
-#include <fstream>
 #include <string>
 #include <string_view>
-#include <vector>
 
 #include <gtest/gtest.h>
+
+#include "fuzz_inputs.h"
 
 namespace optio::server::fuzzing {
 std::string check_request(std::string_view input);  // defined in fuzz/server_handler.cpp
@@ -17,35 +15,21 @@ std::string check_request(std::string_view input);  // defined in fuzz/server_ha
 
 namespace {
 
-namespace fs = std::filesystem;
-
-std::vector<fs::path> inputs(const fs::path& folder) {
-    std::vector<fs::path> out;
-    if (fs::is_directory(folder)) {
-        for (const auto& entry : fs::directory_iterator(folder)) out.push_back(entry.path());
-    }
-    std::sort(out.begin(), out.end());
-    return out;
-}
-
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-const fs::path FUZZ = fs::path(OPTIO_SOURCE_DIR) / "fuzz";
+using optio::testing::FUZZ_DIR;
+using optio::testing::fuzz_input_bytes;
+using optio::testing::fuzz_inputs;
 
 TEST(FuzzServerHandler, SeedRequestsKeepEveryProperty) {
-    const auto seeds = inputs(FUZZ / "corpus" / "server_handler");
+    const auto seeds = fuzz_inputs(FUZZ_DIR / "corpus" / "server_handler");
     ASSERT_GE(seeds.size(), 20u);
     for (const auto& seed : seeds) {
-        EXPECT_EQ(optio::server::fuzzing::check_request(slurp(seed)), "") << seed.filename();
+        EXPECT_EQ(optio::server::fuzzing::check_request(fuzz_input_bytes(seed)), "") << seed.filename();
     }
 }
 
 TEST(FuzzServerHandler, SavedCrashInputsNoLongerBreakAnything) {
-    for (const auto& input : inputs(FUZZ / "regressions" / "server_handler")) {
-        EXPECT_EQ(optio::server::fuzzing::check_request(slurp(input)), "") << input.filename();
+    for (const auto& input : fuzz_inputs(FUZZ_DIR / "regressions" / "server_handler")) {
+        EXPECT_EQ(optio::server::fuzzing::check_request(fuzz_input_bytes(input)), "") << input.filename();
     }
 }
 

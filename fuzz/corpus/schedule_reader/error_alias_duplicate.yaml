@@ -1,0 +1,3 @@
+entries:
+  - &e {id: a, usecase: b, at: "10:00"}
+  - *e

@@ -1,0 +1,2 @@
+entries:
+  - {id: menu, usecase: announcer, at: "12:45", colour: red}

@@ -1,0 +1,5 @@
+entries:
+  - id: call
+    usecase: videocall
+    objects: [ana:patiant]
+    at: "16:00"

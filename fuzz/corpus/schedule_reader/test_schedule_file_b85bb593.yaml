@@ -1,0 +1,4 @@
+entries:
+  - id: menu
+    usecase: announcer
+    at: noon

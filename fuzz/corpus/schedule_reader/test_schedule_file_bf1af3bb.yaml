@@ -1,0 +1,2 @@
+entries:
+  - {usecase: announcer, at: "12:45"}

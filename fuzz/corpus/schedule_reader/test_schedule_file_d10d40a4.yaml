@@ -1,0 +1,5 @@
+entries:
+  - id: menu
+    usecase: announcer
+    at: "12:45"
+    deadline: soon

@@ -1,0 +1,4 @@
+entries:
+  - id: menu
+    usecase: anouncer
+    at: "12:45"

@@ -1,0 +1,2 @@
+entries:
+  - {id: menu, usecase: announcer, at: "25:00"}

@@ -1,0 +1,2 @@
+entries:
+  - {id: far, usecase: announcer, label: far round, robot: clarc9, at: "12:30"}

@@ -1,0 +1,3 @@
+idle:
+  usecase: charge
+  when: battery_level ~ 20

@@ -1,0 +1,1 @@
+idle: {usecase: charge, when: "battery_level >= 0x10"}

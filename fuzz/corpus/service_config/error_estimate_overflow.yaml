@@ -1,0 +1,2 @@
+usecases:
+  announcer: {estimate: 99999999999999999999h}

@@ -1,0 +1,1 @@
+idle: {problem: charge}

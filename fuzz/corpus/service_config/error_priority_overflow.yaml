@@ -1,0 +1,2 @@
+usecases:
+  announcer: {priority: 99999999999999999999}

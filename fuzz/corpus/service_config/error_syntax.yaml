@@ -1,0 +1,1 @@
+usecases: {announcer: {priority: 5}

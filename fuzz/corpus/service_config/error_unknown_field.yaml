@@ -1,0 +1,2 @@
+usecases:
+  announcer: {colour: red}

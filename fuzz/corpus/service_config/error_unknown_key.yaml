@@ -1,0 +1,2 @@
+usecase:
+  announcer: {}

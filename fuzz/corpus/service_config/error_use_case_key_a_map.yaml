@@ -1,0 +1,3 @@
+usecases:
+  ? {a: 1}
+  : {priority: 1}

@@ -1,0 +1,3 @@
+usecases:
+  announcer: {estimate: 10m}
+  reminder: {estimate: 10m}

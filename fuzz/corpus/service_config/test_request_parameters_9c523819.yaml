@@ -1,0 +1,2 @@
+usecases:
+  videocall: {estimate: 20m}

@@ -1,0 +1,2 @@
+usecases:
+  announcer: {estimate: 10m}

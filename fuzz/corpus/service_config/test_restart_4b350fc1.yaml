@@ -1,0 +1,3 @@
+usecases:
+  announcer: {policy: preempt}
+  reminder: {policy: abandon}

@@ -1,0 +1,2 @@
+usecases:
+  announcer: {policy: preempt, estimate: 1m}
