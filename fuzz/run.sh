@@ -3,8 +3,8 @@
 # HTTP handler) with clang (ASan+UBSan+libFuzzer) in build-fuzz/, replays the
 # saved crash files fuzz/regressions/<name>/*, then fuzzes each target from its
 # seed corpus fuzz/corpus/<name>/ (pddl_reader 60 s, the others, wire_protocol among them, 25 s;
-# server_handler, usecase_reader, schedule_reader and service_config 15 s). Exits non-zero on the
-# first crash.
+# server_handler, usecase_reader, schedule_reader and service_config 15 s), as many at a time
+# as there are cores. Exits non-zero if any target crashed.
 # Override the durations with FUZZ_SECONDS=N (all targets).
 set -euo pipefail
 
@@ -40,12 +40,13 @@ fi
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 
-status=0
-for name in "${names[@]}"; do
+# One target: replay its saved crashes, then fuzz it. Non-zero on a crash.
+fuzz_one() {
+  local name="$1" binary regressions seconds seeds work artifacts
   binary="$(find "${build}/fuzz" -maxdepth 2 -type f -name "${name}_fuzzer" | head -n 1)"
   if [[ -z "${binary}" ]]; then
     echo "fuzz: ${name}_fuzzer was not built" >&2
-    exit 1
+    return 1
   fi
   regressions="${root}/fuzz/regressions/${name}"
   if compgen -G "${regressions}/*" >/dev/null; then
@@ -53,7 +54,7 @@ for name in "${names[@]}"; do
     "${binary}" -runs=1 "${regressions}"/* >"${build}/${name}.regressions.log" 2>&1 || {
       echo "fuzz: ${name}: a regression case crashes again; see ${build}/${name}.regressions.log" >&2
       tail -n 40 "${build}/${name}.regressions.log" >&2
-      exit 1
+      return 1
     }
   fi
   seconds="${FUZZ_SECONDS:-}"
@@ -68,16 +69,33 @@ for name in "${names[@]}"; do
   work="${build}/corpus/${name}"          # new inputs go here, never into the committed seeds
   artifacts="${build}/artifacts/${name}/"
   mkdir -p "${work}" "${artifacts}"
-  corpus_dirs=("${work}")
+  local corpus_dirs=("${work}")
   [[ -d "${seeds}" ]] && corpus_dirs+=("${seeds}")
   echo "fuzz: ${name}: ${seconds} s from ${seeds}"
   if ! "${binary}" -max_total_time="${seconds}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="${artifacts}" "${corpus_dirs[@]}" >"${build}/${name}.log" 2>&1; then
     echo "fuzz: ${name}: CRASH; the input is in ${artifacts} (copy it to fuzz/regressions/${name}/)" >&2
     tail -n 60 "${build}/${name}.log" >&2
-    status=1
-    break
+    return 1
   fi
   grep -E "^stat::number_of_executed_units|^stat::peak_rss_mb" "${build}/${name}.log" | sed "s/^/fuzz: ${name}: /" || true
+}
+
+# As many targets at a time as there are cores (FUZZ_JOBS=N to change): each
+# fuzzes on one core. Each writes its outcome to a file, read once all ended.
+parallel="${FUZZ_JOBS:-$(nproc)}"
+outcomes="$(mktemp -d)"
+for name in "${names[@]}"; do
+  while [[ "$(jobs -rp | wc -l)" -ge "${parallel}" ]]; do wait -n || true; done
+  ( if fuzz_one "${name}"; then outcome=0; else outcome=1; fi; echo "${outcome}" >"${outcomes}/${name}" ) &
 done
+wait || true
+status=0
+for name in "${names[@]}"; do
+  if [[ "$(cat "${outcomes}/${name}" 2>/dev/null || echo 1)" != 0 ]]; then
+    echo "fuzz: ${name}: FAILED" >&2
+    status=1
+  fi
+done
+rm -rf "${outcomes}"
 exit "${status}"
