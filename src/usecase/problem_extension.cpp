@@ -62,9 +62,17 @@ void add_objects(UseCase& use_case, const std::vector<std::string>& objects, Dia
     }
 }
 
+// With `conditions`, a comparison is a numeric goal, as in the file's `goals:`.
 void add_facts(const std::string& option, const std::vector<std::string>& texts, bool allow_negation,
-               std::vector<Fact>& into, DiagnosticList& out) {
+               std::vector<Fact>& into, DiagnosticList& out,
+               std::vector<NumericCondition>* conditions = nullptr) {
     for (std::size_t i = 0; i < texts.size(); ++i) {
+        if (conditions != nullptr && is_numeric_goal(texts[i])) {
+            auto condition = parse_condition(texts[i], argument_span(option, i, 0, texts[i].size()));
+            out.append(condition.diagnostics());
+            if (condition.ok()) conditions->push_back(std::move(condition).value());
+            continue;
+        }
         auto fact = parse_fact(texts[i], argument_span(option, i, 0, texts[i].size()));
         out.append(fact.diagnostics());
         if (!fact.ok()) continue;
@@ -185,6 +193,10 @@ void bind_parameters(UseCase& use_case, Problem& problem, const ProblemExtension
     for (auto& fact : problem.init) rename_args(fact.args, renamed);
     for (auto& fact : problem.goals) rename_args(fact.args, renamed);
     for (auto& value : problem.init_values) rename_args(value.target.args, renamed);
+    for (auto& condition : problem.goal_conditions) {
+        rename_args(condition.lhs.args, renamed);
+        rename_args(condition.rhs.args, renamed);
+    }
     if (problem.metric) rename_args(problem.metric->expression.args, renamed);
 }
 
@@ -215,7 +227,7 @@ DiagnosticList extend_problem(UseCase& use_case, const ProblemExtension& extensi
         bind_parameters(use_case, *problem, extension, out);
     add_objects(use_case, extension.objects, out);
     add_facts("--init", extension.init, false, problem->init, out);
-    add_facts("--goal", extension.goals, true, problem->goals, out);
+    add_facts("--goal", extension.goals, true, problem->goals, out, &problem->goal_conditions);
     return out;
 }
 

@@ -11,9 +11,11 @@
 // Diagnostics locate each given text as `--param:N:C`, `--object:N:C`,
 // `--init:N:C` or `--goal:N:C` (the Nth such argument, column C within it); a
 // parameter left out is located at `--param` with the parameter as element.
+// A `--goal` comparison such as "(>= (battery_level) 20)" is a numeric goal.
 // Codes: usecase.bad-parameter-argument, usecase.unknown-parameter,
 // usecase.wrong-parameter-type, usecase.missing-parameter,
-// usecase.bad-object-argument, usecase.bad-fact, usecase.unknown-problem.
+// usecase.bad-object-argument, usecase.bad-fact, usecase.bad-expression,
+// usecase.unknown-problem.
 #pragma once
 
 #include <string>

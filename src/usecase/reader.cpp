@@ -187,6 +187,13 @@ NumericTerm term_from(const Sexp& node, bool allow_number) {
     return term;
 }
 
+// "(>= (f) 20)", "(= (f) 3)": the head is a comparator, not a predicate.
+bool is_comparison(std::string_view text) {
+    const auto first = text.find_first_not_of(" \t(");
+    return first != std::string_view::npos &&
+           (text[first] == '<' || text[first] == '>' || text[first] == '=');
+}
+
 const Sexp& list_head(const Sexp& node, std::size_t arity, const char* form) {
     if (node.atom || node.items.size() != arity + 1 || !node.items[0].atom) {
         throw SexpError{node.offset, std::string("expected ") + form};
@@ -472,6 +479,21 @@ private:
         });
     }
 
+    // A goal list: facts, and numeric comparisons "(>= (battery_level) 20)"
+    // read as a state's conditions are (a comparator is no predicate name).
+    void read_goals(const YAML::Node& map, const std::string& element, std::vector<Fact>& facts,
+                    std::vector<NumericCondition>& conditions) {
+        for_each_scalar(map, "goals", element, [&](const YAML::Node& item) {
+            if (is_comparison(item.Scalar())) {
+                if (auto c = with_sexp(item, "usecase.bad-expression", element, condition_from))
+                    conditions.push_back(*c);
+                return;
+            }
+            if (auto fact = with_sexp(item, "usecase.bad-fact", element, fact_from))
+                facts.push_back(std::move(*fact));
+        });
+    }
+
     // ----------------------------------------------------------- elements
     void read_type(const YAML::Node& node, UseCase& use_case) {
         if (!expect_map(node, "a type", "")) return;
@@ -674,9 +696,7 @@ private:
         for_each_item(node, "parameters", [&](const YAML::Node& n) { read_parameter(n, problem); });
         for_each_scalar(node, "initial", element, [&](const YAML::Node& item) {
             // "(= (f) 3)" is a numeric value, anything else a fact.
-            const std::string& text = item.Scalar();
-            const auto first = text.find_first_not_of(" \t(");
-            if (first != std::string::npos && text[first] == '=') {
+            if (is_comparison(item.Scalar())) {
                 auto value =
                     with_sexp(item, "usecase.bad-expression", element, [](const Sexp& s, SourceSpan at) {
                         NumericCondition c = condition_from(s, at);
@@ -700,7 +720,7 @@ private:
         });
         if (!get(node, "goals"))
             error("usecase.missing-key", span(node), "problem '" + element + "' needs 'goals'", element);
-        read_facts(node, "goals", element, problem.goals, true);
+        read_goals(node, element, problem.goals, problem.goal_conditions);
         if (auto metric = get(node, "metric"); metric && !metric->IsNull()) {
             if (scalar(*metric, "'metric'", element)) {
                 problem.metric =
@@ -742,7 +762,7 @@ private:
         check_keys(node, {"goals"}, "fallback");
         Fallback fallback;
         fallback.span = span(node);
-        read_facts(node, "goals", "fallback", fallback.goals, true);
+        read_goals(node, "fallback", fallback.goals, fallback.conditions);
         use_case.fallback = std::move(fallback);
     }
 
@@ -895,16 +915,33 @@ Result<UseCase> read_use_case_file(const std::string& path) {
     return read_use_case(*text, path);
 }
 
-Result<Fact> parse_fact(std::string_view text, const SourceSpan& at) {
+namespace {
+
+template <class T, class F>
+Result<T> parse_text(std::string_view text, const SourceSpan& at, const char* code, F&& interpret) {
     try {
-        return fact_from(SexpParser(text).parse_all(), at);
+        return interpret(SexpParser(text).parse_all(), at);
     } catch (const SexpError& e) {
         Diagnostic d;
-        d.code = "usecase.bad-fact";
+        d.code = code;
         d.span = shifted(at, e.offset);
         d.message = e.message + " in '" + std::string(text) + "'";
-        return Result<Fact>(std::move(d));
+        return Result<T>(std::move(d));
     }
+}
+
+}  // namespace
+
+Result<Fact> parse_fact(std::string_view text, const SourceSpan& at) {
+    return parse_text<Fact>(text, at, "usecase.bad-fact", fact_from);
+}
+
+Result<NumericCondition> parse_condition(std::string_view text, const SourceSpan& at) {
+    return parse_text<NumericCondition>(text, at, "usecase.bad-expression", condition_from);
+}
+
+bool is_numeric_goal(std::string_view text) {
+    return is_comparison(text);
 }
 
 }  // namespace optio::usecase

@@ -29,5 +29,9 @@ namespace optio::usecase {
 // "robot_at hall1", "(not (robot_at hall1))". `at` locates the first
 // character of `text`; argument spans are derived from it.
 [[nodiscard]] Result<Fact> parse_fact(std::string_view text, const SourceSpan& at = {});
+// A comparison on its own, "(>= (battery_level) 20)" (usecase.bad-expression).
+[[nodiscard]] Result<NumericCondition> parse_condition(std::string_view text, const SourceSpan& at = {});
+// True when a goal's text is a numeric comparison rather than a fact.
+[[nodiscard]] bool is_numeric_goal(std::string_view text);
 
 }  // namespace optio::usecase

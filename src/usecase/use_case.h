@@ -227,6 +227,9 @@ struct Problem {
     std::vector<Fact> init;
     std::vector<NumericValue> init_values;
     std::vector<Fact> goals;
+    // Numeric goals "(>= (battery_level) 20)", read from the same `goals:`
+    // list as the facts (a comparison's head is no predicate name).
+    std::vector<NumericCondition> goal_conditions;
     std::optional<Metric> metric;
     SourceSpan span;
 };
@@ -255,6 +258,7 @@ struct Rules {
 // What the robot pursues when no plan reaches the problem's goals.
 struct Fallback {
     std::vector<Fact> goals;
+    std::vector<NumericCondition> conditions;  // numeric goals, from the same `goals:` list
     SourceSpan span;
 };
 

@@ -37,10 +37,7 @@ public:
                     s.id.str();
             }
             for (const auto& f : s.facts) check_fact(f, s.id.str());
-            for (const auto& c : s.conditions) {
-                check_term(c.lhs, c.span, s.id.str());
-                check_term(c.rhs, c.span, s.id.str());
-            }
+            for (const auto& c : s.conditions) check_condition(c, s.id.str());
         }
         for (const auto& e : u_.edges) check_edge(e);
         for (const auto& o : u_.options) {
@@ -69,10 +66,12 @@ public:
             for (const auto& f : p.init) check_fact(f, p.id.str());
             for (const auto& v : p.init_values) check_term(v.target, v.span, p.id.str());
             for (const auto& f : p.goals) check_fact(f, p.id.str());
+            for (const auto& c : p.goal_conditions) check_condition(c, p.id.str());
             if (p.metric) check_term(p.metric->expression, p.metric->span, p.id.str());
         }
         if (u_.fallback) {
             for (const auto& f : u_.fallback->goals) check_fact(f, "fallback");
+            for (const auto& c : u_.fallback->conditions) check_condition(c, "fallback");
         }
         check_rules();
         return std::move(d_);
@@ -265,6 +264,11 @@ private:
         const std::string id = fact.predicate.substr(11);
         return std::any_of(u_.states.begin(), u_.states.end(),
                            [&](const PartialState& s) { return s.checkpoint && to_lower(s.id.str()) == id; });
+    }
+
+    void check_condition(const NumericCondition& c, const std::string& element) {
+        check_term(c.lhs, c.span, element);
+        check_term(c.rhs, c.span, element);
     }
 
     void check_term(const NumericTerm& term, const SourceSpan& span, const std::string& element) {

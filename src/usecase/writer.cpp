@@ -171,8 +171,8 @@ public:
                     for (const auto& f : p.init) list_item(3, f.text());
                     for (const auto& v : p.init_values) list_item(3, v.text());
                 }
-                facts(2, "goals", p.goals);
-                if (p.goals.empty()) raw(2, "goals: []");
+                goals(2, p.goals, p.goal_conditions);
+                if (p.goals.empty() && p.goal_conditions.empty()) raw(2, "goals: []");
                 if (p.metric) {
                     line(2, "metric",
                          std::string("(") + (p.metric->minimize ? "minimize " : "maximize ") +
@@ -189,7 +189,7 @@ public:
         }
         if (u.fallback) {
             key(0, "fallback");
-            facts(1, "goals", u.fallback->goals);
+            goals(1, u.fallback->goals, u.fallback->conditions);
         }
         return out_.str();
     }
@@ -263,6 +263,13 @@ private:
         if (list.empty()) return;
         key(level, name);
         for (const auto& f : list) list_item(level + 1, f.text());
+    }
+    // Facts first, then the numeric goals, as `initial` lists facts then values.
+    void goals(int level, const std::vector<Fact>& list, const std::vector<NumericCondition>& conditions) {
+        facts(level, "goals", list);
+        if (conditions.empty()) return;
+        if (list.empty()) key(level, "goals");
+        for (const auto& c : conditions) list_item(level + 1, c.text());
     }
     void signatures(const std::string& name, const std::vector<Signature>& list) {
         if (list.empty()) return;
