@@ -201,17 +201,23 @@ private:
         return out;
     }
 
-    pddl::ExpressionId expression(const lifting::Term& t) {
+    // A number, or the function over `args` (terms of the domain or objects of a problem).
+    pddl::ExpressionId numeric_expression(pddl::Formulas& formulas, bool is_number, double number,
+                                          const std::string& function, std::vector<pddl::Term> args) const {
         pddl::ExpressionNode node;
-        if (t.is_number) {
+        if (is_number) {
             node.kind = pddl::ExpressionKind::number;
-            node.value = t.number;
+            node.value = number;
         } else {
             node.kind = pddl::ExpressionKind::fluent;
-            node.function = function_ids_.at(t.function);
-            node.args = terms(t.args);
+            node.function = function_ids_.at(function);
+            node.args = std::move(args);
         }
-        return dom().formulas.add(std::move(node));
+        return formulas.add(std::move(node));
+    }
+
+    pddl::ExpressionId expression(const lifting::Term& t) {
+        return numeric_expression(dom().formulas, t.is_number, t.number, t.function, terms(t.args));
     }
 
     pddl::ConditionId atom_condition(const lifting::Atom& a) {
@@ -653,7 +659,7 @@ private:
                 value.span = v.span;
                 problem.init_fluents.push_back(std::move(value));
             }
-            problem.goal = goal(problem, p.goals);
+            problem.goal = goal(problem, p.goals, p.goal_conditions);
             if (p.metric) {
                 pddl::ExpressionNode node;
                 node.kind = pddl::ExpressionKind::fluent;
@@ -681,9 +687,54 @@ private:
         } else if (u_.fallback) {
             for (const auto& f : u_.fallback->goals) bundle_.manifest.fallback.push_back(f.text());
         }
+        if (u_.fallback) {
+            for (const auto& c : u_.fallback->conditions) {
+                auto normal = fallback_condition(c);
+                if (!normal) continue;
+                bundle_.fallback_conditions.push_back(*normal);
+                bundle_.manifest.fallback.push_back(normal->text());
+                uses_numeric_ = true;
+            }
+        }
     }
 
-    pddl::ConditionId goal(pddl::Problem& problem, const std::vector<usecase::Fact>& goals) {
+    // The executor pursues a fallback with the planner's numeric goals, one
+    // function against a number: "(< 20 (f))" is turned into "(> (f) 20)",
+    // two functions or two numbers are refused.
+    std::optional<usecase::NumericCondition> fallback_condition(const usecase::NumericCondition& c) {
+        if (!c.lhs.is_number && c.rhs.is_number) return c;
+        if (c.lhs.is_number && !c.rhs.is_number) {
+            usecase::NumericCondition flipped = c;
+            std::swap(flipped.lhs, flipped.rhs);
+            switch (c.comparator) {
+                case usecase::Comparator::less: flipped.comparator = usecase::Comparator::greater; break;
+                case usecase::Comparator::less_equal:
+                    flipped.comparator = usecase::Comparator::greater_equal;
+                    break;
+                case usecase::Comparator::greater_equal:
+                    flipped.comparator = usecase::Comparator::less_equal;
+                    break;
+                case usecase::Comparator::greater: flipped.comparator = usecase::Comparator::less; break;
+                case usecase::Comparator::equal: break;
+            }
+            return flipped;
+        }
+        Diagnostic& d =
+            d_.error("compiler.fallback-numeric-goal", c.span,
+                     "the fallback goal " + c.text() + " must compare one function with a number");
+        d.element = "fallback";
+        d.notes.push_back("for example (>= (battery_level) 20)");
+        return std::nullopt;
+    }
+
+    pddl::ExpressionId ground_expression(const usecase::NumericTerm& t, pddl::Problem& problem) const {
+        std::vector<pddl::Term> args;
+        for (const auto& a : t.args) args.push_back(pddl::Term::object(*problem.find_object(a)));
+        return numeric_expression(problem.formulas, t.is_number, t.number, t.function, std::move(args));
+    }
+
+    pddl::ConditionId goal(pddl::Problem& problem, const std::vector<usecase::Fact>& goals,
+                           const std::vector<usecase::NumericCondition>& conditions) {
         pddl::ConditionNode conj;
         conj.kind = pddl::ConditionKind::conjunction;
         for (const auto& f : goals) {
@@ -702,6 +753,17 @@ private:
                 uses_negative_ = true;
             }
             conj.children.push_back(id);
+        }
+        // After the facts: reachability reports goals by their place among the facts.
+        for (const auto& c : conditions) {
+            pddl::ConditionNode node;
+            node.kind = pddl::ConditionKind::compare;
+            node.comparator = comparator(c.comparator);
+            node.lhs = ground_expression(c.lhs, problem);
+            node.rhs = ground_expression(c.rhs, problem);
+            node.span = c.span;
+            conj.children.push_back(problem.formulas.add(std::move(node)));
+            uses_numeric_ = true;
         }
         return problem.formulas.add(std::move(conj));
     }

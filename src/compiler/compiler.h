@@ -26,7 +26,7 @@
 // Diagnostics (beyond usecase validation and the rule checker):
 // compiler.conflicting-schema, compiler.unreachable-goal,
 // compiler.action-never-applies, compiler.missing-rule, compiler.rule-arity,
-// compiler.checkpoint-shared-action.
+// compiler.checkpoint-shared-action, compiler.fallback-numeric-goal.
 #pragma once
 
 #include <optional>
@@ -93,7 +93,7 @@ struct Manifest {
     std::vector<ActionOrigin> actions;  // in domain order
     std::vector<PredicateOrigin> predicates;
     std::vector<std::pair<std::string, std::string>> problems;  // (problem name, file name)
-    std::vector<std::string> fallback;                          // goal facts, PDDL text
+    std::vector<std::string> fallback;                          // goal facts, then numeric goals, PDDL text
 
     [[nodiscard]] const ActionOrigin* find_action(std::string_view name) const;
     // The edge a plan step came from: the edge whose binding equals `args`
@@ -113,6 +113,8 @@ struct Bundle {
     std::vector<CompiledProblem> problems;
     // Fallback goals, valid for every problem (all problems share the use case's objects).
     std::vector<pddl::GroundAtom> fallback;
+    // Numeric fallback goals, each a function against a number ("(>= (battery_level) 20)").
+    std::vector<usecase::NumericCondition> fallback_conditions;
     rules::RuleSet high_to_low;
     rules::RuleSet low_to_high;
     Manifest manifest;

@@ -11,6 +11,7 @@
 #include "compiler/compiler.h"
 #include "pddl/plan.h"
 #include "pddl/reader.h"
+#include "pddl/validator.h"
 #include "pddl/writer.h"
 #include "planner/planner.h"
 
@@ -72,6 +73,16 @@ inline std::vector<std::string> plan_lines(
         start = end + 1;
     }
     return lines;
+}
+
+// The plan must also be valid on its own (independent of any planner).
+inline void expect_valid(const Reread& task, const std::vector<std::string>& lines) {
+    std::string text;
+    for (const auto& line : lines) text += line + "\n";
+    auto plan = pddl::read_plan(text, task.domain, task.problem, "expected");
+    ASSERT_TRUE(plan.ok()) << format_diagnostics(plan.diagnostics());
+    auto report = pddl::validate_plan(task.domain, task.problem, plan.value());
+    EXPECT_TRUE(report.valid) << report.reason;
 }
 
 }  // namespace optio::compiler::testing

@@ -14,6 +14,7 @@ namespace {
 
 using testing::clarc;
 using testing::example;
+using testing::expect_valid;
 using testing::plan_lines;
 using testing::reread;
 
@@ -22,16 +23,6 @@ Bundle compile_example(const std::string& name) {
     EXPECT_TRUE(result.ok()) << format_diagnostics(result.diagnostics());
     EXPECT_FALSE(result.diagnostics().has_warnings()) << format_diagnostics(result.diagnostics());
     return result.ok() ? std::move(result.value()) : Bundle{};
-}
-
-// The expected plan must also be valid on its own (independent of any planner).
-void expect_valid(const testing::Reread& task, const std::vector<std::string>& lines) {
-    std::string text;
-    for (const auto& line : lines) text += line + "\n";
-    auto plan = pddl::read_plan(text, task.domain, task.problem, "expected");
-    ASSERT_TRUE(plan.ok()) << format_diagnostics(plan.diagnostics());
-    auto report = pddl::validate_plan(task.domain, task.problem, plan.value());
-    EXPECT_TRUE(report.valid) << report.reason;
 }
 
 TEST(PaperUseCases, AnnouncerPlansAsFigure10) {
