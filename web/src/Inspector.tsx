@@ -3,6 +3,7 @@
 import { useState } from 'react';
 import { BoxFacts } from './BoxFacts';
 import { FactInput, FactList } from './FactInput';
+import { GoalNumbers, goalFacts } from './GoalNumbers';
 import type { Diagnostic } from './api';
 import { EdgeInspector } from './EdgeInspector';
 import { NumberForm, NumberList } from './NumberForm';
@@ -34,6 +35,8 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
   const current = (model.problems ?? []).find((p) => p.name === problem) ?? (model.problems ?? [])[0];
   const initialFacts = (current?.initial ?? []).filter((x) => !isNumericValue(x));
   const initialValues = (current?.initial ?? []).filter(isNumericValue);
+  const goals = current?.goals ?? [];
+  const fallbackGoals = model.fallback?.goals ?? [];
 
   const addProblem = () => {
     const name = slug(problemName);
@@ -142,15 +145,18 @@ export function Inspector({ model, compiled, diagnostics, selection, problem, on
             <NumberList items={initialValues} testId="init-values" onRemove={(i) => onChange(updateProblem(model, current.name, { initial: (current.initial ?? []).filter((x) => x !== initialValues[i]) }))} />
             <NumberForm model={model} kind="value" testId="init-value" onAdd={(text) => onChange(updateProblem(model, current.name, { initial: [...(current.initial ?? []).filter((x) => !sameTerm(x, text)), text] }))} />
             <h4>Goal: what must be true at the end</h4>
-            <FactList facts={current.goals ?? []} testId="goal-facts" label="Goal" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: (current.goals ?? []).filter((_, j) => j !== i) }))} />
+            <FactList facts={goalFacts(goals)} testId="goal-facts" label="Goal" onRemove={(i) => onChange(updateProblem(model, current.name, { goals: goals.filter((x) => x !== goalFacts(goals)[i]) }))} />
             <FactInput model={model} testId="goal-input" present={current.goals ?? []} label="A goal fact" onAdd={(fact, m) => onChange(updateProblem(m, current.name, { goals: [...(current.goals ?? []), fact] }))} />
+            <h4>Numbers at the end</h4>
+            <GoalNumbers model={model} goals={goals} testId="goal-numbers" onChange={(next) => onChange(updateProblem(model, current.name, { goals: next }))} />
             <h4>Best plan: the one that makes</h4>
             {current.metric ? (
               <NumberList items={[current.metric]} testId="metric" onRemove={() => onChange(updateProblem(model, current.name, { metric: undefined }))} />
             ) : <NumberForm model={model} kind="metric" testId="metric-form" addLabel="Set" onAdd={(text) => onChange(updateProblem(model, current.name, { metric: text }))} />}
             <h4>If no plan reaches the goal, pursue instead (every problem)</h4>
-            <FactList facts={model.fallback?.goals ?? []} testId="fallback-facts" label="Fallback goals" onRemove={(i) => onChange({ ...model, fallback: { goals: (model.fallback?.goals ?? []).filter((_, j) => j !== i) } })} />
+            <FactList facts={goalFacts(fallbackGoals)} testId="fallback-facts" label="Fallback goals" onRemove={(i) => onChange({ ...model, fallback: { goals: fallbackGoals.filter((x) => x !== goalFacts(fallbackGoals)[i]) } })} />
             <FactInput model={model} testId="fallback-input" present={model.fallback?.goals ?? []} label="A fallback goal" onAdd={(fact, m) => onChange({ ...m, fallback: { goals: [...(m.fallback?.goals ?? []), fact] } })} />
+            <GoalNumbers model={model} goals={fallbackGoals} testId="fallback-numbers" onChange={(next) => onChange({ ...model, fallback: { goals: next } })} />
             {(model.problems ?? []).length > 1 && (
               <button className="danger" data-testid="problem-delete" onClick={() => { onChange({ ...model, problems: (model.problems ?? []).filter((p) => p.name !== current.name) }); onProblem(''); }}>Delete this problem</button>
             )}
