@@ -32,6 +32,20 @@ std::string number_text(double value) {
     return out.str();
 }
 
+const char* const COMPARATOR_NAMES[] = {"<", "<=", "=", ">=", ">"};
+
+// `a comparator b` within EPSILON, as PDDL conditions and goals are judged.
+bool compare(double a, pddl::Comparator comparator, double b) {
+    switch (comparator) {
+        case pddl::Comparator::less: return a < b - EPSILON;
+        case pddl::Comparator::less_equal: return a <= b + EPSILON;
+        case pddl::Comparator::equal: return std::fabs(a - b) <= EPSILON;
+        case pddl::Comparator::greater_equal: return a >= b - EPSILON;
+        case pddl::Comparator::greater: return a > b + EPSILON;
+    }
+    return false;
+}
+
 }  // namespace
 
 std::size_t AtomKeyHash::operator()(const AtomKey& key) const noexcept {
@@ -167,14 +181,7 @@ bool Belief::satisfies(pddl::ConditionId id, const pddl::Formulas& formulas,
             const auto a = evaluate(node.lhs, formulas, binding);
             const auto b = evaluate(node.rhs, formulas, binding);
             if (!a || !b) return false;  // an undefined fluent makes the comparison false
-            switch (node.comparator) {
-                case pddl::Comparator::less: return *a < *b - EPSILON;
-                case pddl::Comparator::less_equal: return *a <= *b + EPSILON;
-                case pddl::Comparator::equal: return std::fabs(*a - *b) <= EPSILON;
-                case pddl::Comparator::greater_equal: return *a >= *b - EPSILON;
-                case pddl::Comparator::greater: return *a > *b + EPSILON;
-            }
-            return false;
+            return compare(*a, node.comparator, *b);
         }
         case pddl::ConditionKind::negation: return !satisfies(node.children[0], formulas, binding);
         case pddl::ConditionKind::conjunction:
@@ -362,6 +369,17 @@ std::string Belief::to_string(const pddl::FluentValue& fluent) const {
     return out + ") = " + number_text(fluent.value);
 }
 
+std::string Belief::explain_numeric_goal(pddl::FunctionId function, const std::vector<pddl::ObjectId>& args,
+                                         pddl::Comparator comparator, double goal) const {
+    const auto current = value(function, args);
+    if (current && compare(*current, comparator, goal)) return {};
+    std::string term = "(" + domain_.function(function).name;
+    for (const auto arg : args) term += " " + problem_.object(arg).name;
+    term += ")";
+    return std::string("(") + COMPARATOR_NAMES[static_cast<int>(comparator)] + " " + term + " " +
+           number_text(goal) + "), " + term + " is " + (current ? number_text(*current) : "undefined");
+}
+
 std::string Belief::to_string(const pddl::PlanStep& step) const {
     std::string out = "(" + domain_.action(step.action).name;
     for (const auto arg : step.args) out += " " + problem_.object(arg).name;
@@ -387,10 +405,9 @@ std::string Belief::condition_text(pddl::ConditionId id, const pddl::Formulas& f
         case pddl::ConditionKind::equality:
             return "(= " + term_text(node.args[0], binding) + " " + term_text(node.args[1], binding) + ")";
         case pddl::ConditionKind::compare: {
-            static const char* const NAMES[] = {"<", "<=", "=", ">=", ">"};
             const auto a = evaluate(node.lhs, formulas, binding);
             const auto b = evaluate(node.rhs, formulas, binding);
-            return std::string("(") + NAMES[static_cast<int>(node.comparator)] + " " +
+            return std::string("(") + COMPARATOR_NAMES[static_cast<int>(node.comparator)] + " " +
                    (a ? number_text(*a) : "undefined") + " " + (b ? number_text(*b) : "undefined") + ")";
         }
         default: return "(condition)";

@@ -93,6 +93,11 @@ public:
     // PDDL text: "(not (call_cancelled patient01))"; "" when it holds.
     [[nodiscard]] std::string explain_step(const pddl::PlanStep& step) const;
     [[nodiscard]] std::string explain_goal() const;
+    // "" when (comparator (function args) goal) holds in the belief, else
+    // "(>= (battery_level) 20), (battery_level) is 12"; an undefined value fails.
+    [[nodiscard]] std::string explain_numeric_goal(pddl::FunctionId function,
+                                                   const std::vector<pddl::ObjectId>& args,
+                                                   pddl::Comparator comparator, double goal) const;
 
 private:
     [[nodiscard]] bool satisfies(pddl::ConditionId condition, const pddl::Formulas& formulas,

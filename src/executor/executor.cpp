@@ -64,6 +64,37 @@ const char* to_string(EventKind kind) {
     return "unknown";
 }
 
+namespace {
+
+// "(>= (battery_level) 20)" or "(<= 20 (battery_level))" over objects, as the
+// planner's numeric goal (function first); nullopt for any other comparison.
+std::optional<planner::NumericGoal> numeric_goal(const pddl::Formulas& formulas,
+                                                 const pddl::ConditionNode& node) {
+    const auto* lhs = &formulas.at(node.lhs);
+    const auto* rhs = &formulas.at(node.rhs);
+    auto comparator = node.comparator;
+    if (lhs->kind == pddl::ExpressionKind::number) {
+        std::swap(lhs, rhs);
+        static constexpr pddl::Comparator MIRRORED[] = {
+            pddl::Comparator::greater, pddl::Comparator::greater_equal, pddl::Comparator::equal,
+            pddl::Comparator::less_equal, pddl::Comparator::less};
+        comparator = MIRRORED[static_cast<int>(comparator)];
+    }
+    if (lhs->kind != pddl::ExpressionKind::fluent || rhs->kind != pddl::ExpressionKind::number)
+        return std::nullopt;
+    planner::NumericGoal goal;
+    goal.function = lhs->function;
+    for (const auto term : lhs->args) {
+        if (term.is_variable()) return std::nullopt;
+        goal.args.push_back(term.object_id());
+    }
+    goal.comparator = comparator;
+    goal.value = rhs->value;
+    return goal;
+}
+
+}  // namespace
+
 GoalSet problem_goals(const pddl::Problem& problem) {
     GoalSet goals;
     if (!problem.goal.valid()) return goals;
@@ -83,10 +114,17 @@ GoalSet problem_goals(const pddl::Problem& problem) {
             node = &formulas.at(node->children[0]);
         }
         if (node->kind == pddl::ConditionKind::truth) continue;
+        if (!negative && node->kind == pddl::ConditionKind::compare) {
+            // A function against a number is a numeric goal; anything else keeps the formula.
+            auto numeric = numeric_goal(formulas, *node);
+            if (!numeric) return GoalSet{true, {}, {}, "goals", {}};
+            goals.numeric.push_back(std::move(*numeric));
+            continue;
+        }
         const bool ground =
             std::all_of(node->args.begin(), node->args.end(), [](auto t) { return !t.is_variable(); });
         if (node->kind != pddl::ConditionKind::atom || !ground) {
-            return GoalSet{true, {}, {}, "goals"};  // not a literal conjunction: keep the formula
+            return GoalSet{true, {}, {}, "goals", {}};  // not a literal conjunction: keep the formula
         }
         pddl::GroundAtom atom{node->predicate, {}, {}};
         for (const auto term : node->args) atom.args.push_back(term.object_id());

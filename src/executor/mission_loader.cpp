@@ -10,6 +10,7 @@
 #include "core/text.h"
 #include "pddl/reader.h"
 #include "rules/reader.h"
+#include "usecase/reader.h"
 
 namespace optio::executor {
 
@@ -43,6 +44,28 @@ std::optional<pddl::GroundAtom> parse_atom(const std::string& text, const pddl::
         atom.args.push_back(*object);
     }
     return atom;
+}
+
+// "(>= (battery_level) 20)" of a fallback (the compiler puts the function
+// first) -> the planner's numeric goal, or nullopt when a name is unknown.
+std::optional<planner::NumericGoal> numeric_goal(const usecase::NumericCondition& condition,
+                                                 const pddl::Domain& domain, const pddl::Problem& problem) {
+    if (condition.lhs.is_number || !condition.rhs.is_number) return std::nullopt;
+    const auto function = domain.find_function(condition.lhs.function);
+    if (!function) return std::nullopt;
+    planner::NumericGoal goal;
+    goal.function = *function;
+    for (const auto& arg : condition.lhs.args) {
+        const auto object = problem.find_object(arg);
+        if (!object) return std::nullopt;
+        goal.args.push_back(*object);
+    }
+    static constexpr pddl::Comparator COMPARATORS[] = {
+        pddl::Comparator::less, pddl::Comparator::less_equal, pddl::Comparator::equal,
+        pddl::Comparator::greater_equal, pddl::Comparator::greater};
+    goal.comparator = COMPARATORS[static_cast<int>(condition.comparator)];  // usecase::Comparator's order
+    goal.value = condition.rhs.number;
+    return goal;
 }
 
 Result<std::size_t> pick_problem(const std::vector<std::string>& names, const std::string& wanted,
@@ -162,6 +185,18 @@ Result<LoadedMission> load_bundle_folder(const std::string& folder, const std::s
         GoalSet goals;
         goals.label = "fallback";
         for (const auto& text : fallback) {
+            if (usecase::is_numeric_goal(text)) {
+                const auto condition = usecase::parse_condition(text);
+                const auto goal = condition.ok() ? numeric_goal(*condition, *mission.domain, *mission.problem)
+                                                 : std::nullopt;
+                if (!goal) {
+                    return error_at("executor.bundle-manifest", manifest_path,
+                                    "fallback goal '" + text +
+                                        "' must compare a known function of known objects with a number");
+                }
+                goals.numeric.push_back(*goal);
+                continue;
+            }
             const auto atom = parse_atom(text, *mission.domain, *mission.problem);
             if (!atom) {
                 return error_at("executor.bundle-manifest", manifest_path,
@@ -202,10 +237,15 @@ Result<Mission> mission_from_bundle(const compiler::Bundle& bundle, const usecas
     for (const auto& predicate : bundle.manifest.predicates) {
         if (!predicate.event.empty()) mission.event_predicates.insert(predicate.predicate);
     }
-    if (!bundle.fallback.empty()) {
+    if (!bundle.fallback.empty() || !bundle.fallback_conditions.empty()) {
         GoalSet goals;
         goals.label = "fallback";
         goals.positive = bundle.fallback;
+        for (const auto& condition : bundle.fallback_conditions) {
+            // The compiler checked the names and put the function first.
+            if (auto goal = numeric_goal(condition, *mission.domain, *mission.problem))
+                goals.numeric.push_back(*goal);
+        }
         mission.fallback = goals;
     }
     return mission;

@@ -17,6 +17,10 @@ std::string goal_set_explain(const GoalSet& goals, const Belief& belief) {
     for (const auto& atom : goals.negative) {
         if (belief.holds(atom)) return "(not " + belief.to_string(atom) + ")";
     }
+    for (const auto& goal : goals.numeric) {
+        auto text = belief.explain_numeric_goal(goal.function, goal.args, goal.comparator, goal.value);
+        if (!text.empty()) return text;
+    }
     return {};
 }
 

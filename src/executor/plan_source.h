@@ -11,17 +11,20 @@
 #include "executor/belief.h"
 #include "pddl/ast.h"
 #include "pddl/plan.h"
+#include "planner/planner.h"
 
 namespace optio::executor {
 
-// A conjunction of literals the run must reach. When `use_problem_goal` is
-// set the problem's goal formula is used as written (any PDDL goal); the
-// literal lists then only hold goals added at run time.
+// A conjunction of literals and numeric goals (a function against a number)
+// the run must reach. When `use_problem_goal` is set the problem's goal
+// formula is used as written (any PDDL goal); the lists then only hold goals
+// added at run time.
 struct GoalSet {
     bool use_problem_goal = false;
     std::vector<pddl::GroundAtom> positive;
     std::vector<pddl::GroundAtom> negative;
     std::string label = "goals";  // "goals" or "fallback", for traces
+    std::vector<planner::NumericGoal> numeric;
 };
 
 [[nodiscard]] bool goal_set_holds(const GoalSet& goals, const Belief& belief);

@@ -84,10 +84,12 @@ bool ReplannerSource::exclude(const pddl::PlanStep& step) {
 PlanAttempt ReplannerSource::plan(const Belief& belief, const GoalSet& goals) {
     const auto start = std::chrono::steady_clock::now();
     std::optional<planner::GoalSpec> goal;
-    if (!goals.use_problem_goal || !goals.positive.empty() || !goals.negative.empty()) {
+    if (!goals.use_problem_goal || !goals.positive.empty() || !goals.negative.empty() ||
+        !goals.numeric.empty()) {
         planner::GoalSpec spec;
         spec.atoms = goals.positive;
         spec.negated = goals.negative;
+        spec.numeric = goals.numeric;
         goal = std::move(spec);
     }
     // The belief is the whole truth: a static atom it no longer holds is false
@@ -126,7 +128,8 @@ pddl::Problem problem_from(const Belief& belief, const GoalSet& goals) {
     pddl::Problem problem = belief.problem();
     problem.init = belief.facts();
     problem.init_fluents = belief.fluents();
-    if (goals.use_problem_goal && goals.positive.empty() && goals.negative.empty()) return problem;
+    if (goals.use_problem_goal && goals.positive.empty() && goals.negative.empty() && goals.numeric.empty())
+        return problem;
     pddl::ConditionNode conjunction;
     conjunction.kind = pddl::ConditionKind::conjunction;
     auto atom_node = [&](const pddl::GroundAtom& atom) {
@@ -143,6 +146,21 @@ pddl::Problem problem_from(const Belief& belief, const GoalSet& goals) {
         negation.kind = pddl::ConditionKind::negation;
         negation.children.push_back(atom_node(atom));
         conjunction.children.push_back(problem.formulas.add(std::move(negation)));
+    }
+    for (const auto& goal : goals.numeric) {
+        pddl::ExpressionNode fluent;
+        fluent.kind = pddl::ExpressionKind::fluent;
+        fluent.function = goal.function;
+        for (const auto arg : goal.args) fluent.args.push_back(pddl::Term::object(arg));
+        pddl::ExpressionNode number;
+        number.kind = pddl::ExpressionKind::number;
+        number.value = goal.value;
+        pddl::ConditionNode compare;
+        compare.kind = pddl::ConditionKind::compare;
+        compare.comparator = goal.comparator;
+        compare.lhs = problem.formulas.add(std::move(fluent));
+        compare.rhs = problem.formulas.add(std::move(number));
+        conjunction.children.push_back(problem.formulas.add(std::move(compare)));
     }
     problem.goal = problem.formulas.add(std::move(conjunction));
     return problem;
