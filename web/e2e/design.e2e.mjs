@@ -162,7 +162,7 @@ async function main() {
       assertCancellationEndsAtBase(optio, repo, project, 'usecases/videocall_event.yaml');
     });
 
-    await step('numbers through forms: a condition, a change, an initial value and a metric reach the PDDL', async () => {
+    await step('numbers through forms: a condition, a change, an initial value, a goal and a metric reach the PDDL', async () => {
       await openUseCase(page, base, 'announcer_rules');
       await page.click(`${tid('section-functions')} summary`);
       await page.fill(tid('function-name'), 'battery_level');
@@ -183,6 +183,10 @@ async function main() {
       await page.selectOption(tid('metric-form-op'), 'maximize');
       await page.click(tid('metric-form-add'));
       await waitFor('the metric set', async () => (await page.textContent(tid('metric'))).includes('battery_level as large as possible'));
+      await page.selectOption(tid('goal-numbers-form-op'), '>=');
+      await page.fill(tid('goal-numbers-form-value'), '50');
+      await page.click(tid('goal-numbers-form-add'));
+      await waitFor('the numeric goal listed', async () => (await page.textContent(tid('goal-numbers-list'))).includes('battery_level at least 50'));
       // A value that is not a number is refused with the reason.
       await page.fill(tid('init-value-value'), '1e999');
       await waitFor('refused', async () => (await page.textContent(tid('init-value-problem'))).includes('is not a number'));
@@ -198,6 +202,7 @@ async function main() {
       assert(domain.includes('(decrease (battery_level) 5)'), 'the change in the domain');
       assert(problem.includes('(= (battery_level) 100)'), `the initial value in the problem:\n${problem}`);
       assert(problem.includes('(:metric maximize (battery_level))'), 'the metric in the problem');
+      assert(/\(:goal[\s\S]*\(>= \(battery_level\) 50\)/.test(problem), `the numeric goal in the problem's goal:\n${problem}`);
       await page.click(tid('tab-problem'));
       await waitFor('the problem shown', async () => (await page.textContent(tid('code-problem'))).includes('battery_level'));
       await screenshot(page, 'numbers-in-pddl');
