@@ -20,6 +20,7 @@
 #include "cli/commands.h"
 #include "cli/sim_repertoire.h"
 #include "core/diagnostic.h"
+#include "core/json_text.h"
 #include "robot/clock.h"
 #include "robot/remote_link.h"
 #include "robot/sim/scenario.h"
@@ -225,7 +226,7 @@ int run_serve(const ServeArguments& args) {
         }
     }
     robot_service.subscribe([&http, &mqtt](const service::ServiceEvent& event) {
-        http.publish("service", service::to_json(event).dump());
+        http.publish("service", dump_json_text(service::to_json(event)));
         if (mqtt) mqtt->publish(event);
         std::cerr << service::iso_text(event.at) << " " << event.kind << ": " << event.message << "\n";
     });

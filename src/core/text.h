@@ -24,4 +24,9 @@ namespace optio {
 inline constexpr std::size_t MAX_PROJECT_NAME_LENGTH = 64;
 [[nodiscard]] bool is_project_name(std::string_view name);
 
+// Strict UTF-8: no overlong forms, no surrogates, nothing above U+10FFFF. Text
+// that is not cannot be written back as it was read (YAML and JSON writers
+// escape or replace it), so readers refuse it.
+[[nodiscard]] bool is_utf8(std::string_view text);
+
 }  // namespace optio

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "core/file.h"
+#include "core/text.h"
 #include "usecase/robot_profile.h"
 
 namespace optio::service {
@@ -75,6 +76,8 @@ private:
 
     std::string scalar(const YAML::Node& node, const std::string& what) const {
         if (!node.IsScalar()) fail("service.config-shape", node, what + " must be a scalar");
+        // Labels reach JSON answers, MQTT and the store: text that is not UTF-8 is refused here.
+        if (!is_utf8(node.Scalar())) fail("service.config-shape", node, what + " is not UTF-8 text");
         return node.as<std::string>();
     }
 

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/json_text.h"
 #include "service/arbiter.h"
 #include "service/mission_json.h"
 
@@ -22,7 +23,7 @@ constexpr std::size_t REQUEST_BODY_LIMIT = 64 * 1024;
 HttpResponse json_response(int status, const json& body) {
     HttpResponse response;
     response.status = status;
-    response.body = body.dump();
+    response.body = dump_json_text(body);
     return response;
 }
 

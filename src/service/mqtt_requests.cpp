@@ -97,7 +97,7 @@ std::string MqttRequests::answer(Service& service, const std::string& topic, std
         }
     }
     out["request_id"] = request_id;
-    return out.dump();
+    return dump_json_text(out);
 }
 
 MqttRequests::MqttRequests(Service& service, robot::mqtt::MqttSettings settings) : service_(service) {
@@ -108,13 +108,15 @@ MqttRequests::MqttRequests(Service& service, robot::mqtt::MqttSettings settings)
         try {
             reply = answer(service_, topic, payload);
         } catch (const std::exception& error) {
-            reply = json{{"ok", false}, {"error", error_json("service.internal-error", error.what())}}.dump();
+            reply = dump_json_text(
+                json{{"ok", false}, {"error", error_json("service.internal-error", error.what())}});
         }
         client_->publish(ANSWER_TOPIC, reply, false);
     });
     // Once subscribed (after each reconnection too): the retained status says the service
     // takes requests, before any event has happened.
-    client_->on_ready([this](bool) { client_->publish(STATUS_TOPIC, status_json(service_).dump(), true); });
+    client_->on_ready(
+        [this](bool) { client_->publish(STATUS_TOPIC, dump_json_text(status_json(service_)), true); });
     client_->start();
 }
 
@@ -123,8 +125,8 @@ MqttRequests::~MqttRequests() {
 }
 
 void MqttRequests::publish(const ServiceEvent& event) {
-    client_->publish(EVENTS_TOPIC, to_json(event).dump(), false);
-    client_->publish(STATUS_TOPIC, status_json(service_).dump(), true);
+    client_->publish(EVENTS_TOPIC, dump_json_text(to_json(event)), false);
+    client_->publish(STATUS_TOPIC, dump_json_text(status_json(service_)), true);
 }
 
 }  // namespace optio::service

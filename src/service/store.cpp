@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <sqlite3.h>
 
+#include "core/json_text.h"
 #include "executor/sqlite_statement.h"
 #include "service/mission_json.h"
 
@@ -81,7 +82,7 @@ void MissionStore::save(const MissionRecord& mission) {
     statement.bind(1, mission.id)
         .bind(2, std::string(to_string(mission.state)))
         .bind(3, mission.robot)
-        .bind(4, to_json(mission).dump());
+        .bind(4, dump_json_text(to_json(mission)));
     statement.step();
 }
 
@@ -107,7 +108,7 @@ std::int64_t MissionStore::max_mission_id() const {
 
 void MissionStore::save_world(const std::string& robot, const std::vector<std::string>& facts) {
     Statement statement(db_, "INSERT OR REPLACE INTO worlds (robot, facts) VALUES (?, ?)");
-    statement.bind(1, robot).bind(2, nlohmann::json(facts).dump());
+    statement.bind(1, robot).bind(2, dump_json_text(nlohmann::json(facts)));
     statement.step();
 }
 

@@ -67,4 +67,22 @@ TEST(FuzzScheduleReader, ATextThatIsNotUtf8IsRefusedAtItsPlace) {
             .ok());
 }
 
+// A service.yaml label that is not UTF-8 reached JSON answers, MQTT and the store, whose
+// writers threw on it: it is refused where it is written.
+TEST(FuzzServiceConfig, ALabelThatIsNotUtf8IsRefusedAtItsPlace) {
+    const std::string text = "usecases:\n  reminder: {priority: 2, label: \"medicaci\xf3n\"}\n";
+    EXPECT_EQ(optio::service::fuzzing::service_config_problem(text), "");
+    const auto read = optio::service::parse_service_config(text, "home/service.yaml");
+    ASSERT_FALSE(read.ok());
+    const auto& refusal = read.diagnostics().items().front();
+    EXPECT_EQ(refusal.code, "service.config-shape");
+    EXPECT_EQ(refusal.span.file, "home/service.yaml");
+    EXPECT_EQ(refusal.span.line, 2u);
+    EXPECT_NE(refusal.message.find("not UTF-8"), std::string::npos) << refusal.message;
+    EXPECT_TRUE(
+        optio::service::parse_service_config(
+            "usecases:\n  reminder: {priority: 2, label: \"medicaci\xc3\xb3n\"}\n", "home/service.yaml")
+            .ok());
+}
+
 }  // namespace
