@@ -1,10 +1,13 @@
 #include "executor/run_history.h"
 
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <ctime>
 #include <filesystem>
 #include <stdexcept>
+#include <string_view>
+#include <thread>
 
 #include <sqlite3.h>
 #include <unistd.h>
@@ -80,29 +83,44 @@ Result<std::unique_ptr<RunHistory>> RunHistory::open(const std::string& path) {
         return diagnostics;
     }
     std::unique_ptr<RunHistory> history(new RunHistory(db, path));
-    try {
-        sqlite3_busy_timeout(db, 5000);
-        history->exec("PRAGMA journal_mode=WAL");
-        history->exec("PRAGMA synchronous=NORMAL");
-        history->exec(
-            "CREATE TABLE IF NOT EXISTS runs(id INTEGER PRIMARY KEY AUTOINCREMENT, use_case TEXT, problem "
-            "TEXT, "
-            "robot TEXT, planner TEXT, started_at TEXT, finished_at TEXT, status TEXT, reason TEXT, "
-            "actions INTEGER DEFAULT 0, commands INTEGER DEFAULT 0, replans INTEGER DEFAULT 0, trace_file "
-            "TEXT, "
-            "pid INTEGER, optio_version TEXT)");
-        history->exec(
-            "CREATE TABLE IF NOT EXISTS events(run_id INTEGER NOT NULL REFERENCES runs(id), seq INTEGER NOT "
-            "NULL, "
-            "t_ms INTEGER, kind TEXT, message TEXT, data TEXT, PRIMARY KEY(run_id, seq))");
-        history->exec(
-            "CREATE TABLE IF NOT EXISTS stop_requests(run_id INTEGER PRIMARY KEY, reason TEXT, requested_at "
-            "TEXT)");
-        history->add_missing_columns();
-    } catch (const std::exception& failure) {
-        diagnostics.error("executor.history-open", SourceSpan{path, 0, 0},
-                          "cannot use '" + path + "' as a run history: " + failure.what());
-        return diagnostics;
+    sqlite3_busy_timeout(db, 5000);
+    // A new history opened by several processes at once: SQLite answers "database is locked"
+    // at once, without waiting, where waiting could deadlock (switching to WAL, a lock upgrade).
+    // The set-up is idempotent, so it is tried again, for up to about 5 s.
+    for (int attempt = 0;; ++attempt) {
+        try {
+            history->exec("PRAGMA journal_mode=WAL");
+            history->exec("PRAGMA synchronous=NORMAL");
+            history->exec(
+                "CREATE TABLE IF NOT EXISTS runs(id INTEGER PRIMARY KEY AUTOINCREMENT, use_case TEXT, "
+                "problem "
+                "TEXT, "
+                "robot TEXT, planner TEXT, started_at TEXT, finished_at TEXT, status TEXT, reason TEXT, "
+                "actions INTEGER DEFAULT 0, commands INTEGER DEFAULT 0, replans INTEGER DEFAULT 0, "
+                "trace_file "
+                "TEXT, "
+                "pid INTEGER, optio_version TEXT)");
+            history->exec(
+                "CREATE TABLE IF NOT EXISTS events(run_id INTEGER NOT NULL REFERENCES runs(id), seq INTEGER "
+                "NOT "
+                "NULL, "
+                "t_ms INTEGER, kind TEXT, message TEXT, data TEXT, PRIMARY KEY(run_id, seq))");
+            history->exec(
+                "CREATE TABLE IF NOT EXISTS stop_requests(run_id INTEGER PRIMARY KEY, reason TEXT, "
+                "requested_at "
+                "TEXT)");
+            history->add_missing_columns();
+            break;
+        } catch (const std::exception& failure) {
+            const bool locked = std::string_view(failure.what()).find("locked") != std::string_view::npos;
+            if (locked && attempt < 250) {
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                continue;
+            }
+            diagnostics.error("executor.history-open", SourceSpan{path, 0, 0},
+                              "cannot use '" + path + "' as a run history: " + failure.what());
+            return diagnostics;
+        }
     }
     return history;
 }
@@ -116,7 +134,17 @@ void RunHistory::add_missing_columns() {
     Statement columns(db_, "PRAGMA table_info(runs)");
     bool has_origin = false;
     while (columns.step()) has_origin = has_origin || columns.text(1) == "origin";
-    if (!has_origin) exec("ALTER TABLE runs ADD COLUMN origin TEXT");
+    if (has_origin) return;
+    try {
+        exec("ALTER TABLE runs ADD COLUMN origin TEXT");
+    } catch (const std::runtime_error&) {
+        // Two processes opening a new history at once (optio run beside the studio) both
+        // saw no `origin`; the other one added it first. Anything else is an error.
+        Statement again(db_, "PRAGMA table_info(runs)");
+        while (again.step())
+            if (again.text(1) == "origin") return;
+        throw;
+    }
 }
 
 void RunHistory::exec(const char* sql) const {

@@ -379,14 +379,22 @@ HttpResponse StudioApi::read_run(const Call& call) {
     if (!record)
         throw ApiError{404, "studio.not-found", "no run with id " + std::to_string(id), {{"id", id}}};
     json events = json::array();
-    for (const auto& event : runs_->history().events(id)) {
-        auto parsed = json::parse(event.json, nullptr, false);
+    const auto add = [&events](std::int64_t sequence, const std::string& text) {
+        auto parsed = json::parse(text, nullptr, false);
         if (parsed.is_discarded()) {
-            parsed = {{"seq", event.sequence}, {"unreadable", "not valid JSON in the run history"}};
+            parsed = {{"seq", sequence}, {"unreadable", "not valid JSON in the run history"}};
         }
         events.push_back(std::move(parsed));
-    }
+    };
     const auto session = runs_->session(id);
+    if (session) {
+        // A run of this studio: its own events, which this studio's streams got before the
+        // history did (so the answer never lags behind what a client was already sent).
+        for (const auto& [sequence, text] : session->wait_events(0, 0, std::chrono::milliseconds(0)).events)
+            add(sequence, text);
+    } else {
+        for (const auto& event : runs_->history().events(id)) add(event.sequence, event.json);
+    }
     return json_response(200, {{"run", run_summary(*record, session.get())}, {"events", events}});
 }
 
