@@ -130,39 +130,9 @@ pddl::Problem problem_from(const Belief& belief, const GoalSet& goals) {
     problem.init_fluents = belief.fluents();
     if (goals.use_problem_goal && goals.positive.empty() && goals.negative.empty() && goals.numeric.empty())
         return problem;
-    pddl::ConditionNode conjunction;
-    conjunction.kind = pddl::ConditionKind::conjunction;
-    auto atom_node = [&](const pddl::GroundAtom& atom) {
-        pddl::ConditionNode node;
-        node.kind = pddl::ConditionKind::atom;
-        node.predicate = atom.predicate;
-        for (const auto arg : atom.args) node.args.push_back(pddl::Term::object(arg));
-        return problem.formulas.add(std::move(node));
-    };
-    if (goals.use_problem_goal && problem.goal.valid()) conjunction.children.push_back(problem.goal);
-    for (const auto& atom : goals.positive) conjunction.children.push_back(atom_node(atom));
-    for (const auto& atom : goals.negative) {
-        pddl::ConditionNode negation;
-        negation.kind = pddl::ConditionKind::negation;
-        negation.children.push_back(atom_node(atom));
-        conjunction.children.push_back(problem.formulas.add(std::move(negation)));
-    }
-    for (const auto& goal : goals.numeric) {
-        pddl::ExpressionNode fluent;
-        fluent.kind = pddl::ExpressionKind::fluent;
-        fluent.function = goal.function;
-        for (const auto arg : goal.args) fluent.args.push_back(pddl::Term::object(arg));
-        pddl::ExpressionNode number;
-        number.kind = pddl::ExpressionKind::number;
-        number.value = goal.value;
-        pddl::ConditionNode compare;
-        compare.kind = pddl::ConditionKind::compare;
-        compare.comparator = goal.comparator;
-        compare.lhs = problem.formulas.add(std::move(fluent));
-        compare.rhs = problem.formulas.add(std::move(number));
-        conjunction.children.push_back(problem.formulas.add(std::move(compare)));
-    }
-    problem.goal = problem.formulas.add(std::move(conjunction));
+    const planner::GoalSpec added{goals.positive, goals.negative, goals.numeric};
+    problem.goal = planner::add_goal_conjunction(problem, added,
+                                                 goals.use_problem_goal ? problem.goal : pddl::ConditionId{});
     return problem;
 }
 

@@ -278,4 +278,41 @@ PlanResult EmbeddedPlanner::plan(const pddl::Domain& domain, const pddl::Problem
     return result;
 }
 
+pddl::ConditionId add_goal_conjunction(pddl::Problem& problem, const GoalSpec& goal,
+                                       pddl::ConditionId first) {
+    pddl::ConditionNode conjunction;
+    conjunction.kind = pddl::ConditionKind::conjunction;
+    if (first.valid()) conjunction.children.push_back(first);
+    const auto atom_node = [&problem](const pddl::GroundAtom& atom) {
+        pddl::ConditionNode node;
+        node.kind = pddl::ConditionKind::atom;
+        node.predicate = atom.predicate;
+        for (const pddl::ObjectId arg : atom.args) node.args.push_back(pddl::Term::object(arg));
+        return problem.formulas.add(std::move(node));
+    };
+    for (const pddl::GroundAtom& atom : goal.atoms) conjunction.children.push_back(atom_node(atom));
+    for (const pddl::GroundAtom& atom : goal.negated) {
+        pddl::ConditionNode negation;
+        negation.kind = pddl::ConditionKind::negation;
+        negation.children.push_back(atom_node(atom));
+        conjunction.children.push_back(problem.formulas.add(std::move(negation)));
+    }
+    for (const NumericGoal& numeric : goal.numeric) {
+        pddl::ExpressionNode fluent;
+        fluent.kind = pddl::ExpressionKind::fluent;
+        fluent.function = numeric.function;
+        for (const pddl::ObjectId arg : numeric.args) fluent.args.push_back(pddl::Term::object(arg));
+        pddl::ExpressionNode number;
+        number.kind = pddl::ExpressionKind::number;
+        number.value = numeric.value;
+        pddl::ConditionNode compare;
+        compare.kind = pddl::ConditionKind::compare;
+        compare.comparator = numeric.comparator;
+        compare.lhs = problem.formulas.add(std::move(fluent));
+        compare.rhs = problem.formulas.add(std::move(number));
+        conjunction.children.push_back(problem.formulas.add(std::move(compare)));
+    }
+    return problem.formulas.add(std::move(conjunction));
+}
+
 }  // namespace optio::planner

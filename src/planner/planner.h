@@ -162,6 +162,11 @@ struct GoalSpec {
     std::vector<NumericGoal> numeric;
 };
 
+// `goal` as one conjunction added to `problem`'s formulas, after `first` when
+// valid (a problem's own goal kept beside goals added at run time).
+[[nodiscard]] pddl::ConditionId add_goal_conjunction(pddl::Problem& problem, const GoalSpec& goal,
+                                                     pddl::ConditionId first = {});
+
 // Internal to replanner.cpp: the grounded universe as hashed lookup tables.
 struct ReplanState;
 

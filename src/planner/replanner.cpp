@@ -249,38 +249,7 @@ struct ReplanState {
         p.goal = base.goal;
         p.goal_variables = base.goal_variables;
         if (goal) {
-            pddl::ConditionNode conjunction;
-            conjunction.kind = pddl::ConditionKind::conjunction;
-            auto atom_node = [&](const pddl::GroundAtom& a) {
-                pddl::ConditionNode n;
-                n.kind = pddl::ConditionKind::atom;
-                n.predicate = a.predicate;
-                for (pddl::ObjectId o : a.args) n.args.push_back(pddl::Term::object(o));
-                return p.formulas.add(std::move(n));
-            };
-            for (const pddl::GroundAtom& a : goal->atoms) conjunction.children.push_back(atom_node(a));
-            for (const pddl::GroundAtom& a : goal->negated) {
-                pddl::ConditionNode n;
-                n.kind = pddl::ConditionKind::negation;
-                n.children.push_back(atom_node(a));
-                conjunction.children.push_back(p.formulas.add(std::move(n)));
-            }
-            for (const NumericGoal& g : goal->numeric) {
-                pddl::ExpressionNode f;
-                f.kind = pddl::ExpressionKind::fluent;
-                f.function = g.function;
-                for (pddl::ObjectId o : g.args) f.args.push_back(pddl::Term::object(o));
-                pddl::ExpressionNode value;
-                value.kind = pddl::ExpressionKind::number;
-                value.value = g.value;
-                pddl::ConditionNode n;
-                n.kind = pddl::ConditionKind::compare;
-                n.comparator = g.comparator;
-                n.lhs = p.formulas.add(std::move(f));
-                n.rhs = p.formulas.add(std::move(value));
-                conjunction.children.push_back(p.formulas.add(std::move(n)));
-            }
-            p.goal = p.formulas.add(std::move(conjunction));
+            p.goal = add_goal_conjunction(p, *goal);
             p.goal_variables.clear();
         }
     }
